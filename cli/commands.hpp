@@ -1,0 +1,13 @@
+// Each subcommand registers itself on the top-level app; its callback parses nothing more and
+// calls the library. Commands hold no physics: they validate, call, and report.
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace anomdiff::cli {
+
+void add_qgaussian_command(CLI::App& app);
+
+}  // namespace anomdiff::cli

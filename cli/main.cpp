@@ -1,0 +1,25 @@
+// anomdiff: verified numerics of anomalous diffusion in granular flow.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/run_guarded.hpp"
+#include "cli/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "anomdiff: verified numerics of anomalous diffusion in granular flow\n"
+      "(nonlinear diffusion equation, q-Gaussian statistics, 2D silo DEM)",
+      "anomdiff"};
+  app.set_version_flag("--version", std::string("anomdiff ") + anomdiff::cli::kVersion +
+                                        " (commit " + anomdiff::cli::kGitCommit + ", build type " +
+                                        anomdiff::cli::kBuildType + ")");
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 success, 1 internal error, 2 usage or input error, "
+      "3 numerical failure, 4 I/O error (docs/cli.md).");
+
+  anomdiff::cli::add_qgaussian_command(app);
+
+  return anomdiff::cli::parse_and_run(app, argc, argv);
+}

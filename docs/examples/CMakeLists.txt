@@ -1,0 +1,1 @@
+# Example programs from docs/: each must build, and runs as a test.

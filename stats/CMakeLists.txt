@@ -1,0 +1,4 @@
+anomdiff_module(stats
+  SOURCES
+    kolmogorov_smirnov.cpp
+  DEPENDS anomdiff::nlde)

@@ -1,0 +1,27 @@
+# One GoogleTest executable per module (anomdiff_<module>_tests), its sources mirroring the
+# module's files one-to-one: dem/cell_list.hpp is tested by tests/dem/cell_list_test.cpp.
+#
+#   anomdiff_test_suite(MODULE SOURCES a_test.cpp ... [DEPENDS targets...] [LABELS ...])
+#
+# Every test is labelled `unit` unless LABELS says otherwise (`validation`, `long`); the default
+# test command excludes `long`.
+function(anomdiff_test_suite module)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  set(target anomdiff_${module}_tests)
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE anomdiff_build_flags ${ARG_DEPENDS}
+    GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${target}
+    TEST_PREFIX "${module}."
+    PROPERTIES LABELS "${ARG_LABELS}"
+    DISCOVERY_MODE PRE_TEST
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+anomdiff_test_suite(testing SOURCES testing/near_test.cpp)
+add_subdirectory(nlde)
+add_subdirectory(stats)
+add_subdirectory(cli)
