@@ -18,7 +18,8 @@ add_executable(anomdiff
   main.cpp
   run_guarded.cpp
   atomic_output.cpp
-  qgaussian_command.cpp)
+  qgaussian_command.cpp
+  validate_command.cpp)
 target_include_directories(anomdiff PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(anomdiff PRIVATE
   anomdiff::nlde anomdiff::stats anomdiff::dem anomdiff::validation

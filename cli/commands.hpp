@@ -9,5 +9,6 @@ class App;
 namespace anomdiff::cli {
 
 void add_qgaussian_command(CLI::App& app);
+void add_validate_command(CLI::App& app);
 
 }  // namespace anomdiff::cli

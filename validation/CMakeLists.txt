@@ -1,2 +1,10 @@
 # The verification and validation suite (issue: validation). May use every module.
-anomdiff_module(validation DEPENDS anomdiff::nlde anomdiff::stats anomdiff::dem)
+anomdiff_module(validation
+  SOURCES
+    verdict.cpp
+    check.cpp
+    report.cpp
+    validate.cpp
+    cases/qgaussian_cases.cpp
+  DEPENDS anomdiff::nlde anomdiff::stats anomdiff::dem GSL::gsl Boost::headers
+    nlohmann_json::nlohmann_json)

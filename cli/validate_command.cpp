@@ -1,0 +1,54 @@
+// `anomdiff validate`: the verification and validation report (validation/validate.hpp).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "validation/validate.hpp"
+
+namespace anomdiff::cli {
+
+namespace {
+
+struct ValidateArgs {
+  bool quick = false;
+  bool full = false;
+  std::string out_dir = "validation-report";
+  unsigned long long seed = validation::ValidationOptions{}.seed;
+};
+
+void run_validate(const ValidateArgs& args) {
+  validation::ValidationOptions options;
+  options.full = args.full;
+  options.seed = args.seed;
+  const validation::Report report = validation::run_validation(options);
+  validation::write_report(report, args.out_dir);
+  std::printf("%-4s %-13s %s\n", "id", "verdict", "claim");
+  for (const validation::Claim& claim : report.claims) {
+    std::printf("%-4d %-13s %s\n", claim.id, std::string(to_string(claim.verdict)).c_str(),
+                claim.claim.c_str());
+  }
+  int failed_checks = 0;
+  for (const validation::Check& check : report.checks) {
+    if (check.verdict != validation::Verdict::kHolds) ++failed_checks;
+  }
+  std::printf("%zu verification checks, %d not holding; report: %s/report.md\n",
+              report.checks.size(), failed_checks, args.out_dir.c_str());
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app) {
+  auto args = std::make_shared<ValidateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "validate", "Run the verification suite and the seed paper's claims; write a report");
+  auto* quick = cmd->add_flag("--quick", args->quick, "reduced-scale run (the default)");
+  cmd->add_flag("--full", args->full, "full-scale run")->excludes(quick);
+  cmd->add_option("--out", args->out_dir, "report directory (report.md, claims.json, ...)")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of every stochastic case")->capture_default_str();
+  cmd->callback([args] { run_validate(*args); });
+}
+
+}  // namespace anomdiff::cli

@@ -1,0 +1,69 @@
+#include "validation/report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace anomdiff::validation {
+namespace {
+
+Report sample_report() {
+  Report report;
+  report.mode = "quick";
+  report.checks.push_back(relative_error_check("sec", "a | b", "ref", 1e-12, 1e-10, "basis"));
+  Claim claim;
+  claim.id = 7;
+  claim.claim = "a claim";
+  claim.result = "x = 1 +- 0.1";
+  claim.verdict = Verdict::kInconclusive;
+  claim.reason = "needs the full run";
+  report.claims.push_back(claim);
+  return report;
+}
+
+TEST(RelativeErrorCheck, DecidesOnTheToleranceAndCountsDigits) {
+  const Check pass = relative_error_check("s", "n", "r", 1e-12, 1e-10, "b");
+  EXPECT_EQ(pass.verdict, Verdict::kHolds);
+  EXPECT_NEAR(pass.digits, 12.0, 1e-9);
+  const Check fail = relative_error_check("s", "n", "r", 1e-9, 1e-10, "b");
+  EXPECT_EQ(fail.verdict, Verdict::kFails);
+  const Check exact = relative_error_check("s", "n", "r", 0.0, 1e-10, "b", 11.0);
+  EXPECT_EQ(exact.digits, 11.0);
+  EXPECT_EQ(relative_error_check("s", "n", "r", std::nan(""), 1.0, "b").verdict, Verdict::kFails);
+}
+
+TEST(Report, ClaimsJsonHasTheRequiredKeys) {
+  const nlohmann::json claims = nlohmann::json::parse(claims_json(sample_report()));
+  ASSERT_TRUE(claims.is_array());
+  ASSERT_EQ(claims.size(), 1u);
+  EXPECT_EQ(claims[0]["id"], 7);
+  EXPECT_EQ(claims[0]["claim"], "a claim");
+  EXPECT_EQ(claims[0]["result"], "x = 1 +- 0.1");
+  EXPECT_EQ(claims[0]["verdict"], "inconclusive");
+}
+
+TEST(Report, MarkdownEscapesTableCellsAndListsEverything) {
+  const std::string md = to_markdown(sample_report());
+  EXPECT_NE(md.find("a \\| b"), std::string::npos);
+  EXPECT_NE(md.find("| 7 | a claim |"), std::string::npos);
+  EXPECT_NE(md.find("**inconclusive**"), std::string::npos);
+}
+
+TEST(Report, WritesAllFilesAndNoTemporaries) {
+  const auto dir = std::filesystem::temp_directory_path() / "anomdiff_report_test";
+  std::filesystem::remove_all(dir);
+  write_report(sample_report(), dir);
+  for (const char* name : {"report.md", "claims.json", "checks.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+  }
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 3);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace anomdiff::validation

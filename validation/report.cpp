@@ -1,0 +1,120 @@
+#include "validation/report.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <system_error>
+
+namespace anomdiff::validation {
+
+namespace {
+
+std::string format_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", value);
+  return buffer;
+}
+
+// Markdown table cells must not contain a bare '|'.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') {
+      out += "\\|";
+    } else if (c == '\n') {
+      out += ' ';
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+void write_atomically(const std::filesystem::path& target, const std::string& content) {
+  const std::filesystem::path temporary = target.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::ios_base::failure("cannot write " + target.string());
+    out << content;
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw std::ios_base::failure("writing " + target.string() + " failed");
+    }
+  }
+  std::filesystem::rename(temporary, target);
+}
+
+}  // namespace
+
+std::string to_markdown(const Report& report) {
+  std::ostringstream md;
+  md << "# " << report.title << "\n\n";
+  if (!report.mode.empty()) md << "Mode: **" << report.mode << "**.\n\n";
+
+  md << "## Verification\n\n"
+     << "Each check compares a computed value with an exact or independent reference. "
+        "`digits` is -log10 of the relative error (capped at the reference's precision).\n\n"
+     << "| section | check | reference | measured | tolerance | digits | verdict | basis |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (const Check& c : report.checks) {
+    md << "| " << cell(c.section) << " | " << cell(c.name) << " | " << cell(c.reference) << " | "
+       << format_number(c.measured) << " | " << format_number(c.tolerance) << " | "
+       << format_number(c.digits) << " | " << to_string(c.verdict) << " | " << cell(c.basis)
+       << " |\n";
+  }
+
+  md << "\n## Validation against the seed paper\n\n"
+     << "| # | claim | our result | verdict | reason |\n|---|---|---|---|---|\n";
+  for (const Claim& c : report.claims) {
+    md << "| " << c.id << " | " << cell(c.claim) << " | " << cell(c.result) << " | **"
+       << to_string(c.verdict) << "** | " << cell(c.reason) << " |\n";
+  }
+  for (const Claim& c : report.claims) {
+    for (const std::string& figure : c.figures) {
+      md << "\n![claim " << c.id << "](" << figure << ")\n";
+    }
+  }
+  return md.str();
+}
+
+std::string claims_json(const Report& report) {
+  nlohmann::json array = nlohmann::json::array();
+  for (const Claim& c : report.claims) {
+    array.push_back({{"id", c.id},
+                     {"claim", c.claim},
+                     {"result", c.result},
+                     {"verdict", std::string(to_string(c.verdict))},
+                     {"reason", c.reason},
+                     {"figures", c.figures}});
+  }
+  return array.dump(2) + "\n";
+}
+
+std::string checks_json(const Report& report) {
+  nlohmann::json array = nlohmann::json::array();
+  for (const Check& c : report.checks) {
+    array.push_back({{"section", c.section},
+                     {"name", c.name},
+                     {"reference", c.reference},
+                     {"measured", c.measured},
+                     {"tolerance", c.tolerance},
+                     {"basis", c.basis},
+                     {"digits", c.digits},
+                     {"verdict", std::string(to_string(c.verdict))}});
+  }
+  return array.dump(2) + "\n";
+}
+
+void write_report(const Report& report, const std::filesystem::path& directory) {
+  std::filesystem::create_directories(directory);
+  write_atomically(directory / "checks.json", checks_json(report));
+  write_atomically(directory / "claims.json", claims_json(report));
+  write_atomically(directory / "report.md", to_markdown(report));
+}
+
+}  // namespace anomdiff::validation

@@ -1,0 +1,23 @@
+#include "validation/validate.hpp"
+
+#include <algorithm>
+
+#include "validation/cases/qgaussian_cases.hpp"
+
+namespace anomdiff::validation {
+
+void validate(const ValidationOptions& /*options*/) {}
+
+Report run_validation(const ValidationOptions& options) {
+  validate(options);
+  Report report;
+  report.mode = options.full ? "full" : "quick";
+  for (Check& check : qgaussian_verification()) report.checks.push_back(std::move(check));
+  report.claims.push_back(claim_gamma_four_thirds_gives_q_three_halves());
+  report.claims.push_back(claim_unit_variance_profile());
+  std::sort(report.claims.begin(), report.claims.end(),
+            [](const Claim& a, const Claim& b) { return a.id < b.id; });
+  return report;
+}
+
+}  // namespace anomdiff::validation

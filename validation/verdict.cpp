@@ -1,0 +1,17 @@
+#include "validation/verdict.hpp"
+
+namespace anomdiff::validation {
+
+std::string_view to_string(Verdict verdict) noexcept {
+  switch (verdict) {
+    case Verdict::kHolds:
+      return "holds";
+    case Verdict::kFails:
+      return "fails";
+    case Verdict::kInconclusive:
+      return "inconclusive";
+  }
+  return "inconclusive";
+}
+
+}  // namespace anomdiff::validation
