@@ -22,6 +22,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # --- warnings and sanitizers, applied to every target of ours through one interface library ---
 add_library(anomdiff_build_flags INTERFACE)
@@ -53,6 +54,7 @@ add_subdirectory(stats)
 add_subdirectory(dem)
 add_subdirectory(validation)
 add_subdirectory(cli)
+add_subdirectory(bench)
 
 if(ANOMDIFF_BUILD_TESTS)
   enable_testing()

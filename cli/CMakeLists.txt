@@ -19,6 +19,9 @@ add_executable(anomdiff
   run_guarded.cpp
   atomic_output.cpp
   qgaussian_command.cpp
+  nlde_command.cpp
+  fit_command.cpp
+  silo_command.cpp
   validate_command.cpp)
 target_include_directories(anomdiff PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(anomdiff PRIVATE

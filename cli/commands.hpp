@@ -9,6 +9,9 @@ class App;
 namespace anomdiff::cli {
 
 void add_qgaussian_command(CLI::App& app);
+void add_nlde_command(CLI::App& app);
+void add_fit_command(CLI::App& app);
+void add_silo_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 
 }  // namespace anomdiff::cli

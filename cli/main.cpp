@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
       "3 numerical failure, 4 I/O error (docs/cli.md).");
 
   anomdiff::cli::add_qgaussian_command(app);
+  anomdiff::cli::add_nlde_command(app);
+  anomdiff::cli::add_fit_command(app);
+  anomdiff::cli::add_silo_command(app);
   anomdiff::cli::add_validate_command(app);
 
   return anomdiff::cli::parse_and_run(app, argc, argv);

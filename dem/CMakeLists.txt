@@ -1,2 +1,18 @@
 # The discrete-element silo (issue: dem). Depends on nothing else of ours.
-anomdiff_module(dem)
+anomdiff_module(dem
+  SOURCES
+    params.cpp
+    time_step.cpp
+    particles.cpp
+    neighbor_list.cpp
+    forces.cpp
+    integrator.cpp
+    system.cpp
+    silo.cpp
+    simulation.cpp
+    config_json.cpp
+    atomic_file.cpp
+    silo_outputs.cpp
+    checkpoint.cpp
+    run_silo.cpp
+  DEPENDS OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

@@ -6,4 +6,12 @@ anomdiff_module(nlde
     qgaussian.cpp
     qgaussian_sampling.cpp
     portable_random.cpp
-  DEPENDS Boost::headers)
+    barenblatt.cpp
+    grid.cpp
+    mol_rhs.cpp
+    cvode_handle.cpp
+    mol_solver.cpp
+    nlde_problem.cpp
+    nlde_solve.cpp
+  DEPENDS Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+    SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared)

@@ -11,6 +11,8 @@ readonly PACKAGES=(
   libeigen3-dev libsundials-dev libgsl-dev libboost-dev libgtest-dev
   libcli11-dev nlohmann-json3-dev gnuplot-nox
   python3 python3-numpy python3-scipy
+  libfftw3-dev python3-mdanalysis clang-14 libclang-rt-14-dev libomp-14-dev
+  lammps
 )
 
 missing=()

@@ -6,5 +6,7 @@ anomdiff_module(validation
     report.cpp
     validate.cpp
     cases/qgaussian_cases.cpp
+    cases/nlde_printed_solution_case.cpp
+    cases/nlde_claims_cases.cpp
   DEPENDS anomdiff::nlde anomdiff::stats anomdiff::dem GSL::gsl Boost::headers
     nlohmann_json::nlohmann_json)

@@ -1,12 +1,10 @@
 #include "validation/report.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <system_error>
+
+#include "dem/atomic_file.hpp"
 
 namespace anomdiff::validation {
 
@@ -31,22 +29,6 @@ std::string cell(const std::string& text) {
     }
   }
   return out;
-}
-
-void write_atomically(const std::filesystem::path& target, const std::string& content) {
-  const std::filesystem::path temporary = target.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::ios_base::failure("cannot write " + target.string());
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw std::ios_base::failure("writing " + target.string() + " failed");
-    }
-  }
-  std::filesystem::rename(temporary, target);
 }
 
 }  // namespace
@@ -112,9 +94,9 @@ std::string checks_json(const Report& report) {
 
 void write_report(const Report& report, const std::filesystem::path& directory) {
   std::filesystem::create_directories(directory);
-  write_atomically(directory / "checks.json", checks_json(report));
-  write_atomically(directory / "claims.json", claims_json(report));
-  write_atomically(directory / "report.md", to_markdown(report));
+  dem::write_file_atomically(directory / "checks.json", checks_json(report));
+  dem::write_file_atomically(directory / "claims.json", claims_json(report));
+  dem::write_file_atomically(directory / "report.md", to_markdown(report));
 }
 
 }  // namespace anomdiff::validation

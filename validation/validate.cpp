@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "validation/cases/nlde_claims_cases.hpp"
+#include "validation/cases/nlde_printed_solution_case.hpp"
 #include "validation/cases/qgaussian_cases.hpp"
 
 namespace anomdiff::validation {
@@ -15,6 +17,9 @@ Report run_validation(const ValidationOptions& options) {
   for (Check& check : qgaussian_verification()) report.checks.push_back(std::move(check));
   report.claims.push_back(claim_gamma_four_thirds_gives_q_three_halves());
   report.claims.push_back(claim_unit_variance_profile());
+  report.claims.push_back(claim_printed_solution_solves_nlde());
+  report.claims.push_back(claim_msd_scaling(options.full));
+  report.claims.push_back(claim_tends_to_gaussian(options.full));
   std::sort(report.claims.begin(), report.claims.end(),
             [](const Claim& a, const Claim& b) { return a.id < b.id; });
   return report;

@@ -1,4 +1,15 @@
 anomdiff_test_suite(stats
   SOURCES
     kolmogorov_smirnov_test.cpp
+    line_reader_test.cpp
+    trajectory_reader_test.cpp
+    msd_test.cpp
+    anomalous_exponent_test.cpp
+    qgaussian_fit_test.cpp
+    q_gamma_link_test.cpp
   DEPENDS anomdiff::stats Boost::headers)
+
+option(ANOMDIFF_FUZZ "Build the libFuzzer targets of the trajectory readers (clang only)" OFF)
+if(ANOMDIFF_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,14 @@
+# Benchmarks: each runs ours and the named peer on the same work and prints the ratio.
+add_executable(dem_two_disk_lammps dem_two_disk_lammps.cpp)
+target_link_libraries(dem_two_disk_lammps PRIVATE anomdiff_build_flags anomdiff::dem)
+
+add_executable(dem_silo_bench dem_silo_bench.cpp)
+target_link_libraries(dem_silo_bench PRIVATE anomdiff_build_flags anomdiff::dem)
+
+add_executable(stats_bench stats_bench.cpp)
+target_link_libraries(stats_bench PRIVATE anomdiff_build_flags anomdiff::stats)
+
+# NLDE work-precision vs scipy (bench/peers/nlde_scipy.py) and cost growth; run from the repo
+# root: build/<dir>/bench/nlde_bench workprecision | scaling.
+add_executable(nlde_bench nlde_bench.cpp)
+target_link_libraries(nlde_bench PRIVATE anomdiff_build_flags anomdiff::nlde)

@@ -1,0 +1,369 @@
+// `anomdiff fit FILE`: the MSD exponent gamma, the entropic index q of the displacement PDF and
+// the test of gamma = 2/(3 - q), from a trajectory file (stats/fit_analysis.hpp does the work).
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <system_error>
+
+#include "cli/atomic_output.hpp"
+#include "cli/commands.hpp"
+#include "nlde/errors.hpp"
+#include "nlde/qgaussian.hpp"
+#include "stats/fit_analysis.hpp"
+
+namespace anomdiff::cli {
+
+namespace {
+
+struct FitArgs {
+  std::string file;
+  std::string format = "auto";
+  double dt = 1.0;
+  std::string window;
+  std::optional<double> t_ref;
+  std::string msd = "aging";
+  std::string lags;
+  long lag = 0;
+  std::string json_path;
+  std::string plots_dir;
+  int bootstrap = 0;
+  std::uint64_t seed = 1;
+  double max_jump = std::numeric_limits<double>::infinity();
+  bool strict = false;
+  bool no_drift = false;
+  double local_flow = 0.0;
+  double level = 0.95;
+  int threads = 0;
+};
+
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+stats::FitSettings settings_from(const FitArgs& a) {
+  stats::FitSettings s;
+  s.read.format = stats::parse_format_name(a.format);
+  s.read.dt = a.dt;
+  if (!a.window.empty()) s.read.window = stats::parse_window(a.window);
+  s.read.max_jump = a.max_jump;
+  s.read.strict = a.strict;
+  if (a.msd == "aging") {
+    s.kind = stats::MsdKind::kAging;
+  } else if (a.msd == "time-averaged") {
+    s.kind = stats::MsdKind::kTimeAveraged;
+  } else {
+    throw std::invalid_argument("--msd '" + a.msd + "' is not one of aging, time-averaged");
+  }
+  s.t_ref = a.t_ref;
+  if (!a.lags.empty()) s.lags = stats::parse_lags(a.lags);
+  if (a.lag < 0) throw InvalidParameter("fit", "--lag", static_cast<double>(a.lag), "must be >= 1");
+  s.displacement_lag = a.lag;
+  s.bootstrap = a.bootstrap;
+  s.seed = a.seed;
+  s.remove_drift = !a.no_drift;
+  s.local_flow_cell = a.local_flow;
+  s.level = a.level;
+  s.threads = a.threads;
+  return s;
+}
+
+nlohmann::json histogram_json(const stats::Histogram& h) {
+  return {{"logarithmic", h.logarithmic},
+          {"edges", h.edges},
+          {"centre", h.centre},
+          {"counts", h.counts},
+          {"density", h.density},
+          {"density_err", h.density_err},
+          {"total", h.total}};
+}
+
+nlohmann::json to_json(const FitArgs& args, const stats::FitAnalysis& a) {
+  nlohmann::json j;
+  j["inputs"] = {{"file", args.file},
+                 {"format", stats::format_name(a.read.format)},
+                 {"lines", a.read.lines},
+                 {"samples_read", a.read.samples_read},
+                 {"samples_kept", a.read.samples_kept},
+                 {"particles", a.read.particles},
+                 {"tracks", a.tracks},
+                 {"splits_at_gaps", a.read.splits_at_gaps},
+                 {"splits_at_jumps", a.read.splits_at_jumps},
+                 {"dropped_short_tracks", a.read.dropped_short_tracks},
+                 {"frames", a.frames},
+                 {"t0", a.t0},
+                 {"frame_dt", a.frame_dt},
+                 {"warnings", a.read.warnings}};
+  j["settings"] = {
+      {"format", args.format},
+      {"dt", args.dt},
+      {"window", args.window.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.window)},
+      {"t_ref", a.t_ref},
+      {"reference_frame", a.reference_frame},
+      {"msd", args.msd},
+      {"lags", args.lags.empty() ? nlohmann::json("automatic") : nlohmann::json(args.lags)},
+      {"lag", a.displacement_lag},
+      {"bootstrap", args.bootstrap},
+      {"seed", args.seed},
+      {"max_jump", number(args.max_jump)},
+      {"strict", args.strict},
+      {"drift_removal", args.local_flow > 0 ? "local" : (args.no_drift ? "none" : "global")},
+      {"local_flow_cell", args.local_flow},
+      {"level", args.level},
+      {"threads", args.threads}};
+  j["drift_removed"] = {{"vx", a.drift.vx}, {"vy", a.drift.vy}, {"local_flow_cells", a.flow_cells}};
+  for (const stats::AxisAnalysis& r : a.axes) {
+    const stats::ExponentFit& e = r.exponent;
+    const stats::QGaussianFit& q = r.q_fit;
+    nlohmann::json x;
+    x["gamma"] = e.gamma;
+    x["gamma_err"] = e.gamma_err;
+    x["gamma_ci"] = {e.ci_low, e.ci_high};
+    x["gamma_naive_err"] = e.naive_gamma_err;
+    x["gamma_lags"] = e.lags;
+    x["gamma_tau_range"] = {e.tau_min, e.tau_max};
+    x["gamma_tracks_used"] = e.tracks_used;
+    x["prefactor"] = e.prefactor;
+    x["q"] = q.q;
+    x["q_err"] = r.link.q_err;
+    x["q_err_observed_information"] = number(q.q_err);
+    x["q_err_bootstrap"] =
+        q.bootstrap_resamples > 0 ? nlohmann::json(q.q_err_bootstrap) : nlohmann::json(nullptr);
+    x["location"] = q.location;
+    x["scale"] = q.scale;
+    x["q_fit_status"] = q.message;
+    x["displacements"] = r.displacement_count;
+    x["displacement_sd"] = r.displacement_sd;
+    x["log_likelihood"] = q.log_likelihood;
+    x["ks"] = {{"statistic", q.ks.statistic}, {"p_value", q.ks.p_value}};
+    x["anderson_darling"] = {{"statistic", q.ad.statistic}, {"p_value", q.ad.p_value}};
+    x["likelihood_ratio_vs_gaussian"] = {{"statistic", q.lr_statistic}, {"p_value", q.lr_p_value}};
+    x["histogram_least_squares"] = {
+        {"q", r.histogram_fit.q},         {"location", r.histogram_fit.location},
+        {"scale", r.histogram_fit.scale}, {"chi2", r.histogram_fit.chi2},
+        {"dof", r.histogram_fit.dof},     {"converged", r.histogram_fit.converged}};
+    x["gamma_predicted"] = r.link.gamma_predicted;
+    x["gamma_predicted_err"] = r.link.gamma_predicted_err;
+    x["z_score"] = number(r.link.z_score);
+    x["consistent"] = r.link.consistent;
+    x["critical_z"] = r.link.critical_z;
+    x["basis"] = r.link.basis;
+    if (!r.link.note.empty()) x["note"] = r.link.note;
+    if (r.crossover) {
+      x["crossover"] = {{"gamma_short", r.crossover->gamma_short},
+                        {"gamma_long", r.crossover->gamma_long},
+                        {"tau_crossover", r.crossover->tau_crossover}};
+    }
+    x["msd"] = {{"kind", stats::msd_kind_name(r.msd.kind)},
+                {"tau", r.msd.tau},
+                {"msd", r.msd.msd},
+                {"pairs", r.msd.pairs},
+                {"mean_flow_displacement", r.mean_flow_displacement}};
+    x["local_slope"] = {{"tau", r.slope.tau}, {"slope", r.slope.slope}};
+    x["pdf_linear"] = histogram_json(r.linear_pdf);
+    x["pdf_log"] = histogram_json(r.log_pdf);
+    j["axes"][stats::axis_name(r.axis)] = x;
+  }
+  return j;
+}
+
+void print_table(const FitArgs& args, const stats::FitAnalysis& a) {
+  std::printf("anomdiff fit: %s (%s): %ld tracks of %ld particles, %ld frames, frame dt = %.6g\n",
+              args.file.c_str(), stats::format_name(a.read.format), a.tracks, a.read.particles,
+              a.frames, a.frame_dt);
+  const stats::AxisAnalysis& r0 = a.axes.front();
+  std::printf("MSD kind: %s", stats::msd_kind_name(r0.msd.kind));
+  if (r0.msd.kind == stats::MsdKind::kAging)
+    std::printf(" from t_ref = %.6g (frame %ld)", a.t_ref, a.reference_frame);
+  if (args.local_flow > 0) {
+    std::printf("; local mean flow removed (%ld cells of %.6g)\n", a.flow_cells, args.local_flow);
+  } else if (!args.no_drift) {
+    std::printf("; mean drift removed (vx = %.4g, vy = %.4g)\n", a.drift.vx, a.drift.vy);
+  } else {
+    std::printf("; no drift removal\n");
+  }
+  std::printf(
+      "gamma over lags %ld..%ld frames (tau %.4g..%.4g, %ld tracks); q from %ld displacements at "
+      "lag %ld\n",
+      r0.exponent.lags.front(), r0.exponent.lags.back(), r0.exponent.tau_min, r0.exponent.tau_max,
+      r0.exponent.tracks_used, r0.displacement_count, a.displacement_lag);
+  std::printf("%-4s %8s %7s %19s %8s %7s %8s %7s %7s  %s\n", "axis", "gamma", "err",
+              (std::to_string(static_cast<int>(std::lround(args.level * 100))) + "% CI").c_str(),
+              "q", "err", "2/(3-q)", "err", "z", "gamma = 2/(3-q)");
+  for (const stats::AxisAnalysis& r : a.axes) {
+    std::printf("%-4s %8.4f %7.4f [%8.4f, %8.4f] %8.4f %7.4f %8.4f %7.4f %7.2f  %s\n",
+                stats::axis_name(r.axis), r.exponent.gamma, r.exponent.gamma_err, r.exponent.ci_low,
+                r.exponent.ci_high, r.q_fit.q, r.link.q_err, r.link.gamma_predicted,
+                r.link.gamma_predicted_err, r.link.z_score,
+                r.link.consistent ? "consistent" : "rejected");
+  }
+  for (const stats::AxisAnalysis& r : a.axes) {
+    std::printf("  %s: KS p = %.3g, AD p = %.3g, LR vs Gaussian p = %.3g, histogram LSQ q = %.4f",
+                stats::axis_name(r.axis), r.q_fit.ks.p_value, r.q_fit.ad.p_value,
+                r.q_fit.lr_p_value, r.histogram_fit.q);
+    if (r.crossover) {
+      std::printf(", two regimes %.3f -> %.3f at tau = %.4g", r.crossover->gamma_short,
+                  r.crossover->gamma_long, r.crossover->tau_crossover);
+    }
+    std::printf("\n");
+    if (!r.link.note.empty())
+      std::printf("  %s: note: %s\n", stats::axis_name(r.axis), r.link.note.c_str());
+  }
+}
+
+// Writes the plot data and a gnuplot script into a fresh temporary folder beside DIR, runs
+// gnuplot there, and only then moves the files into DIR, so a failure leaves DIR untouched.
+// The fitted curves are tabulated here (nlde::pdf), not re-typed as gnuplot formulas.
+void write_plots(const std::string& dir, const stats::FitAnalysis& a) {
+  namespace fs = std::filesystem;
+  const fs::path target(dir);
+  const fs::path temp = target.string() + ".tmp." + std::to_string(::getpid());
+  struct Cleanup {
+    fs::path p;
+    ~Cleanup() {
+      std::error_code ignored;
+      fs::remove_all(p, ignored);
+    }
+  } cleanup{temp};
+  fs::create_directories(temp);
+  auto open = [&](const std::string& name) {
+    std::ofstream f(temp / name);
+    if (!f) throw std::ios_base::failure("cannot write " + (temp / name).string());
+    f.precision(17);
+    return f;
+  };
+  std::ofstream script = open("plots.gp");
+  script << "set terminal pngcairo size 900,650\nset grid\n";
+  for (const stats::AxisAnalysis& r : a.axes) {
+    const std::string ax = stats::axis_name(r.axis);
+    const stats::ExponentFit& e = r.exponent;
+    {
+      std::ofstream d = open("msd_" + ax + ".dat");
+      d << "# tau msd fitted_power_law mean_flow_displacement\n";
+      for (std::size_t i = 0; i < r.msd.tau.size(); ++i) {
+        const double t = r.msd.tau[i];
+        const bool in_range = t >= e.tau_min && t <= e.tau_max;
+        d << t << ' ' << r.msd.msd[i] << ' ';
+        if (in_range) {
+          d << e.prefactor * std::pow(t, e.gamma);
+        } else {
+          d << "NaN";
+        }
+        d << ' ' << (i < r.mean_flow_displacement.size() ? r.mean_flow_displacement[i] : 0.0)
+          << '\n';
+      }
+      std::ofstream s = open("slope_" + ax + ".dat");
+      for (std::size_t i = 0; i < r.slope.tau.size(); ++i)
+        s << r.slope.tau[i] << ' ' << r.slope.slope[i] << '\n';
+      std::ofstream p = open("pdf_" + ax + ".dat");
+      p << "# u density density_err\n";
+      for (std::size_t i = 0; i < r.linear_pdf.centre.size(); ++i) {
+        if (r.linear_pdf.counts[i] > 0) {
+          p << r.linear_pdf.centre[i] << ' ' << r.linear_pdf.density[i] << ' '
+            << r.linear_pdf.density_err[i] << '\n';
+        }
+      }
+      std::ofstream c = open("pdf_fit_" + ax + ".dat");
+      c << "# u qgaussian gaussian(unit variance)\n";
+      const nlde::QGaussian g(r.q_fit.q, r.q_fit.location, r.q_fit.scale);
+      const nlde::QGaussian normal(1.0, 0.0, std::sqrt(2.0));
+      const double lo = r.linear_pdf.edges.front(), hi = r.linear_pdf.edges.back();
+      constexpr int kPoints = 400;
+      for (int i = 0; i <= kPoints; ++i) {
+        const double u = lo + (hi - lo) * i / kPoints;
+        c << u << ' ' << nlde::pdf(g, u) << ' ' << nlde::pdf(normal, u) << '\n';
+      }
+    }
+    script << "set output 'msd_" << ax << ".png'\nset logscale xy\nset xlabel 'tau'\n"
+           << "set ylabel '" << stats::msd_kind_name(r.msd.kind) << " MSD (" << ax << ")'\n"
+           << "set y2label 'local slope d log MSD / d log tau'\nset y2tics\nset y2range [0:3]\n"
+           << "set key top left\n"
+           << "plot 'msd_" << ax
+           << ".dat' u 1:2 w p pt 7 ps 0.6 t 'MSD', '' u 1:3 w l lw 2 t sprintf('gamma = %.3f', "
+           << e.gamma << "), 'slope_" << ax
+           << ".dat' u 1:2 axes x1y2 w lp pt 5 ps 0.5 t 'local slope'\n"
+           << "unset y2tics\nunset y2label\nunset logscale\n";
+    script << "set output 'pdf_" << ax << ".png'\nset logscale y\nset xlabel 'displacement / sd'\n"
+           << "set ylabel 'PDF (" << ax << ", lag " << a.displacement_lag
+           << " frames)'\nset key top right\n"
+           << "plot 'pdf_" << ax << ".dat' u 1:2:3 w yerrorbars pt 7 ps 0.6 t 'data', 'pdf_fit_"
+           << ax << ".dat' u 1:2 w l lw 2 t sprintf('q-Gaussian q = %.3f', " << r.q_fit.q
+           << "), '' u 1:3 w l dt 2 t 'Gaussian'\n"
+           << "unset logscale\n";
+  }
+  script.close();
+  const std::string command = "cd '" + temp.string() + "' && gnuplot plots.gp 2>gnuplot.log";
+  if (std::system(command.c_str()) != 0) {
+    throw std::ios_base::failure("gnuplot failed (see its messages in " +
+                                 (temp / "gnuplot.log").string() + ")");
+  }
+  fs::create_directories(target);
+  for (const auto& entry : fs::directory_iterator(temp)) {
+    if (entry.path().filename() == "gnuplot.log") continue;
+    fs::rename(entry.path(), target / entry.path().filename());
+  }
+}
+
+void run_fit(const FitArgs& args) {
+  const stats::FitSettings settings = settings_from(args);
+  const stats::FitAnalysis a = stats::analyse_trajectories(args.file, settings);
+  for (const std::string& w : a.read.warnings) std::cerr << "anomdiff: warning: " << w << '\n';
+  print_table(args, a);
+  if (!args.json_path.empty()) {
+    AtomicOutput out(args.json_path);
+    out.stream() << to_json(args, a).dump(2) << '\n';
+    out.commit();
+  }
+  if (!args.plots_dir.empty()) write_plots(args.plots_dir, a);
+}
+
+}  // namespace
+
+void add_fit_command(CLI::App& app) {
+  auto args = std::make_shared<FitArgs>();
+  CLI::App* cmd = app.add_subcommand("fit",
+                                     "MSD exponent gamma, q of the displacement PDF, and the test "
+                                     "of gamma = 2/(3-q), from trajectories");
+  cmd->add_option("FILE", args->file, "trajectory file (docs/trajectory_formats.md)")->required();
+  cmd->add_option("--format", args->format, "auto, csv, trackpy or lammps")->capture_default_str();
+  cmd->add_option("--dt", args->dt,
+                  "time per frame (trackpy) or per step (dumps without ITEM: TIME)")
+      ->capture_default_str();
+  cmd->add_option("--window", args->window,
+                  "keep samples in x0:x1,y0:y1 (tracks split where they leave)");
+  cmd->add_option("--t-ref", args->t_ref,
+                  "reference time of the aging MSD (default: the first frame)");
+  cmd->add_option("--msd", args->msd, "MSD kind: aging or time-averaged")->capture_default_str();
+  cmd->add_option("--lags", args->lags,
+                  "fit lags in frames: A:B (12 log-spaced) or 1,2,4,8 (default: automatic)");
+  cmd->add_option("--lag", args->lag,
+                  "displacement lag (frames) of the fitted PDF (default: middle of the fit lags)");
+  cmd->add_option("--json", args->json_path, "write every result and setting as JSON to this file");
+  cmd->add_option("--plots", args->plots_dir,
+                  "write gnuplot PNGs (MSD, local slope, PDFs) into this folder");
+  cmd->add_option("--bootstrap", args->bootstrap,
+                  "bootstrap resamples for the error of q (0: observed information)")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the bootstrap")->capture_default_str();
+  cmd->add_option("--max-jump", args->max_jump, "split tracks at one-frame jumps longer than this");
+  cmd->add_flag("--strict", args->strict, "a truncated last frame is an error, not a warning");
+  cmd->add_flag("--no-drift", args->no_drift, "do not subtract the mean velocity");
+  cmd->add_option(
+      "--local-flow", args->local_flow,
+      "subtract the local mean flow on square cells of this side instead of the global drift");
+  cmd->add_option("--level", args->level,
+                  "confidence level of the gamma interval and the link verdict")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "threads (0: all cores)")->capture_default_str();
+  cmd->callback([args] { run_fit(*args); });
+}
+
+}  // namespace anomdiff::cli

@@ -1,0 +1,382 @@
+// `anomdiff nlde`: solve dp/dt = D (p^nu)_xx by the method of lines (nlde/nlde_solve.hpp) and
+// compare with the exact source solution; write CSV (t,x,p,p_exact), JSON and a gnuplot PNG.
+// All input is validated before anything is written; every output file appears whole or not
+// at all (cli/atomic_output.hpp), so bad input leaves no file behind.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "cli/atomic_output.hpp"
+#include "cli/commands.hpp"
+#include "nlde/errors.hpp"
+#include "nlde/nlde_solve.hpp"
+
+namespace anomdiff::cli {
+
+namespace {
+
+struct NldeArgs {
+  double nu = 2.0;
+  double D = 1.0;
+  double t0 = 1.0;
+  double t = 10.0;
+  double mass = 1.0;
+  int cells = 400;
+  std::string mesh;  // "", "uniform", "sinh"
+  bool self_similar = false;
+  bool half_line = false;
+  std::string initial = "exact";
+  double rtol = 1e-8;
+  double atol = 1e-14;
+  std::string times;  // "t1,t2,..."
+  std::string profile_path;
+  std::string csv_path;
+  std::string json_path;
+  std::string plot_path;
+};
+
+constexpr const char* kWhere = "nlde";
+
+// Parses one number, all of the token, or throws naming where it came from.
+double parse_number(const std::string& token, const std::string& where) {
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  const double value = std::strtod(begin, &end);
+  if (end == begin || *end != '\0') {
+    throw std::invalid_argument(where + ": '" + token + "' is not a number");
+  }
+  if (!std::isfinite(value)) throw std::invalid_argument(where + ": '" + token + "' is not finite");
+  return value;
+}
+
+std::vector<double> parse_times(const std::string& list) {
+  std::vector<double> out;
+  std::stringstream ss(list);
+  std::string token;
+  int index = 0;
+  while (std::getline(ss, token, ',')) {
+    ++index;
+    out.push_back(parse_number(token, "nlde: --times entry " + std::to_string(index)));
+  }
+  if (out.empty()) throw std::invalid_argument("nlde: --times is empty");
+  return out;
+}
+
+// A two-column profile "x p" (whitespace or comma separated; '#' starts a comment).
+void read_profile(const std::string& path, std::vector<double>& xs, std::vector<double>& ps) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("nlde: cannot open profile file " + path);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string where = path + ":" + std::to_string(number);
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    for (char& c : line) {
+      if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
+    }
+    std::stringstream ss(line);
+    std::vector<std::string> tokens;
+    for (std::string tok; ss >> tok;) tokens.push_back(tok);
+    if (tokens.empty()) continue;
+    if (tokens.size() != 2) {
+      throw std::invalid_argument(where + ": expected 2 columns (x p), found " +
+                                  std::to_string(tokens.size()));
+    }
+    const double x = parse_number(tokens[0], where + " x");
+    const double p = parse_number(tokens[1], where + " p");
+    if (p < 0.0) throw std::invalid_argument(where + ": p = " + tokens[1] + " is negative");
+    if (!xs.empty() && !(x > xs.back())) {
+      throw std::invalid_argument(where + ": x = " + tokens[0] + " is not increasing");
+    }
+    xs.push_back(x);
+    ps.push_back(p);
+  }
+  if (xs.size() < 2) throw std::invalid_argument(path + ": a profile needs at least 2 points");
+}
+
+nlde::NldeProblem make_problem(const NldeArgs& a) {
+  nlde::NldeProblem p;
+  p.nu = a.nu;
+  p.D = a.D;
+  p.t0 = a.t0;
+  p.mass = a.mass;
+  require_finite(kWhere, "--t", a.t);
+  if (!a.times.empty()) {
+    p.times = parse_times(a.times);
+    for (std::size_t i = 0; i < p.times.size(); ++i) {
+      if (!(p.times[i] <= a.t)) {
+        throw InvalidParameter(kWhere, "--times entry " + std::to_string(i + 1), p.times[i],
+                               "must be <= --t = " + format_double(a.t));
+      }
+    }
+    if (p.times.back() < a.t) p.times.push_back(a.t);
+  } else {
+    p.times = {a.t};
+  }
+  p.cells = a.cells;
+  if (a.mesh == "uniform") {
+    p.mesh = nlde::MeshKind::uniform;
+  } else if (a.mesh == "sinh") {
+    p.mesh = nlde::MeshKind::sinh;
+  }
+  p.self_similar = a.self_similar;
+  p.half_line = a.half_line;
+  if (a.initial == "gaussian") p.initial = nlde::InitialKind::gaussian;
+  if (!a.profile_path.empty()) {
+    p.initial = nlde::InitialKind::profile;
+    read_profile(a.profile_path, p.profile_x, p.profile_p);
+  }
+  nlde::validate(p);  // names nu, D, t0, t, cells, ...
+  return p;
+}
+
+// The gnuplot script for a semi-log overlay of numerical (points) and exact (lines) profiles.
+std::string plot_script(const std::string& data_path,
+                        const std::string& png_path,
+                        const nlde::NldeResult& r,
+                        double x_max,
+                        double peak) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "set terminal pngcairo size 1000,650 enhanced font 'sans,11'\n"
+    << "set output '" << png_path << "'\n"
+    << "set logscale y\nset format y '10^{%L}'\nset grid\n"
+    << "set xlabel 'x'\nset ylabel 'p(x,t)'\n"
+    << "set xrange [" << -x_max << ":" << x_max << "]\n"
+    << "set yrange [" << 1e-8 * peak << ":" << 3 * peak << "]\n"
+    << "set title 'dp/dt = D d^2(p^{nu})/dx^2,  nu = " << r.problem.nu << ", q = " << r.q
+    << ", D = " << r.problem.D << "'\nset key outside right\nplot ";
+  for (std::size_t k = 0; k < r.outputs.size(); ++k) {
+    if (k > 0) s << ", ";
+    s << "'" << data_path << "' index " << k
+      << " using 1:($2 > 0 ? $2 : 1/0) with points pt 7 ps 0.4 lc " << k + 1
+      << " title 'numerical t = " << r.outputs[k].t << "', '" << data_path << "' index " << k
+      << " using 1:($3 > 0 ? $3 : 1/0) with lines lw 1.5 lc " << k + 1 << " dt 2 title 'exact'";
+  }
+  s << "\n";
+  return s.str();
+}
+
+void reject_quote(const std::string& path, const char* option) {
+  if (path.find('\'') != std::string::npos || path.find('\n') != std::string::npos) {
+    throw std::invalid_argument(std::string("nlde: ") + option + " path '" + path +
+                                "' must not contain quotes or newlines (it goes into gnuplot)");
+  }
+}
+
+// Renders the plot to "<png>.tmp.<pid>" with gnuplot and renames it onto the target; the
+// temporary files are removed whatever happens.
+class PlotOutput {
+ public:
+  explicit PlotOutput(std::filesystem::path target)
+      : target_(std::move(target)),
+        temporary_(target_.string() + ".tmp." + std::to_string(::getpid())),
+        data_(target_.string() + ".data.tmp." + std::to_string(::getpid())),
+        script_(target_.string() + ".gp.tmp." + std::to_string(::getpid())) {}
+  PlotOutput(const PlotOutput&) = delete;
+  PlotOutput& operator=(const PlotOutput&) = delete;
+  ~PlotOutput() {
+    std::error_code ignored;
+    std::filesystem::remove(data_, ignored);
+    std::filesystem::remove(script_, ignored);
+    if (!committed_) std::filesystem::remove(temporary_, ignored);
+  }
+
+  void render(const nlde::NldeResult& r, double x_max, double peak) {
+    {
+      std::ofstream data(data_);
+      data.precision(17);
+      for (const auto& out : r.outputs) {
+        for (std::size_t i = 0; i < out.x.size(); ++i) {
+          if (std::abs(out.x[i]) <= x_max) {
+            data << out.x[i] << ' ' << out.p[i] << ' ' << out.p_exact[i] << '\n';
+          }
+        }
+        data << "\n\n";  // gnuplot data-set separator (index k)
+      }
+      if (!data) throw std::ios_base::failure("cannot write plot data " + data_.string());
+    }
+    {
+      std::ofstream script(script_);
+      script << plot_script(data_.string(), temporary_.string(), r, x_max, peak);
+      if (!script) throw std::ios_base::failure("cannot write gnuplot script " + script_.string());
+    }
+    const std::string command = "gnuplot '" + script_.string() + "' 2>/dev/null";
+    const int rc = std::system(command.c_str());
+    if (rc != 0 || !std::filesystem::exists(temporary_)) {
+      throw std::ios_base::failure("gnuplot failed to render " + target_.string() +
+                                   " (exit status " + std::to_string(rc) + ")");
+    }
+  }
+
+  void commit() {
+    std::filesystem::rename(temporary_, target_);
+    committed_ = true;
+  }
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path temporary_;
+  std::filesystem::path data_;
+  std::filesystem::path script_;
+  bool committed_ = false;
+};
+
+nlohmann::json to_json(const nlde::NldeResult& r) {
+  const nlde::NldeOutput& last = r.outputs.back();
+  nlohmann::json j;
+  j["nu"] = r.problem.nu;
+  j["q"] = r.q;
+  j["D"] = r.problem.D;
+  j["t0"] = r.problem.t0;
+  j["t"] = last.t;
+  j["cells"] = r.mesh.cells;
+  j["mesh"] = nlde::to_string(r.mesh.kind);
+  j["half_width"] = r.mesh.half_width;
+  j["half_line"] = r.mesh.half_line;
+  j["self_similar"] = r.problem.self_similar;
+  j["mass_initial"] = r.mass_initial;
+  j["mass_final"] = last.mass;
+  j["error_l1"] = last.error_l1;
+  j["error_linf"] = last.error_linf;
+  j["gamma_measured"] = r.gamma_measured;
+  j["gamma_exact"] = r.gamma_exact;
+  j["steps"] = r.stats.steps;
+  j["rhs_evals"] = r.stats.rhs_evals;
+  j["jacobian_evals"] = r.stats.jacobian_evals;
+  j["error_test_fails"] = r.stats.error_test_fails;
+  j["nonlinear_conv_fails"] = r.stats.nonlinear_conv_fails;
+  j["wall_seconds"] = r.wall_seconds;
+  j["status"] = nlde::to_string(r.status);
+  j["message"] = r.message;
+  nlohmann::json outs = nlohmann::json::array();
+  for (const auto& o : r.outputs) {
+    outs.push_back({{"t", o.t},
+                    {"mass", o.mass},
+                    {"second_moment", o.second_moment},
+                    {"error_l1", o.error_l1},
+                    {"error_linf", o.error_linf},
+                    {"min_p_raw", o.min_p_raw},
+                    {"undershoot_mass", o.undershoot_mass}});
+  }
+  j["outputs"] = outs;
+  return j;
+}
+
+void run_nlde(const NldeArgs& args) {
+  if (args.mesh != "" && args.mesh != "uniform" && args.mesh != "sinh") {
+    throw std::invalid_argument("nlde: --mesh '" + args.mesh + "' must be uniform or sinh");
+  }
+  if (args.initial != "exact" && args.initial != "gaussian") {
+    throw std::invalid_argument("nlde: --initial '" + args.initial + "' must be exact or gaussian");
+  }
+  if (!args.plot_path.empty()) reject_quote(args.plot_path, "--plot");
+  const nlde::NldeProblem problem = make_problem(args);
+  nlde::SolverOptions options;
+  options.rtol = args.rtol;
+  options.atol = args.atol;
+  nlde::validate(options, problem.cells);
+  // Output files are opened (as temporaries) before the solve, so an unwritable path fails fast.
+  std::optional<AtomicOutput> csv, json;
+  std::optional<PlotOutput> plot;
+  if (!args.csv_path.empty()) csv.emplace(args.csv_path);
+  if (!args.json_path.empty()) json.emplace(args.json_path);
+  if (!args.plot_path.empty()) plot.emplace(args.plot_path);
+
+  const nlde::MeshSpec mesh = nlde::resolve_mesh(problem);
+  std::printf(
+      "anomdiff nlde: dp/dt = D d2(p^nu)/dx2, nu = %.17g (q = %.17g), D = %.17g, "
+      "mass = %.17g\n  t0 = %.17g, t = %.17g (%zu outputs), initial = %s%s\n  mesh = %s, "
+      "cells = %d%s, half width = %.6g, sinh width = %.6g; rtol = %.3g, atol = %.3g\n",
+      problem.nu, 2 - problem.nu, problem.D, problem.mass, problem.t0, problem.times.back(),
+      problem.times.size(),
+      args.profile_path.empty() ? args.initial.c_str() : args.profile_path.c_str(),
+      problem.self_similar ? ", self-similar mode" : "", nlde::to_string(mesh.kind), mesh.cells,
+      mesh.half_line ? " (half line)" : "", mesh.half_width, mesh.sinh_width, options.rtol,
+      options.atol);
+  const nlde::NldeResult r = nlde::solve(problem, options);
+  if (r.status != nlde::SolveStatus::success) throw NumericalFailure("nlde: " + r.message);
+  const nlde::NldeOutput& last = r.outputs.back();
+  std::printf(
+      "  t = %.6g: L1 error %.3e, Linf error %.3e, mass %.17g (relative change %.2e)\n"
+      "  gamma measured %.8f, exact 2/(3-q) = %.8f\n"
+      "  CVODE: %ld steps, %ld rhs evals, %ld Jacobians, %ld error-test fails, %ld "
+      "convergence fails; %.3f s\n",
+      last.t, last.error_l1, last.error_linf, last.mass, last.mass / r.mass_initial - 1,
+      r.gamma_measured, r.gamma_exact, r.stats.steps, r.stats.rhs_evals, r.stats.jacobian_evals,
+      r.stats.error_test_fails, r.stats.nonlinear_conv_fails, r.wall_seconds);
+
+  if (csv) {
+    auto& s = csv->stream();
+    s << "t,x,p,p_exact\n";
+    for (const auto& o : r.outputs) {
+      for (std::size_t i = 0; i < o.x.size(); ++i) {
+        s << o.t << ',' << o.x[i] << ',' << o.p[i] << ',' << o.p_exact[i] << '\n';
+      }
+    }
+  }
+  if (json) json->stream() << to_json(r).dump(2) << '\n';
+  if (plot) {
+    // Plot range: where the numerical or exact profile exceeds 1e-6 of the peak (the front
+    // for nu > 1; six decades of the algebraic tail for nu < 1).
+    const double peak = *std::max_element(last.p_exact.begin(), last.p_exact.end());
+    double x_max = 0.0;
+    for (std::size_t i = 0; i < last.x.size(); ++i) {
+      if (last.p_exact[i] > 1e-6 * peak || last.p[i] > 1e-6 * peak) {
+        x_max = std::max(x_max, std::abs(last.x[i]) + last.width[i]);
+      }
+    }
+    double top = peak;
+    for (const auto& o : r.outputs) top = std::max(top, *std::max_element(o.p.begin(), o.p.end()));
+    plot->render(r, 1.05 * x_max, top);
+  }
+  if (csv) csv->commit();
+  if (json) json->commit();
+  if (plot) plot->commit();
+}
+
+}  // namespace
+
+void add_nlde_command(CLI::App& app) {
+  auto a = std::make_shared<NldeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "nlde",
+      "Solve dp/dt = D d2(p^nu)/dx2 (method of lines, CVODE) and compare with the exact "
+      "q-Gaussian source solution");
+  cmd->add_option("--nu", a->nu, "exponent nu > 0 (q = 2 - nu)")->capture_default_str();
+  cmd->add_option("--D", a->D, "diffusivity D > 0")->capture_default_str();
+  cmd->add_option("--t0", a->t0, "initial time (since the point source) > 0")
+      ->capture_default_str();
+  cmd->add_option("--t", a->t, "final time > t0")->capture_default_str();
+  cmd->add_option("--mass", a->mass, "mass of the exact solution / Gaussian start")
+      ->capture_default_str();
+  cmd->add_option("--cells", a->cells, "finite-volume cells (>= 3)")->capture_default_str();
+  cmd->add_option("--mesh", a->mesh, "uniform|sinh (default: sinh for nu < 1, else uniform)");
+  cmd->add_flag("--self-similar", a->self_similar, "solve in xi = x/(D t)^beta, s = ln t");
+  cmd->add_flag("--half-line", a->half_line, "solve on x >= 0 with symmetry at 0");
+  cmd->add_option("--initial", a->initial, "exact|gaussian")->capture_default_str();
+  cmd->add_option("--rtol", a->rtol, "CVODE relative tolerance")->capture_default_str();
+  cmd->add_option("--atol", a->atol, "CVODE absolute tolerance")->capture_default_str();
+  cmd->add_option("--times", a->times, "output times t1,t2,... (each in (t0, t])");
+  cmd->add_option("--profile", a->profile_path, "initial profile file: two columns x p");
+  cmd->add_option("--csv", a->csv_path, "write t,x,p,p_exact to this CSV file");
+  cmd->add_option("--json", a->json_path, "write the summary as JSON to this file");
+  cmd->add_option("--plot", a->plot_path, "render numerical vs exact (semi-log) to this PNG");
+  cmd->callback([a] { run_nlde(*a); });
+}
+
+}  // namespace anomdiff::cli

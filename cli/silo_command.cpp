@@ -1,0 +1,168 @@
+// `anomdiff silo`: the seed paper's 2D silo discharge (dem/run_silo.hpp). Parses, fills a
+// dem::SiloConfig, calls the library and reports; no physics here.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cli/atomic_output.hpp"
+#include "cli/commands.hpp"
+#include "dem/config_json.hpp"
+#include "dem/params.hpp"
+#include "dem/run_silo.hpp"
+
+namespace anomdiff::cli {
+
+namespace {
+
+// 128 + SIGINT: the shell's convention for a run stopped by a signal; the checkpoint is there.
+constexpr int kInterrupted = 130;
+
+struct SiloArgs {
+  dem::SiloConfig config;
+  std::vector<double> window;  // W H [centre_y]
+  std::string out, resume, json, lever_arm = "radius";
+  bool no_reinsert = false, no_png = false, no_dump = false;
+};
+
+void apply(SiloArgs& a, const CLI::App& cmd) {
+  auto given = [&](const char* name) { return cmd.count(name) > 0; };
+  dem::SiloConfig& c = a.config;
+  if (given("--window")) {
+    if (a.window.size() < 2 || a.window.size() > 3) {
+      throw std::invalid_argument("--window: expects W H [CENTRE_Y] in d");
+    }
+    c.output.window_width = a.window[0];
+    c.output.window_height = a.window[1];
+    if (a.window.size() == 3) c.output.window_centre_y = a.window[2];
+  }
+  if (given("--lever-arm")) c.contact.lever_arm = dem::lever_arm_from_string(a.lever_arm);
+  if (given("--no-reinsert")) c.protocol.reinsert = false;
+  if (given("--no-lammps-dump")) c.output.lammps_dump = false;
+  if (a.no_png) c.output.png = false;
+}
+
+void run(SiloArgs& a, const CLI::App& cmd) {
+  dem::RunSiloOptions opt;
+  if (!a.resume.empty()) {
+    if (!a.out.empty() && a.out != a.resume) {
+      throw std::invalid_argument("--out " + a.out + " differs from --resume " + a.resume);
+    }
+    opt.out_dir = a.resume;
+    opt.resume = true;
+    // Start from the run's own configuration; options given again override it and must match
+    // (run_silo compares with the checkpoint and names any difference).
+    std::ifstream in(opt.out_dir / "config.json");
+    if (!in) throw std::invalid_argument("--resume " + a.resume + ": no config.json there");
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument("--resume " + a.resume + "/config.json: " + e.what());
+    }
+    dem::SiloConfig base = dem::config_from_json(j);
+    base.output.threads = a.config.output.threads;
+    base.output.quiet = a.config.output.quiet;
+    base.output.png = a.config.output.png;
+    // Re-parse the given options on top of the run's configuration.
+    SiloArgs again = a;
+    again.config = base;
+    auto set = [&](const char* name, auto& field, const auto& value) {
+      if (cmd.count(name) > 0) field = value;
+    };
+    set("--orifice", again.config.silo.orifice, a.config.silo.orifice);
+    set("--grains", again.config.silo.grains, a.config.silo.grains);
+    set("--width", again.config.silo.width, a.config.silo.width);
+    set("--time", again.config.protocol.discharge_time, a.config.protocol.discharge_time);
+    set("--seed", again.config.protocol.seed, a.config.protocol.seed);
+    set("--sample-dt", again.config.output.sample_dt, a.config.output.sample_dt);
+    set("--checkpoint-every", again.config.output.checkpoint_every,
+        a.config.output.checkpoint_every);
+    set("--dt", again.config.integrator.dt, a.config.integrator.dt);
+    set("--force-dt", again.config.integrator.force_dt, a.config.integrator.force_dt);
+    set("--polydispersity", again.config.silo.polydispersity, a.config.silo.polydispersity);
+    set("--attractive", again.config.contact.allow_attractive, a.config.contact.allow_attractive);
+    set("--max-prep-time", again.config.protocol.max_preparation_time,
+        a.config.protocol.max_preparation_time);
+    set("--settle-ke", again.config.protocol.settle_ke_per_grain,
+        a.config.protocol.settle_ke_per_grain);
+    apply(again, cmd);
+    a.config = again.config;
+  } else {
+    if (a.out.empty()) throw std::invalid_argument("--out DIR is required (or --resume DIR)");
+    if (cmd.count("--orifice") == 0) throw std::invalid_argument("--orifice D is required");
+    opt.out_dir = a.out;
+    apply(a, cmd);
+  }
+  const dem::RunSiloResult r = dem::run_silo(a.config, opt);
+  if (!r.completed) std::exit(kInterrupted);
+  nlohmann::json all = r.summary;
+  for (auto it = r.timing.begin(); it != r.timing.end(); ++it) all[it.key()] = it.value();
+  all["out"] = opt.out_dir.string();
+  if (!a.json.empty()) {
+    AtomicOutput out(a.json);
+    out.stream() << all.dump(2) << '\n';
+    out.commit();
+  }
+  if (!a.config.output.quiet) {
+    std::printf(
+        "silo: orifice %.4g d, %d grains, %.4g tau: discharged %s, flow rate %.4f +- %.4f "
+        "grains/tau, %.3g particle-steps/s\n",
+        a.config.silo.orifice, a.config.silo.grains, a.config.protocol.discharge_time,
+        all["discharged"].dump().c_str(), all["flow_rate"].get<double>(),
+        all["flow_rate_err"].get<double>(), all["particle_steps_per_second"].get<double>());
+  }
+}
+
+}  // namespace
+
+void add_silo_command(CLI::App& app) {
+  auto args = std::make_shared<SiloArgs>();
+  dem::SiloConfig& c = args->config;
+  CLI::App* cmd = app.add_subcommand(
+      "silo", "2D silo discharge DEM (seed paper): trajectories, flow rate, velocity field");
+  cmd->add_option("--orifice", c.silo.orifice, "outlet width D [d] (paper: 3.8, 11, 16)");
+  cmd->add_option("--grains", c.silo.grains, "number of grains")->capture_default_str();
+  cmd->add_option("--width", c.silo.width, "silo width [d]")->capture_default_str();
+  cmd->add_option("--time", c.protocol.discharge_time, "simulated time after opening [tau]")
+      ->capture_default_str();
+  cmd->add_option("--seed", c.protocol.seed, "random seed")->capture_default_str();
+  cmd->add_option("--window", args->window,
+                  "trajectory window W H [CENTRE_Y] [d]; default 20 20, centred on the pile")
+      ->expected(2, 3);
+  cmd->add_option("--sample-dt", c.output.sample_dt, "trajectory sampling interval [tau]")
+      ->capture_default_str();
+  cmd->add_option("--threads", c.output.threads, "OpenMP threads")->capture_default_str();
+  cmd->add_flag("--quiet", c.output.quiet, "no progress on stderr");
+  cmd->add_option("--out", args->out, "output directory (must not hold a run)");
+  cmd->add_option("--checkpoint-every", c.output.checkpoint_every,
+                  "checkpoint interval [tau of simulated time]; 0: only on SIGINT/SIGTERM")
+      ->capture_default_str();
+  cmd->add_option("--resume", args->resume, "continue the run in this output directory");
+  cmd->add_option("--json", args->json, "write the summary (with wall-clock figures) here");
+  cmd->add_option("--dt", c.integrator.dt, "time step [tau]")->capture_default_str();
+  cmd->add_flag("--force-dt", c.integrator.force_dt, "accept a dt above the contact-time limit");
+  cmd->add_option("--polydispersity", c.silo.polydispersity, "diameters uniform in [1-p, 1+p] d")
+      ->capture_default_str();
+  cmd->add_option("--lever-arm", args->lever_arm,
+                  "radius | contact_point | lammps (docs/interpretations.md)");
+  cmd->add_flag("--attractive", c.contact.allow_attractive, "let F_n turn attractive (no clamp)");
+  cmd->add_option("--max-prep-time", c.protocol.max_preparation_time,
+                  "cap on filling + settling [tau]; the outlet opens then, settled or not")
+      ->capture_default_str();
+  cmd->add_option("--settle-ke", c.protocol.settle_ke_per_grain,
+                  "settled when the kinetic energy per grain is below this [m g d]")
+      ->capture_default_str();
+  cmd->add_flag("--no-reinsert", args->no_reinsert, "remove grains that leave instead");
+  cmd->add_flag("--no-lammps-dump", args->no_dump, "skip trajectories.lammpstrj");
+  cmd->add_flag("--no-png", args->no_png, "skip the gnuplot heat map");
+  cmd->callback([args, cmd]() { run(*args, *cmd); });
+}
+
+}  // namespace anomdiff::cli

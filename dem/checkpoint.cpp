@@ -1,0 +1,174 @@
+#include "dem/checkpoint.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+#include "dem/atomic_file.hpp"
+
+namespace anomdiff::dem {
+
+namespace {
+
+constexpr char kMagic[8] = {'A', 'N', 'D', 'M', 'C', 'K', 'P', 'T'};
+constexpr std::uint32_t kVersion = 1;
+
+std::uint64_t fnv1a(const char* data, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (std::size_t k = 0; k < n; ++k) {
+    h ^= static_cast<unsigned char>(data[k]);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+class Writer {
+ public:
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const char* p = reinterpret_cast<const char*>(&v);
+    out.append(p, sizeof(T));
+  }
+  template <class T>
+  void put_vector(const std::vector<T>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    if (!v.empty()) out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void put_string(const std::string& s) {
+    put(static_cast<std::uint64_t>(s.size()));
+    out.append(s);
+  }
+  std::string out;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::string& s) : data_(s) {}
+  template <class T>
+  bool get(T& v) {
+    if (pos_ + sizeof(T) > data_.size()) return false;
+    std::memcpy(&v, data_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return true;
+  }
+  template <class T>
+  bool get_vector(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    if (!get(n) || n > (data_.size() - pos_) / sizeof(T)) return false;
+    v.resize(n);
+    if (n) std::memcpy(v.data(), data_.data() + pos_, n * sizeof(T));
+    pos_ += n * sizeof(T);
+    return true;
+  }
+  bool get_string(std::string& s) {
+    std::uint64_t n = 0;
+    if (!get(n) || n > data_.size() - pos_) return false;
+    s.assign(data_, pos_, n);
+    pos_ += n;
+    return true;
+  }
+
+ private:
+  const std::string& data_;
+  std::size_t pos_ = 0;
+};
+
+// The particle arrays in one fixed order, for writing (F = put_vector) and reading.
+template <class P, class F>
+bool for_each_array(P& p, F&& f) {
+  return f(p.x) && f(p.y) && f(p.vx) && f(p.vy) && f(p.omega) && f(p.fx) && f(p.fy) &&
+         f(p.torque) && f(p.radius) && f(p.inv_mass) && f(p.inv_inertia) && f(p.id);
+}
+
+}  // namespace
+
+std::string serialize(const Checkpoint& c) {
+  Writer w;
+  w.out.append(kMagic, sizeof kMagic);
+  w.put(kVersion);
+  w.put_string(c.config_json);
+  const auto& s = c.simulation;
+  w.put(s.steps);
+  w.put(s.open_step);
+  w.put(s.phase);
+  w.put(static_cast<std::uint8_t>(s.settled));
+  w.put(s.ke_at_opening);
+  w.put(s.next_id);
+  w.put(s.rng);
+  for_each_array(s.particles, [&](const auto& v) {
+    w.put_vector(v);
+    return true;
+  });
+  w.put_vector(s.walls.x);
+  w.put_vector(s.walls.y);
+  w.put_vector(s.walls.radius);
+  w.put_vector(s.walls.group);
+  w.put_vector(s.exit_times);
+  const auto& o = c.outputs;
+  w.put(o.window_x0);
+  w.put(o.window_y0);
+  w.put(o.field_nx);
+  w.put(o.field_ny);
+  w.put(o.field_y_top);
+  w.put_vector(o.field_sum_vy);
+  w.put_vector(o.field_count);
+  w.put_vector(o.file_sizes);
+  w.put(c.wall_seconds);
+  w.put(c.discharge_wall_steps);
+  w.put(c.discharge_wall_seconds);
+  w.put(fnv1a(w.out.data(), w.out.size()));
+  return std::move(w.out);
+}
+
+std::optional<Checkpoint> deserialize(const std::string& bytes) {
+  if (bytes.size() < sizeof kMagic + sizeof(std::uint64_t) ||
+      std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+    return std::nullopt;
+  }
+  const std::size_t body = bytes.size() - sizeof(std::uint64_t);
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + body, sizeof stored);
+  if (stored != fnv1a(bytes.data(), body)) return std::nullopt;
+  const std::string payload = bytes.substr(sizeof kMagic, body - sizeof kMagic);
+  Reader r(payload);
+  Checkpoint c;
+  std::uint32_t version = 0;
+  std::uint8_t settled = 0;
+  auto& s = c.simulation;
+  auto& o = c.outputs;
+  const bool ok =
+      r.get(version) && version == kVersion && r.get_string(c.config_json) && r.get(s.steps) &&
+      r.get(s.open_step) && r.get(s.phase) && r.get(settled) && r.get(s.ke_at_opening) &&
+      r.get(s.next_id) && r.get(s.rng) &&
+      for_each_array(s.particles, [&](auto& v) { return r.get_vector(v); }) &&
+      r.get_vector(s.walls.x) && r.get_vector(s.walls.y) && r.get_vector(s.walls.radius) &&
+      r.get_vector(s.walls.group) && r.get_vector(s.exit_times) && r.get(o.window_x0) &&
+      r.get(o.window_y0) && r.get(o.field_nx) && r.get(o.field_ny) && r.get(o.field_y_top) &&
+      r.get_vector(o.field_sum_vy) && r.get_vector(o.field_count) && r.get_vector(o.file_sizes) &&
+      r.get(c.wall_seconds) && r.get(c.discharge_wall_steps) && r.get(c.discharge_wall_seconds);
+  if (!ok) return std::nullopt;
+  s.settled = settled != 0;
+  return c;
+}
+
+void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& c) {
+  write_rotating(dir / "checkpoint.bin", dir / "checkpoint.prev.bin", serialize(c));
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& dir) {
+  for (const char* name : {"checkpoint.bin", "checkpoint.prev.bin"}) {
+    std::ifstream in(dir / name, std::ios::binary);
+    if (!in) continue;
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (auto c = deserialize(bytes)) return *std::move(c);
+  }
+  throw std::invalid_argument("--resume " + dir.string() +
+                              ": no valid checkpoint (checkpoint.bin or checkpoint.prev.bin)");
+}
+
+}  // namespace anomdiff::dem

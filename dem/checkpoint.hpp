@@ -1,0 +1,35 @@
+// Checkpoints: the exact binary state of a silo run (simulation, output accumulators, output
+// file lengths) plus the configuration it belongs to, framed by a magic string, a version and
+// an FNV-1a checksum so that a torn or foreign file is rejected rather than misread.
+// Files: <dir>/checkpoint.bin, the previous one kept as <dir>/checkpoint.prev.bin
+// (dem/atomic_file.hpp write_rotating).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "dem/silo_outputs.hpp"
+#include "dem/simulation.hpp"
+
+namespace anomdiff::dem {
+
+struct Checkpoint {
+  std::string config_json;  // the run's effective configuration (config.json's content)
+  SiloSimulation::State simulation;
+  SiloOutputs::State outputs;
+  double wall_seconds = 0.0;  // wall clock spent so far (only for timing.json)
+  long discharge_wall_steps = 0;
+  double discharge_wall_seconds = 0.0;
+};
+
+[[nodiscard]] std::string serialize(const Checkpoint& c);
+// Returns nullopt for a file that is truncated, corrupted or of another version.
+[[nodiscard]] std::optional<Checkpoint> deserialize(const std::string& bytes);
+
+void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& c);
+// The newest valid checkpoint in dir (checkpoint.bin, else checkpoint.prev.bin); throws
+// std::invalid_argument naming the directory if there is none.
+[[nodiscard]] Checkpoint read_checkpoint(const std::filesystem::path& dir);
+
+}  // namespace anomdiff::dem

@@ -1,0 +1,66 @@
+// Neighbour finding in O(N): a cell list bins the grains, then a Verlet list with a skin keeps,
+// for each mobile grain i, the mobile grains j != i and the wall grains within
+// R_i + R_j + skin. The list stays valid until some grain has moved more than skin/2 since the
+// build (two grains approaching each other then close at most the whole skin).
+//
+// Each grain's list is *full* (both i->j and j->i are stored) and sorted by index, so the force
+// on i is a gather over its neighbours in a fixed order: no write conflicts between threads and
+// a sum that does not depend on when the list was built (docs/dem.md "Determinism").
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "dem/particles.hpp"
+
+namespace anomdiff::dem {
+
+class NeighborList {
+ public:
+  explicit NeighborList(double skin = 0.25);
+
+  void build(const Particles& p, const WallGrains& w);
+  // True when the largest displacement since the last build exceeds skin/2, when the number of
+  // grains changed, or before the first build.
+  [[nodiscard]] bool needs_rebuild(const Particles& p) const;
+  // Forces a rebuild at the next needs_rebuild() (the walls changed).
+  void invalidate() noexcept { valid_ = false; }
+
+  [[nodiscard]] std::span<const int> mobile_neighbors(std::size_t i) const noexcept {
+    return {mobile_.data() + i * mobile_cap_, static_cast<std::size_t>(mobile_count_[i])};
+  }
+  [[nodiscard]] std::span<const int> wall_neighbors(std::size_t i) const noexcept {
+    return {wall_.data() + i * wall_cap_, static_cast<std::size_t>(wall_count_[i])};
+  }
+  [[nodiscard]] double skin() const noexcept { return skin_; }
+  [[nodiscard]] long builds() const noexcept { return builds_; }
+
+  // Unordered pairs (i < j) of mobile grains in the list that are within R_i + R_j + extra.
+  [[nodiscard]] std::vector<std::pair<int, int>> mobile_pairs(const Particles& p,
+                                                              double extra) const;
+
+ private:
+  struct Grid {
+    double x0 = 0, y0 = 0, inv_cell = 1;
+    int nx = 1, ny = 1;
+    std::vector<int> start;  // nx*ny + 1 offsets into items
+    std::vector<int> items;  // grain indices, by cell, ascending within a cell
+    void bin(std::span<const double> x, std::span<const double> y);
+    [[nodiscard]] int cell_x(double x) const noexcept;
+    [[nodiscard]] int cell_y(double y) const noexcept;
+  };
+  bool fill(const Particles& p, const WallGrains& w);
+
+  double skin_;
+  bool valid_ = false;
+  long builds_ = 0;
+  std::size_t built_size_ = 0;
+  int mobile_cap_ = 16, wall_cap_ = 8;
+  std::vector<int> mobile_count_, wall_count_, mobile_, wall_;
+  std::vector<double> x0_, y0_;  // positions at the last build
+  Grid mobile_grid_, wall_grid_;
+};
+
+}  // namespace anomdiff::dem

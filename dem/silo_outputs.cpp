@@ -1,0 +1,188 @@
+#include "dem/silo_outputs.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <ios>
+#include <system_error>
+
+namespace anomdiff::dem {
+
+namespace {
+
+enum Stream { kCsv = 0, kDump = 1, kEnergy = 2, kField = 3, kStreams = 4 };
+const char* const kNames[kStreams] = {"trajectories.csv", "trajectories.lammpstrj",
+                                      "kinetic_energy.csv", "velocity_field.csv"};
+
+[[noreturn]] void io_fail(const std::filesystem::path& p, const char* what) {
+  throw std::ios_base::failure(std::string(what) + " '" + p.string() + "': " + std::strerror(errno),
+                               std::error_code(errno, std::generic_category()));
+}
+
+}  // namespace
+
+SiloOutputs::SiloOutputs(const std::filesystem::path& dir, const SiloConfig& config)
+    : dir_(dir), config_(config) {
+  const double dt = config.integrator.dt;
+  sample_steps_ = std::max(1L, std::lround(config.output.sample_dt / dt));
+  energy_steps_ = std::max(1L, std::lround(config.output.energy_dt / dt));
+  window_steps_ = std::max(1L, std::lround(config.output.field_window / dt));
+  for (int k = 0; k < kStreams; ++k) names_.emplace_back(kNames[k]);
+}
+
+SiloOutputs::~SiloOutputs() {
+  for (std::FILE* f : files_) {
+    if (f) std::fclose(f);
+  }
+}
+
+void SiloOutputs::open_all(const char* mode) {
+  files_.assign(kStreams, nullptr);
+  for (int k = 0; k < kStreams; ++k) {
+    if (k == kDump && !config_.output.lammps_dump) continue;
+    const std::filesystem::path p = dir_ / (names_[k] + ".part");
+    files_[k] = std::fopen(p.c_str(), mode);
+    if (!files_[k]) io_fail(p, "cannot open");
+    std::fseek(files_[k], 0, SEEK_END);  // append mode's initial position is unspecified
+  }
+}
+
+void SiloOutputs::start() {
+  open_all("wb");
+  std::fputs("id,t,x,y\n", files_[kCsv]);
+  std::fputs("t,phase,ke_per_grain\n", files_[kEnergy]);
+  std::fputs("window,t_start,t_end,x,y,vy,samples\n", files_[kField]);
+}
+
+void SiloOutputs::resume(const State& s) {
+  state_ = s;
+  for (int k = 0; k < kStreams; ++k) {
+    if (k == kDump && !config_.output.lammps_dump) continue;
+    const std::filesystem::path p = dir_ / (names_[k] + ".part");
+    if (::truncate(p.c_str(), s.file_sizes.at(k)) != 0) io_fail(p, "cannot truncate");
+  }
+  open_all("ab");
+}
+
+void SiloOutputs::setup_window(const SiloSimulation& sim) {
+  const Particles& p = sim.system().particles;
+  double centre = config_.output.window_centre_y;
+  if (centre < 0.0) {  // the middle of the pile: twice the mean height is its top
+    double sum = 0.0;
+    for (double y : p.y) sum += y;
+    centre = p.size() ? sum / static_cast<double>(p.size()) : 0.0;
+  }
+  state_.window_x0 = -0.5 * config_.output.window_width;
+  state_.window_y0 = centre - 0.5 * config_.output.window_height;
+  const double cell = config_.output.field_cell;
+  state_.field_nx = std::max(1, static_cast<int>(std::ceil(config_.silo.width / cell)));
+  state_.field_y_top = 1.2 * sim.geometry().fill_height + 2.0;
+  state_.field_ny = std::max(1, static_cast<int>(std::ceil(state_.field_y_top / cell)));
+  const std::size_t cells = static_cast<std::size_t>(state_.field_nx) * state_.field_ny;
+  state_.field_sum_vy.assign(cells, 0.0);
+  state_.field_count.assign(cells, 0);
+}
+
+void SiloOutputs::observe(const SiloSimulation& sim) {
+  const Particles& p = sim.system().particles;
+  if (sim.steps() % energy_steps_ == 0 || sim.just_opened()) {
+    std::fprintf(files_[kEnergy], "%.10g,%d,%.10g\n", sim.time(), static_cast<int>(sim.phase()),
+                 p.size() ? sim.system().kinetic_energy() / static_cast<double>(p.size()) : 0.0);
+  }
+  if (sim.phase() != Phase::kDischarge) return;
+  if (sim.just_opened()) setup_window(sim);
+  const long k = sim.discharge_steps();
+  if (k % sample_steps_ == 0) {
+    sample_trajectories(sim);
+    accumulate_field(sim);
+  }
+  if (k > 0 && k % window_steps_ == 0) {
+    const long w = k / window_steps_ - 1;
+    const double dt = config_.integrator.dt;
+    write_field_window(w, w * window_steps_ * dt, (w + 1) * window_steps_ * dt);
+  }
+}
+
+void SiloOutputs::sample_trajectories(const SiloSimulation& sim) {
+  const Particles& p = sim.system().particles;
+  const double x0 = state_.window_x0, y0 = state_.window_y0;
+  const double x1 = x0 + config_.output.window_width, y1 = y0 + config_.output.window_height;
+  in_window_.clear();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.x[i] >= x0 && p.x[i] < x1 && p.y[i] >= y0 && p.y[i] < y1) {
+      in_window_.push_back(static_cast<int>(i));
+    }
+  }
+  const double t = sim.discharge_time();
+  for (int i : in_window_) {
+    std::fprintf(files_[kCsv], "%lld,%.10g,%.10g,%.10g\n", static_cast<long long>(p.id[i]), t,
+                 p.x[i], p.y[i]);
+  }
+  if (std::FILE* f = files_[kDump]) {
+    std::fprintf(f,
+                 "ITEM: TIME\n%.10g\nITEM: TIMESTEP\n%ld\nITEM: NUMBER OF ATOMS\n%zu\n"
+                 "ITEM: BOX BOUNDS ff ff pp\n%.10g %.10g\n%.10g %.10g\n-0.5 0.5\n"
+                 "ITEM: ATOMS id x y vx vy radius\n",
+                 t, sim.discharge_steps(), in_window_.size(), x0, x1, y0, y1);
+    for (int i : in_window_) {
+      std::fprintf(f, "%lld %.10g %.10g %.10g %.10g %.6g\n", static_cast<long long>(p.id[i]),
+                   p.x[i], p.y[i], p.vx[i], p.vy[i], p.radius[i]);
+    }
+  }
+}
+
+void SiloOutputs::accumulate_field(const SiloSimulation& sim) {
+  const Particles& p = sim.system().particles;
+  const double cell = config_.output.field_cell, half_w = 0.5 * config_.silo.width;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double cx = std::floor((p.x[i] + half_w) / cell), cy = std::floor(p.y[i] / cell);
+    if (cx < 0 || cy < 0 || cx >= state_.field_nx || cy >= state_.field_ny) continue;
+    const std::size_t c =
+        static_cast<std::size_t>(cy) * state_.field_nx + static_cast<std::size_t>(cx);
+    state_.field_sum_vy[c] += p.vy[i];
+    ++state_.field_count[c];
+  }
+}
+
+void SiloOutputs::write_field_window(long window, double t0, double t1) {
+  const double cell = config_.output.field_cell, half_w = 0.5 * config_.silo.width;
+  for (int cy = 0; cy < state_.field_ny; ++cy) {
+    for (int cx = 0; cx < state_.field_nx; ++cx) {
+      const std::size_t c = static_cast<std::size_t>(cy) * state_.field_nx + cx;
+      const long n = state_.field_count[c];
+      std::fprintf(files_[kField], "%ld,%.10g,%.10g,%.10g,%.10g,%.10g,%ld\n", window, t0, t1,
+                   -half_w + (cx + 0.5) * cell, (cy + 0.5) * cell,
+                   n ? state_.field_sum_vy[c] / static_cast<double>(n) : 0.0, n);
+    }
+  }
+  std::fill(state_.field_sum_vy.begin(), state_.field_sum_vy.end(), 0.0);
+  std::fill(state_.field_count.begin(), state_.field_count.end(), 0);
+}
+
+SiloOutputs::State SiloOutputs::checkpoint_state() {
+  state_.file_sizes.assign(kStreams, 0);
+  for (int k = 0; k < kStreams; ++k) {
+    if (!files_[k]) continue;
+    if (std::fflush(files_[k]) != 0) io_fail(dir_ / names_[k], "cannot write");
+    state_.file_sizes[k] = std::ftell(files_[k]);
+    ::fsync(::fileno(files_[k]));
+  }
+  return state_;
+}
+
+void SiloOutputs::finish() {
+  for (int k = 0; k < kStreams; ++k) {
+    if (!files_[k]) continue;
+    if (std::fclose(files_[k]) != 0) {
+      files_[k] = nullptr;
+      io_fail(dir_ / names_[k], "cannot write");
+    }
+    files_[k] = nullptr;
+    const std::filesystem::path part = dir_ / (names_[k] + ".part");
+    std::filesystem::rename(part, dir_ / names_[k]);
+  }
+}
+
+}  // namespace anomdiff::dem

@@ -1,0 +1,88 @@
+// The seed paper's protocol on top of dem::System (no file I/O here; dem/run_silo.hpp writes):
+//   1. filling: grains on a square lattice above a hopper get Gaussian random velocities
+//      (sigma per component) and fall through the hopper into the flat silo;
+//   2. settling: once every grain is below the hopper outlet, wait until the kinetic energy per
+//      grain is below settle_ke_per_grain (checked every 0.1 tau), or until
+//      max_preparation_time has passed (then settled() is false);
+//   3. opening: the plug and the hopper (and the lid) are removed; time since opening starts;
+//   4. discharge: a grain below y = -exit_depth has left; with reinsert it re-enters at rest at
+//      a random x just above the highest grain, with a new track id (else it is removed).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "dem/params.hpp"
+#include "dem/random.hpp"
+#include "dem/silo.hpp"
+#include "dem/system.hpp"
+
+namespace anomdiff::dem {
+
+enum class Phase : int { kPreparation = 0, kDischarge = 1 };
+
+class SiloSimulation {
+ public:
+  // Validates the configuration and the time step, builds the silo and the initial lattice.
+  explicit SiloSimulation(const SiloConfig& config);
+
+  void step();
+
+  [[nodiscard]] const SiloConfig& config() const noexcept { return config_; }
+  [[nodiscard]] const System& system() const noexcept { return system_; }
+  [[nodiscard]] const SiloGeometry& geometry() const noexcept { return geometry_; }
+  [[nodiscard]] Phase phase() const noexcept { return phase_; }
+  [[nodiscard]] long steps() const noexcept { return steps_; }
+  [[nodiscard]] double time() const noexcept { return steps_ * system_.dt; }
+  // Steps since the outlet opened (0 before).
+  [[nodiscard]] long discharge_steps() const noexcept {
+    return phase_ == Phase::kDischarge ? steps_ - open_step_ : 0;
+  }
+  [[nodiscard]] double discharge_time() const noexcept { return discharge_steps() * system_.dt; }
+  [[nodiscard]] double open_time() const noexcept { return open_step_ * system_.dt; }
+  [[nodiscard]] bool settled() const noexcept { return settled_; }
+  // The step at which the settling criterion was met (valid when settled()).
+  [[nodiscard]] long settle_step() const noexcept { return settle_step_; }
+  [[nodiscard]] double ke_at_opening() const noexcept { return ke_at_opening_; }
+  // Time since opening of each exit, in order.
+  [[nodiscard]] const std::vector<double>& exit_times() const noexcept { return exit_times_; }
+  // True when the discharge phase has run for config().protocol.discharge_time.
+  [[nodiscard]] bool finished() const noexcept;
+  // True on the step on which the outlet opened (observers start there).
+  [[nodiscard]] bool just_opened() const noexcept { return just_opened_; }
+
+  // Exact state for checkpoints (dem/checkpoint.hpp).
+  struct State {
+    long steps = 0, open_step = 0;
+    int phase = 0;
+    bool settled = false;
+    double ke_at_opening = 0.0;
+    std::int64_t next_id = 0;
+    std::array<std::uint64_t, 4> rng{};
+    Particles particles;
+    WallGrains walls;
+    std::vector<double> exit_times;
+  };
+  [[nodiscard]] State state() const;
+  void restore(const State& s);
+
+ private:
+  void check_settled();
+  void open_outlet();
+  void handle_exits();
+
+  SiloConfig config_;
+  SiloGeometry geometry_;
+  System system_;
+  Random rng_;
+  Phase phase_ = Phase::kPreparation;
+  long steps_ = 0, open_step_ = 0, settle_step_ = 0;
+  long settle_check_steps_ = 1, discharge_steps_total_ = 0;
+  bool settled_ = false, just_opened_ = false;
+  double ke_at_opening_ = 0.0;
+  std::int64_t next_id_ = 0;
+  std::vector<double> exit_times_;
+};
+
+}  // namespace anomdiff::dem

@@ -1,0 +1,25 @@
+#include "dem/system.hpp"
+
+namespace anomdiff::dem {
+
+void System::refresh_forces() {
+  if (list.needs_rebuild(particles)) list.build(particles, walls);
+  compute_forces(contact, particles, walls, list);
+}
+
+void System::kick() {
+  refresh_forces();
+  half_kick(particles, dt, gravity);
+}
+
+double System::kinetic_energy() const {
+  const Particles& p = particles;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    e += 0.5 * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) / p.inv_mass[i] +
+         0.5 * p.omega[i] * p.omega[i] / p.inv_inertia[i];
+  }
+  return e;
+}
+
+}  // namespace anomdiff::dem

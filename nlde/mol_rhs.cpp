@@ -1,0 +1,318 @@
+#include "nlde/mol_rhs.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "nlde/errors.hpp"
+
+namespace anomdiff::nlde {
+
+namespace {
+
+// u = [p]_+^nu and du/dp, with the heat equation's u = p kept exact.
+// The exponents of the benchmarks and tests get exact fast paths (sqrt and products
+// instead of std::pow, which dominated the RHS); du/dp = nu u/p saves the second pow.
+struct Power {
+  double nu;
+  [[nodiscard]] double u(double p) const noexcept {
+    if (p <= 0.0) return 0.0;
+    if (nu == 1.0) return p;
+    if (nu == 2.0) return p * p;
+    if (nu == 3.0) return p * p * p;
+    if (nu == 0.5) return std::sqrt(p);
+    return std::pow(p, nu);
+  }
+  [[nodiscard]] double du(double p) const noexcept {
+    if (p <= 0.0) return 0.0;
+    if (nu == 1.0) return 1.0;
+    if (nu == 2.0) return 2.0 * p;
+    if (nu == 3.0) return 3.0 * p * p;
+    if (nu == 0.5) return 0.5 / std::sqrt(p);
+    return nu * std::pow(p, nu - 1.0);
+  }
+};
+
+// The mean mobility m(p_l, p_r) = (u_r - u_l)/(h'(p_r) - h'(p_l)) of the gradient-flow
+// form, h'(p) = nu p^(nu-1)/(nu-1) (ln p at nu = 1), so that m * (h'_r - h'_l) = u_r - u_l
+// exactly. Homogeneous of degree 1: m = p_l phi(a), a = ln(p_r/p_l),
+// phi(a) = (expm1(nu a)/nu) / (expm1((nu-1) a)/(nu-1)), which is 1 at a = 0 and the
+// logarithmic mean (e^a - 1)/a at nu = 1; written with expm1 so nu -> 1 and a -> 0 lose no
+// digits. m = 0 when either side is <= 0: an empty cell is never a source of drift flux.
+struct MeanMobility {
+  double nu;
+  [[nodiscard]] double phi(double a) const noexcept {
+    if (a == 0.0) return 1.0;
+    const double numerator = std::expm1(nu * a) / nu;
+    const double b = (nu - 1.0) * a;
+    const double denominator = b == 0.0 ? a : std::expm1(b) / (nu - 1.0);
+    return numerator / denominator;
+  }
+  [[nodiscard]] double m(double pl, double pr) const noexcept {
+    if (pl <= 0.0 || pr <= 0.0) return 0.0;
+    return pl * phi(std::log(pr / pl));
+  }
+  // dm/dp_l and dm/dp_r: phi'(a) by a central difference in a (step 1e-5: truncation ~1e-10
+  // relative, enough for a Newton matrix).
+  void gradient(double pl, double pr, double& dm_dl, double& dm_dr) const noexcept {
+    dm_dl = 0.0;
+    dm_dr = 0.0;
+    if (pl <= 0.0 || pr <= 0.0) return;
+    const double a = std::log(pr / pl);
+    const double step = 1e-5 * std::max(1.0, std::abs(a));
+    const double dphi = (phi(a + step) - phi(a - step)) / (2.0 * step);
+    dm_dl = phi(a) - dphi;
+    dm_dr = dphi * pl / pr;
+  }
+};
+
+// For nu > 1: h'(p) = D nu p^(nu-1)/(nu-1), continuous at p = 0 (0 for p <= 0), and
+// h''(p) = D nu p^(nu-2), taken as 0 below kFloor where it is not representable (nu < 2).
+struct PorousChemical {
+  double nu;
+  double D;
+  static constexpr double kFloor = 1e-300;
+  [[nodiscard]] double h1(double p) const noexcept {
+    return p <= 0.0 ? 0.0 : D * nu * std::pow(p, nu - 1.0) / (nu - 1.0);
+  }
+  [[nodiscard]] double h2(double p) const noexcept {
+    return p <= kFloor ? 0.0 : D * nu * std::pow(p, nu - 2.0);
+  }
+};
+
+// Boundary face data: the distance from the face to its cell centre, and the drift velocity.
+struct FaceGeometry {
+  double distance;
+  double velocity;
+};
+
+}  // namespace
+
+void validate(const MolEquation& e) {
+  require_finite("MolEquation", "nu", e.nu);
+  require_finite("MolEquation", "D", e.D);
+  require_finite("MolEquation", "drift", e.drift);
+  if (e.flux == FluxForm::gradient_flow &&
+      (e.left.kind != BoundaryKind::zero_flux || e.right.kind != BoundaryKind::zero_flux)) {
+    throw InvalidParameter("MolEquation", "flux", 1.0,
+                           "the gradient-flow form supports zero-flux boundaries only");
+  }
+  if (!(e.nu > 0.0)) throw InvalidParameter("MolEquation", "nu", e.nu, "must be > 0");
+  if (!(e.D > 0.0)) throw InvalidParameter("MolEquation", "D", e.D, "must be > 0");
+  if (!(e.drift >= 0.0)) throw InvalidParameter("MolEquation", "drift", e.drift, "must be >= 0");
+  for (const auto* b : {&e.left, &e.right}) {
+    const char* name = b == &e.left ? "left.value" : "right.value";
+    require_finite("MolEquation", name, b->value);
+    if (b->kind == BoundaryKind::dirichlet && !(b->value >= 0.0)) {
+      throw InvalidParameter("MolEquation", name, b->value, "a density must be >= 0");
+    }
+  }
+}
+
+namespace {
+
+// nu > 1: F = -p_up (mu_r - mu_l)/d, p_up = p_l if mu_r <= mu_l else p_r (upwind mobility).
+void upwind_gradient_flow_rhs(const MolEquation& e,
+                              const Grid& grid,
+                              double t,
+                              std::span<const double> p,
+                              std::span<double> dpdt) {
+  const int n = grid.cells();
+  const auto c = grid.centres();
+  const auto h = grid.widths();
+  const PorousChemical chem{e.nu, e.D};
+  double mu_prev = chem.h1(p[0]) + 0.5 * e.drift * c[0] * c[0];
+  double flux_left = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double flux_right = 0.0;
+    double mu_next = 0.0;
+    if (i + 1 < n) {
+      mu_next = chem.h1(p[i + 1]) + 0.5 * e.drift * c[i + 1] * c[i + 1];
+      const double dmu = mu_next - mu_prev;
+      const double mobility = std::max(dmu <= 0.0 ? p[i] : p[i + 1], 0.0);
+      flux_right = -mobility * dmu / (c[i + 1] - c[i]);
+    }
+    dpdt[i] = -(flux_right - flux_left) / h[i];
+    if (e.source) dpdt[i] += e.source(c[i], t);
+    flux_left = flux_right;
+    mu_prev = mu_next;
+  }
+}
+
+void upwind_gradient_flow_jacobian(const MolEquation& e,
+                                   const Grid& grid,
+                                   std::span<const double> p,
+                                   Tridiagonal jac) noexcept {
+  const int n = grid.cells();
+  const auto c = grid.centres();
+  const auto h = grid.widths();
+  const PorousChemical chem{e.nu, e.D};
+  for (int i = 0; i + 1 < n; ++i) {
+    const double d = c[i + 1] - c[i];
+    const double dmu = chem.h1(p[i + 1]) + 0.5 * e.drift * c[i + 1] * c[i + 1] -
+                       (chem.h1(p[i]) + 0.5 * e.drift * c[i] * c[i]);
+    const bool up_left = dmu <= 0.0;
+    const double up = up_left ? p[i] : p[i + 1];
+    const double mobility = std::max(up, 0.0);
+    const double slope = up > 0.0 ? 1.0 : 0.0;
+    // F = -m dmu/d: dF/dp_l = -(dm/dp_l dmu - m h''(p_l))/d, dF/dp_r = -(dm/dp_r dmu + m
+    // h''(p_r))/d
+    const double dF_dleft = -((up_left ? slope : 0.0) * dmu - mobility * chem.h2(p[i])) / d;
+    const double dF_dright = -((up_left ? 0.0 : slope) * dmu + mobility * chem.h2(p[i + 1])) / d;
+    jac.diagonal[i] -= dF_dleft / h[i];
+    jac.upper[i] -= dF_dright / h[i];
+    jac.lower[i + 1] += dF_dleft / h[i + 1];
+    jac.diagonal[i + 1] += dF_dright / h[i + 1];
+  }
+}
+
+// F = -D (u_r - u_l)/d - m(p_l, p_r) drift (c_r^2 - c_l^2)/(2 d) = -m (mu_r - mu_l)/d.
+void gradient_flow_rhs(const MolEquation& e,
+                       const Grid& grid,
+                       double t,
+                       std::span<const double> p,
+                       std::span<double> dpdt) {
+  const int n = grid.cells();
+  const auto c = grid.centres();
+  const auto h = grid.widths();
+  const Power pw{e.nu};
+  const MeanMobility mob{e.nu};
+  double u_prev = pw.u(p[0]);
+  double flux_left = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double flux_right = 0.0;
+    double u_next = 0.0;
+    if (i + 1 < n) {
+      u_next = pw.u(p[i + 1]);
+      const double d = c[i + 1] - c[i];
+      const double k = e.drift * (c[i + 1] + c[i]) * 0.5;  // drift (c_r^2 - c_l^2)/(2 d)
+      flux_right = -e.D * (u_next - u_prev) / d - mob.m(p[i], p[i + 1]) * k;
+    }
+    dpdt[i] = -(flux_right - flux_left) / h[i];
+    if (e.source) dpdt[i] += e.source(c[i], t);
+    flux_left = flux_right;
+    u_prev = u_next;
+  }
+}
+
+void gradient_flow_jacobian(const MolEquation& e,
+                            const Grid& grid,
+                            std::span<const double> p,
+                            Tridiagonal jac) noexcept {
+  const int n = grid.cells();
+  const auto c = grid.centres();
+  const auto h = grid.widths();
+  const Power pw{e.nu};
+  const MeanMobility mob{e.nu};
+  for (int i = 0; i + 1 < n; ++i) {
+    const double d = c[i + 1] - c[i];
+    const double k = e.drift * (c[i + 1] + c[i]) * 0.5;
+    double dm_dl = 0.0;
+    double dm_dr = 0.0;
+    mob.gradient(p[i], p[i + 1], dm_dl, dm_dr);
+    const double dF_dleft = e.D * pw.du(p[i]) / d - dm_dl * k;
+    const double dF_dright = -e.D * pw.du(p[i + 1]) / d - dm_dr * k;
+    jac.diagonal[i] -= dF_dleft / h[i];
+    jac.upper[i] -= dF_dright / h[i];
+    jac.lower[i + 1] += dF_dleft / h[i + 1];
+    jac.diagonal[i + 1] += dF_dright / h[i + 1];
+  }
+}
+
+}  // namespace
+
+void mol_rhs(const MolEquation& e,
+             const Grid& grid,
+             double t,
+             std::span<const double> p,
+             std::span<double> dpdt) {
+  if (e.flux == FluxForm::gradient_flow) {
+    (e.nu > 1.0 ? upwind_gradient_flow_rhs : gradient_flow_rhs)(e, grid, t, p, dpdt);
+    return;
+  }
+  const int n = grid.cells();
+  assert(static_cast<int>(p.size()) == n && static_cast<int>(dpdt.size()) == n);
+  const auto f = grid.faces();
+  const auto c = grid.centres();
+  const auto h = grid.widths();
+  const Power pw{e.nu};
+
+  // Flux through the left face of cell i, F_{i-1/2}, carried from one cell to the next so that
+  // each interior flux is computed once: the telescoping sum of h_i dp_i/dt is then exactly
+  // the boundary fluxes (zero), which is what makes the mass conserved to rounding.
+  auto dirichlet_flux = [&](const Boundary& b, double u_inside, double p_inside, double distance,
+                            double velocity, bool is_left) {
+    const double u_b = pw.u(b.value);
+    const double diffusive =
+        is_left ? -e.D * (u_inside - u_b) / distance : -e.D * (u_b - u_inside) / distance;
+    // Upwind drift: the boundary value enters when the flow comes from outside.
+    const bool inflow = is_left ? velocity > 0.0 : velocity < 0.0;
+    return diffusive + velocity * (inflow ? b.value : p_inside);
+  };
+
+  double u_prev = pw.u(p[0]);
+  double flux_left = 0.0;
+  if (!grid.half_line() && e.left.kind == BoundaryKind::dirichlet) {
+    flux_left = dirichlet_flux(e.left, u_prev, p[0], c[0] - f[0], -e.drift * f[0], true);
+  }
+  for (int i = 0; i < n; ++i) {
+    double flux_right = 0.0;
+    double u_next = 0.0;
+    if (i + 1 < n) {
+      u_next = pw.u(p[i + 1]);
+      const double v = -e.drift * f[i + 1];
+      flux_right = -e.D * (u_next - u_prev) / (c[i + 1] - c[i]) + v * (v > 0.0 ? p[i] : p[i + 1]);
+    } else if (e.right.kind == BoundaryKind::dirichlet) {
+      flux_right = dirichlet_flux(e.right, u_prev, p[i], f[n] - c[i], -e.drift * f[n], false);
+    }
+    dpdt[i] = -(flux_right - flux_left) / h[i];
+    if (e.source) dpdt[i] += e.source(c[i], t);
+    flux_left = flux_right;
+    u_prev = u_next;
+  }
+}
+
+void mol_jacobian(const MolEquation& e,
+                  const Grid& grid,
+                  std::span<const double> p,
+                  Tridiagonal jac) noexcept {
+  const int n = grid.cells();
+  assert(static_cast<int>(p.size()) == n);
+  const auto f = grid.faces();
+  const auto c = grid.centres();
+  const auto h = grid.widths();
+  const Power pw{e.nu};
+  for (int i = 0; i < n; ++i) {
+    jac.lower[i] = 0.0;
+    jac.diagonal[i] = 0.0;
+    jac.upper[i] = 0.0;
+  }
+  if (e.flux == FluxForm::gradient_flow) {
+    (e.nu > 1.0 ? upwind_gradient_flow_jacobian : gradient_flow_jacobian)(e, grid, p, jac);
+    return;
+  }
+  // Interior face between cells i and i+1: F = -D (u_{i+1} - u_i)/d + v p_up.
+  // dF/dp_i and dF/dp_{i+1}; cell i gets -dF/h_i, cell i+1 gets +dF/h_{i+1}.
+  for (int i = 0; i + 1 < n; ++i) {
+    const double d = c[i + 1] - c[i];
+    const double v = -e.drift * f[i + 1];
+    const double dF_dleft = e.D * pw.du(p[i]) / d + (v > 0.0 ? v : 0.0);
+    const double dF_dright = -e.D * pw.du(p[i + 1]) / d + (v > 0.0 ? 0.0 : v);
+    jac.diagonal[i] -= dF_dleft / h[i];
+    jac.upper[i] -= dF_dright / h[i];
+    jac.lower[i + 1] += dF_dleft / h[i + 1];
+    jac.diagonal[i + 1] += dF_dright / h[i + 1];
+  }
+  if (!grid.half_line() && e.left.kind == BoundaryKind::dirichlet) {
+    const double v = -e.drift * f[0];
+    const double dF = -e.D * pw.du(p[0]) / (c[0] - f[0]) + (v > 0.0 ? 0.0 : v);
+    jac.diagonal[0] += dF / h[0];
+  }
+  if (e.right.kind == BoundaryKind::dirichlet) {
+    const double v = -e.drift * f[n];
+    const double dF = e.D * pw.du(p[n - 1]) / (f[n] - c[n - 1]) + (v < 0.0 ? 0.0 : v);
+    jac.diagonal[n - 1] -= dF / h[n - 1];
+  }
+}
+
+}  // namespace anomdiff::nlde

@@ -1,0 +1,49 @@
+#include "stats/anderson_darling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace anomdiff::stats {
+
+double anderson_darling_cdf(double z) {
+  if (!(z > 0.0)) return 0.0;
+  // Marsaglia & Marsaglia (2004), eqs. for ADinf(z), two ranges.
+  if (z < 2.0) {
+    return std::exp(-1.2337141 / z) / std::sqrt(z) *
+           (2.00012 +
+            (0.247105 - (0.0649821 - (0.0347962 - (0.011672 - 0.00168691 * z) * z) * z) * z) * z);
+  }
+  return std::exp(-std::exp(
+      1.0776 - (2.30695 - (0.43424 - (0.082433 - (0.008056 - 0.0003146 * z) * z) * z) * z) * z));
+}
+
+AdResult anderson_darling_test(std::span<const double> sample,
+                               const std::function<double(double)>& cdf,
+                               const std::function<double(double)>& survival) {
+  if (sample.empty()) throw std::invalid_argument("anderson_darling_test: empty sample");
+  std::vector<double> x(sample.begin(), sample.end());
+  std::sort(x.begin(), x.end());
+  const std::size_t n = x.size();
+  // F = 0 or 1 happens at the ends of a compact support (q < 1) or in underflow; the clamp
+  // keeps the logarithms finite (a point there is a gross misfit and A^2 becomes huge).
+  constexpr double kFloor = 1e-300;
+  std::vector<double> log_f(n), log_s(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    log_f[i] = std::log(std::max(cdf(x[i]), kFloor));
+    log_s[i] = std::log(std::max(survival(x[i]), kFloor));
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sum += (2.0 * static_cast<double>(i) + 1.0) * (log_f[i] + log_s[n - 1 - i]);
+  }
+  const double nd = static_cast<double>(n);
+  AdResult r;
+  r.statistic = -nd - sum / nd;
+  r.sample_size = static_cast<long>(n);
+  r.p_value = std::clamp(1.0 - anderson_darling_cdf(r.statistic), 0.0, 1.0);
+  return r;
+}
+
+}  // namespace anomdiff::stats

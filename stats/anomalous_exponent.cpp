@@ -1,0 +1,202 @@
+#include "stats/anomalous_exponent.hpp"
+
+#include <algorithm>
+#include <boost/math/distributions/students_t.hpp>
+#include <cmath>
+#include <limits>
+
+#include "nlde/errors.hpp"
+
+namespace anomdiff::stats {
+
+namespace {
+
+std::vector<long> log_spaced(long max_lag, long count) {
+  std::vector<long> lags;
+  if (max_lag < 1) return lags;
+  for (long i = 0; i < count; ++i) {
+    const double f = count == 1 ? 1.0 : static_cast<double>(i) / static_cast<double>(count - 1);
+    const long lag = std::lround(std::pow(static_cast<double>(max_lag), f));
+    if (lags.empty() || lag > lags.back()) lags.push_back(lag);
+  }
+  return lags;
+}
+
+}  // namespace
+
+std::vector<long> automatic_lags(const TrackSet& tracks, const MsdOptions& msd, long count) {
+  std::vector<long> reach;  // per usable track, the largest lag it covers
+  for (const Track& t : tracks.tracks) {
+    if (msd.kind == MsdKind::kAging) {
+      if (t.first_frame <= msd.reference_frame && t.last_frame() > msd.reference_frame) {
+        reach.push_back(t.last_frame() - msd.reference_frame);
+      }
+    } else {
+      reach.push_back((t.size() - 1) / 4);
+    }
+  }
+  if (reach.empty()) return {};
+  std::sort(reach.begin(), reach.end(), std::greater<>());
+  long max_lag = reach[(reach.size() - 1) / 2];  // covered by at least half
+  if (msd.max_lag > 0) max_lag = std::min(max_lag, msd.max_lag);
+  return log_spaced(max_lag, count);
+}
+
+ExponentFit fit_exponent(const TrackSet& tracks,
+                         Axis axis,
+                         const MsdOptions& msd,
+                         const ExponentOptions& options) {
+  if (!(options.level > 0.0 && options.level < 1.0)) {
+    throw InvalidParameter("fit_exponent", "level", options.level, "must be in (0, 1)");
+  }
+  std::vector<long> lags =
+      options.lags.empty() ? automatic_lags(tracks, msd, options.automatic_count) : options.lags;
+  std::sort(lags.begin(), lags.end());
+  lags.erase(std::unique(lags.begin(), lags.end()), lags.end());
+  if (lags.size() < 2) {
+    throw InvalidParameter("fit_exponent", "number of lags", static_cast<double>(lags.size()),
+                           "must be >= 2 (the data cover too few lags)");
+  }
+  const Eigen::MatrixXd y = per_track_msd(tracks, axis, msd, lags);
+  const Eigen::Index n = y.rows(), L = y.cols();
+  if (n < L + 2) {
+    throw InvalidParameter("fit_exponent", "tracks covering every lag", static_cast<double>(n),
+                           "must be >= number of lags + 2 = " + std::to_string(L + 2));
+  }
+  const Eigen::VectorXd mean = y.colwise().mean();
+  if ((mean.array() <= 0.0).any()) {
+    throw InvalidParameter("fit_exponent", "MSD", mean.minCoeff(),
+                           "must be > 0 at every fitted lag (particles do not move)");
+  }
+  const Eigen::MatrixXd centred = y.rowwise() - mean.transpose();
+  const Eigen::MatrixXd cov_mean =
+      (centred.transpose() * centred) / (static_cast<double>(n - 1) * static_cast<double>(n));
+  const Eigen::VectorXd inv = mean.cwiseInverse();
+  const Eigen::MatrixXd V = inv.asDiagonal() * cov_mean * inv.asDiagonal();
+  Eigen::MatrixXd X(L, 2);
+  Eigen::VectorXd z(L), w(L);
+  for (Eigen::Index j = 0; j < L; ++j) {
+    X(j, 0) = 1.0;
+    X(j, 1) = std::log(static_cast<double>(lags[static_cast<std::size_t>(j)]) * tracks.frame_dt);
+    z(j) = std::log(mean(j));
+    // A lag with no spread (exactly deterministic data) gets the largest finite weight.
+    w(j) = V(j, j) > 0.0 ? 1.0 / V(j, j) : std::numeric_limits<double>::max() / 1e10;
+  }
+  const Eigen::MatrixXd XtW = X.transpose() * w.asDiagonal();
+  const Eigen::Matrix2d bread = (XtW * X).inverse();
+  const Eigen::Vector2d beta = bread * (XtW * z);
+  const Eigen::Matrix2d sandwich = bread * (XtW * V * XtW.transpose()) * bread;
+
+  ExponentFit f;
+  f.kind = msd.kind;
+  f.axis = axis;
+  f.lags = lags;
+  f.tau_min = static_cast<double>(lags.front()) * tracks.frame_dt;
+  f.tau_max = static_cast<double>(lags.back()) * tracks.frame_dt;
+  f.tracks_used = static_cast<long>(n);
+  f.gamma = beta(1);
+  f.prefactor = std::exp(beta(0));
+  f.gamma_err = std::sqrt(std::max(sandwich(1, 1), 0.0));
+  f.naive_gamma_err = std::sqrt(std::max(bread(1, 1), 0.0));
+  f.level = options.level;
+  const boost::math::students_t t_dist(static_cast<double>(n - 1));
+  const double t = boost::math::quantile(t_dist, 0.5 + 0.5 * options.level);
+  f.ci_low = f.gamma - t * f.gamma_err;
+  f.ci_high = f.gamma + t * f.gamma_err;
+  return f;
+}
+
+LocalSlope local_slope(const MsdCurve& curve, int points_per_decade) {
+  LocalSlope s;
+  if (curve.tau.size() < 3 || points_per_decade < 1) return s;
+  // Indices of log-spaced points (distinct), then centred differences between neighbours.
+  std::vector<std::size_t> idx;
+  const double l0 = std::log10(curve.tau.front()), l1 = std::log10(curve.tau.back());
+  const long points = std::max<long>(3, std::lround((l1 - l0) * points_per_decade) + 1);
+  for (long i = 0; i < points; ++i) {
+    const double target = l0 + (l1 - l0) * static_cast<double>(i) / static_cast<double>(points - 1);
+    const auto it =
+        std::lower_bound(curve.tau.begin(), curve.tau.end(), std::pow(10.0, target) * (1 - 1e-12));
+    const auto j = static_cast<std::size_t>(
+        std::min<long>(it - curve.tau.begin(), static_cast<long>(curve.tau.size()) - 1));
+    if (idx.empty() || j > idx.back()) idx.push_back(j);
+  }
+  for (std::size_t k = 1; k + 1 < idx.size(); ++k) {
+    const std::size_t a = idx[k - 1], b = idx[k + 1];
+    if (!(curve.msd[a] > 0.0 && curve.msd[b] > 0.0)) continue;
+    s.tau.push_back(curve.tau[idx[k]]);
+    s.slope.push_back(std::log(curve.msd[b] / curve.msd[a]) /
+                      std::log(curve.tau[b] / curve.tau[a]));
+  }
+  return s;
+}
+
+namespace {
+
+// Least squares of the broken line with its break at c; returns the RSS and the slopes.
+CrossoverFit broken_line(std::span<const double> l, std::span<const double> z, double c) {
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(l.size()), 3);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(l.size()));
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    A(r, 0) = 1.0;
+    A(r, 1) = std::min(l[i] - c, 0.0);
+    A(r, 2) = std::max(l[i] - c, 0.0);
+    b(r) = z[i];
+  }
+  const Eigen::Vector3d p = A.colPivHouseholderQr().solve(b);
+  CrossoverFit f;
+  f.gamma_short = p(1);
+  f.gamma_long = p(2);
+  f.tau_crossover = std::exp(c);
+  f.rss = (A * p - b).squaredNorm();
+  return f;
+}
+
+}  // namespace
+
+CrossoverFit fit_two_regimes(std::span<const double> tau, std::span<const double> msd) {
+  if (tau.size() != msd.size() || tau.size() < 5) {
+    throw InvalidParameter("fit_two_regimes", "points", static_cast<double>(tau.size()),
+                           "need >= 5 (tau, MSD) pairs of equal length");
+  }
+  std::vector<double> l, z;
+  for (std::size_t i = 0; i < tau.size(); ++i) {
+    if (tau[i] > 0.0 && msd[i] > 0.0) {
+      l.push_back(std::log(tau[i]));
+      z.push_back(std::log(msd[i]));
+    }
+  }
+  if (l.size() < 5) {
+    throw InvalidParameter("fit_two_regimes", "positive points", static_cast<double>(l.size()),
+                           "need >= 5");
+  }
+  // The break must leave at least two points on each side.
+  const double lo = l[1], hi = l[l.size() - 2];
+  constexpr int kGrid = 200;
+  double best_c = lo;
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= kGrid; ++i) {
+    const double c = lo + (hi - lo) * i / kGrid;
+    const double rss = broken_line(l, z, c).rss;
+    if (rss < best) {
+      best = rss;
+      best_c = c;
+    }
+  }
+  // Golden-section refinement within one grid cell either side.
+  const double cell = (hi - lo) / kGrid;
+  double a = std::max(lo, best_c - cell), b = std::min(hi, best_c + cell);
+  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+  for (int it = 0; it < 60; ++it) {
+    const double c1 = b - g * (b - a), c2 = a + g * (b - a);
+    if (broken_line(l, z, c1).rss < broken_line(l, z, c2).rss) {
+      b = c2;
+    } else {
+      a = c1;
+    }
+  }
+  return broken_line(l, z, 0.5 * (a + b));
+}
+
+}  // namespace anomdiff::stats

@@ -1,0 +1,42 @@
+// Displacements at a lag and their histograms (seed paper figs. 2, 3 and 5: PDFs of the
+// displacements normalised by their standard deviation, in semi-log axes).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "stats/msd.hpp"
+#include "stats/trajectory.hpp"
+
+namespace anomdiff::stats {
+
+// aging:          x(t_ref + lag) - x(t_ref), one per track present at both frames;
+// time-averaged:  every x(k + lag) - x(k) of every track (overlapping windows, so neighbouring
+//                 values are correlated: fine for the PDF's shape, but the q fit's standard
+//                 error then assumes more independent data than there are; prefer aging or
+//                 lag-spaced sampling for error bars).
+[[nodiscard]] std::vector<double> displacements(const TrackSet& tracks,
+                                                Axis axis,
+                                                const MsdOptions& msd,
+                                                long lag);
+
+// (v - mean)/sd with the sample sd (n - 1). Throws InvalidParameter for < 2 values or sd = 0.
+[[nodiscard]] std::vector<double> normalise_by_sd(std::span<const double> v);
+
+struct Histogram {
+  bool logarithmic = false;    // bins of |u|, log-spaced
+  std::vector<double> edges;   // bins + 1
+  std::vector<double> centre;  // arithmetic (linear) or geometric (log) centre
+  std::vector<long> counts;
+  std::vector<double> density;      // count / (n width) (log bins: / (2 n width), the density of u
+                                    // at +-|u| for a symmetric law)
+  std::vector<double> density_err;  // Poisson: sqrt(count) / (n width) (same factor)
+  long total = 0;                   // n, including values outside the range
+};
+
+// `bins` equal bins on [lo, hi]. Throws InvalidParameter for bins < 1 or hi <= lo.
+[[nodiscard]] Histogram linear_histogram(std::span<const double> v, int bins, double lo, double hi);
+// `bins` log-spaced bins of |v| on [lo, hi], 0 < lo < hi.
+[[nodiscard]] Histogram log_histogram(std::span<const double> v, int bins, double lo, double hi);
+
+}  // namespace anomdiff::stats

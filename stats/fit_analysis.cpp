@@ -1,0 +1,177 @@
+#include "stats/fit_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "nlde/errors.hpp"
+#include "stats/number_parsing.hpp"
+
+namespace anomdiff::stats {
+
+std::vector<long> parse_lags(std::string_view text) {
+  const std::string shown(text);
+  auto bad = [&](const char* why) {
+    return std::invalid_argument("--lags '" + shown + "': " + why +
+                                 " (expected A:B or a list 1,2,4,8 of frames)");
+  };
+  std::vector<long> lags;
+  const std::size_t colon = text.find(':');
+  if (colon != std::string_view::npos) {
+    const auto a = parse_integer(trim(text.substr(0, colon)));
+    const auto b = parse_integer(trim(text.substr(colon + 1)));
+    if (!a || !b) throw bad("bounds must be integers");
+    if (*a < 1 || *b <= *a) throw bad("need 1 <= A < B");
+    constexpr int kCount = 12;
+    for (int i = 0; i < kCount; ++i) {
+      const double f = static_cast<double>(i) / (kCount - 1);
+      const long lag = std::lround(static_cast<double>(*a) *
+                                   std::pow(static_cast<double>(*b) / static_cast<double>(*a), f));
+      if (lags.empty() || lag > lags.back()) lags.push_back(lag);
+    }
+    return lags;
+  }
+  std::vector<std::string_view> fields;
+  split_fields(text, ',', fields);
+  for (std::string_view f : fields) {
+    const auto v = parse_integer(f);
+    if (!v || *v < 1) throw bad("every lag must be an integer >= 1");
+    lags.push_back(*v);
+  }
+  std::sort(lags.begin(), lags.end());
+  lags.erase(std::unique(lags.begin(), lags.end()), lags.end());
+  if (lags.size() < 2) throw bad("need at least two distinct lags");
+  return lags;
+}
+
+namespace {
+
+// |<dr>|(tau) from the components' mean displacements (before drift removal).
+std::vector<double> flow_distance(const MsdCurve& x, const MsdCurve& y) {
+  std::vector<double> d(std::min(x.mean_displacement.size(), y.mean_displacement.size()));
+  for (std::size_t i = 0; i < d.size(); ++i)
+    d[i] = std::hypot(x.mean_displacement[i], y.mean_displacement[i]);
+  return d;
+}
+
+}  // namespace
+
+FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
+  if (!(s.level > 0.0 && s.level < 1.0))
+    throw InvalidParameter("fit", "level", s.level, "must be in (0, 1)");
+  if (s.bootstrap < 0) throw InvalidParameter("fit", "--bootstrap", s.bootstrap, "must be >= 0");
+  if (s.local_flow_cell < 0.0)
+    throw InvalidParameter("fit", "--local-flow", s.local_flow_cell, "must be >= 0");
+  FitAnalysis a;
+  a.source = tracks.source;
+  a.tracks = static_cast<long>(tracks.tracks.size());
+  a.frames = tracks.n_frames;
+  a.t0 = tracks.t0;
+  a.frame_dt = tracks.frame_dt;
+  a.samples = tracks.sample_count();
+
+  MsdOptions msd;
+  msd.kind = s.kind;
+  msd.threads = s.threads;
+  if (s.t_ref) {
+    const double k = (*s.t_ref - tracks.t0) / tracks.frame_dt;
+    constexpr double kGridTolerance = 1e-6;  // as for the file's own times
+    if (std::abs(k - std::round(k)) > kGridTolerance || k < 0.0 ||
+        k > static_cast<double>(tracks.n_frames - 1)) {
+      throw InvalidParameter("fit", "--t-ref", *s.t_ref,
+                             "must be a frame time in [" + format_double(tracks.t0) + ", " +
+                                 format_double(tracks.time_of_frame(tracks.n_frames - 1)) +
+                                 "] (dt = " + format_double(tracks.frame_dt) + ")");
+    }
+    msd.reference_frame = std::lround(k);
+  }
+  a.reference_frame = msd.reference_frame;
+  a.t_ref = tracks.time_of_frame(msd.reference_frame);
+
+  // The fig. 4 axis needs the displacement with the flow in it: computed before removal.
+  const std::vector<double> flow =
+      flow_distance(compute_msd(tracks, Axis::kX, msd), compute_msd(tracks, Axis::kY, msd));
+  if (s.local_flow_cell > 0.0) {
+    a.flow_cells = remove_local_flow(tracks, s.local_flow_cell);
+  } else if (s.remove_drift) {
+    a.drift = mean_velocity(tracks);
+    remove_global_drift(tracks, a.drift);
+  }
+
+  ExponentOptions eo;
+  eo.lags = s.lags;
+  eo.level = s.level;
+  std::vector<long> lags =
+      s.lags.empty() ? automatic_lags(tracks, msd, eo.automatic_count) : s.lags;
+  if (lags.size() < 2) {
+    throw InvalidParameter("fit", "fit lags", static_cast<double>(lags.size()),
+                           "the tracks are too short for an MSD fit (need >= 2 lags)");
+  }
+  eo.lags = lags;
+  a.displacement_lag =
+      s.displacement_lag > 0
+          ? s.displacement_lag
+          : std::max(1L, std::lround(std::sqrt(static_cast<double>(lags.front() * lags.back()))));
+
+  for (Axis axis : kAxes) {
+    AxisAnalysis r;
+    r.axis = axis;
+    r.msd = compute_msd(tracks, axis, msd);
+    r.mean_flow_displacement = flow;
+    r.exponent = fit_exponent(tracks, axis, msd, eo);
+    r.slope = local_slope(r.msd);
+    if (r.msd.tau.size() >= 5) {
+      bool positive =
+          std::all_of(r.msd.msd.begin(), r.msd.msd.end(), [](double v) { return v > 0.0; });
+      if (positive) r.crossover = fit_two_regimes(r.msd.tau, r.msd.msd);
+    }
+    const std::vector<double> d = displacements(tracks, axis, msd, a.displacement_lag);
+    r.displacement_count = static_cast<long>(d.size());
+    constexpr std::size_t kMinimumDisplacements = 10;  // the q fit's own minimum
+    if (d.size() < kMinimumDisplacements) {
+      throw InvalidParameter("fit", "--lag", static_cast<double>(a.displacement_lag),
+                             "gives only " + std::to_string(d.size()) + " displacements on axis " +
+                                 axis_name(axis) + " (need >= 10)");
+    }
+    const std::vector<double> u = normalise_by_sd(d);
+    {
+      double mean = 0.0, ss = 0.0;
+      for (double v : d) mean += v;
+      mean /= static_cast<double>(d.size());
+      for (double v : d) ss += (v - mean) * (v - mean);
+      r.displacement_sd = std::sqrt(ss / static_cast<double>(d.size() - 1));
+    }
+    QFitOptions qo;
+    qo.bootstrap = s.bootstrap;
+    qo.seed = s.seed;
+    qo.threads = s.threads;
+    r.q_fit = fit_qgaussian_ml(u, qo);
+    double umax = 0.0;
+    for (double v : u) umax = std::max(umax, std::abs(v));
+    const double range = std::max(1.0, std::ceil(umax));
+    constexpr int kLinearBins = 60;  // ~ the seed paper's resolution over +-6 sd
+    constexpr int kLogBins = 30;
+    r.linear_pdf = linear_histogram(u, kLinearBins, -range, range);
+    r.log_pdf = log_histogram(u, kLogBins, 1e-2, range);
+    r.histogram_fit = fit_qgaussian_histogram(r.linear_pdf);
+    const double q_err = r.q_fit.q_err_bootstrap > 0.0 ? r.q_fit.q_err_bootstrap : r.q_fit.q_err;
+    r.link = test_q_gamma_link(r.exponent.gamma, r.exponent.gamma_err, r.q_fit.q, q_err, s.level);
+    r.link.basis =
+        std::string(msd_kind_name(s.kind)) + " MSD" +
+        (s.kind == MsdKind::kAging ? " from t_ref = " + format_double(a.t_ref) : std::string()) +
+        ", gamma fitted over lags " + std::to_string(lags.front()) + ".." +
+        std::to_string(lags.back()) + " frames, q fitted to displacements at lag " +
+        std::to_string(a.displacement_lag) + " frames";
+    a.axes.push_back(std::move(r));
+  }
+  return a;
+}
+
+FitAnalysis analyse_trajectories(const std::filesystem::path& file, const FitSettings& settings) {
+  ReadSummary summary;
+  TrackSet tracks = read_trajectories(file, settings.read, &summary);
+  FitAnalysis a = analyse_tracks(std::move(tracks), settings);
+  a.read = summary;
+  return a;
+}
+
+}  // namespace anomdiff::stats

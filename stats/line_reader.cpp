@@ -1,0 +1,58 @@
+#include "stats/line_reader.hpp"
+
+#include <algorithm>
+
+namespace anomdiff::stats {
+
+LineReader::LineReader(std::istream& in, std::size_t chunk_bytes)
+    : in_(in),
+      chunk_bytes_(chunk_bytes == 0 ? 1 : chunk_bytes),
+      next_chunk_(std::min<std::size_t>(chunk_bytes_, kFirstChunk)) {}
+
+bool LineReader::refill() {
+  if (eof_) return false;
+  // Keep the unread tail, then append one chunk.
+  buffer_.erase(0, begin_);
+  begin_ = 0;
+  const std::size_t old_size = buffer_.size();
+  const std::size_t chunk = next_chunk_;
+  // Chunks grow from 4 KiB to chunk_bytes: small inputs stay cheap, large ones stream.
+  next_chunk_ = std::min(chunk_bytes_, 2 * next_chunk_);
+  buffer_.resize(old_size + chunk);
+  in_.read(buffer_.data() + old_size, static_cast<std::streamsize>(chunk));
+  const auto got = static_cast<std::size_t>(in_.gcount());
+  buffer_.resize(old_size + got);
+  if (got < chunk) eof_ = true;
+  return got > 0;
+}
+
+bool LineReader::next(std::string_view& line) {
+  unterminated_ = false;
+  std::size_t scan_from = begin_;
+  for (;;) {
+    const std::size_t newline = buffer_.find('\n', scan_from);
+    if (newline != std::string::npos) {
+      std::size_t end = newline;
+      if (end > begin_ && buffer_[end - 1] == '\r') --end;
+      line = std::string_view(buffer_).substr(begin_, end - begin_);
+      begin_ = newline + 1;
+      ++line_number_;
+      return true;
+    }
+    const std::size_t scanned = buffer_.size() - begin_;
+    if (!refill()) {
+      if (begin_ >= buffer_.size()) return false;
+      // A last line without a newline.
+      line_.assign(buffer_, begin_, std::string::npos);
+      if (!line_.empty() && line_.back() == '\r') line_.pop_back();
+      begin_ = buffer_.size();
+      ++line_number_;
+      unterminated_ = true;
+      line = line_;
+      return true;
+    }
+    scan_from = begin_ + scanned;  // refill() moved the unread data to the front
+  }
+}
+
+}  // namespace anomdiff::stats

@@ -1,0 +1,40 @@
+// Streaming line reader: reads a std::istream in fixed-size chunks and hands out one line at a
+// time as a string_view, so that memory does not grow with the file. Strips "\n" and a "\r"
+// before it (files written on Windows) and counts lines from 1.
+#pragma once
+
+#include <cstddef>
+#include <istream>
+#include <string>
+#include <string_view>
+
+namespace anomdiff::stats {
+
+class LineReader {
+ public:
+  explicit LineReader(std::istream& in, std::size_t chunk_bytes = std::size_t{1} << 20);
+
+  // The next line, or false at the end of the input. The view is valid until the next call.
+  bool next(std::string_view& line);
+  // 1-based number of the line last returned by next().
+  [[nodiscard]] long line_number() const noexcept { return line_number_; }
+  // True when the line last returned was the last of the input and had no final newline:
+  // the mark of a file cut off mid-write.
+  [[nodiscard]] bool last_line_unterminated() const noexcept { return unterminated_; }
+
+ private:
+  bool refill();
+
+  std::istream& in_;
+  static constexpr std::size_t kFirstChunk = 4096;
+  std::size_t chunk_bytes_;  // the largest chunk
+  std::size_t next_chunk_;
+  std::string buffer_;
+  std::size_t begin_ = 0;  // start of unread data in buffer_
+  bool eof_ = false;
+  long line_number_ = 0;
+  bool unterminated_ = false;
+  std::string line_;  // the current line when it had to be copied out of buffer_
+};
+
+}  // namespace anomdiff::stats

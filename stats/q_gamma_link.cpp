@@ -1,0 +1,41 @@
+#include "stats/q_gamma_link.hpp"
+
+#include <boost/math/distributions/normal.hpp>
+#include <cmath>
+
+#include "nlde/errors.hpp"
+#include "nlde/q_maps.hpp"
+
+namespace anomdiff::stats {
+
+LinkTest test_q_gamma_link(double gamma, double gamma_err, double q, double q_err, double level) {
+  require_finite("test_q_gamma_link", "gamma", gamma);
+  if (!(gamma_err >= 0.0))
+    throw InvalidParameter("test_q_gamma_link", "gamma_err", gamma_err, "must be >= 0");
+  if (!(q_err >= 0.0)) throw InvalidParameter("test_q_gamma_link", "q_err", q_err, "must be >= 0");
+  if (!(level > 0.0 && level < 1.0))
+    throw InvalidParameter("test_q_gamma_link", "level", level, "must be in (0, 1)");
+  LinkTest t;
+  t.gamma = gamma;
+  t.gamma_err = gamma_err;
+  t.q = q;
+  t.q_err = q_err;
+  t.level = level;
+  t.gamma_predicted = nlde::msd_exponent_from_q(q);  // throws for q >= 3
+  t.gamma_predicted_err = 2.0 * q_err / ((3.0 - q) * (3.0 - q));
+  const double sigma = std::hypot(gamma_err, t.gamma_predicted_err);
+  t.z_score =
+      sigma > 0.0
+          ? (gamma - t.gamma_predicted) / sigma
+          : (gamma == t.gamma_predicted ? 0.0 : std::copysign(INFINITY, gamma - t.gamma_predicted));
+  t.critical_z = boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * level);
+  t.consistent = std::abs(t.z_score) <= t.critical_z;
+  if (q >= 5.0 / 3.0) {
+    t.note =
+        "q >= 5/3: the fitted law has infinite variance, while gamma = 2/(3-q) is derived for the "
+        "NLDE's finite-variance source solution";
+  }
+  return t;
+}
+
+}  // namespace anomdiff::stats

@@ -1,0 +1,32 @@
+// The test of the seed paper's link gamma = 2/(3 - q) between the MSD exponent and the
+// entropic index of the displacement PDF (the NLDE's source solution, Eq. 12 with nu = 2 - q).
+//
+//   gamma_pred = 2/(3 - q),  sigma_pred = 2 sigma_q/(3 - q)^2     (first-order propagation)
+//   z = (gamma - gamma_pred)/sqrt(sigma_gamma^2 + sigma_pred^2)
+//   consistent  <=>  |z| <= z_{(1+level)/2}    (two-sided, normal)
+// gamma and q are treated as independent estimates (they come from different statistics of
+// the same tracks; their correlation is not estimated). The verdict depends on which MSD kind,
+// lag range and displacement lag were used: LinkTest carries them as `basis`.
+#pragma once
+
+#include <string>
+
+namespace anomdiff::stats {
+
+struct LinkTest {
+  double gamma = 0.0, gamma_err = 0.0;
+  double q = 1.0, q_err = 0.0;
+  double gamma_predicted = 1.0, gamma_predicted_err = 0.0;
+  double z_score = 0.0;
+  double level = 0.95;
+  double critical_z = 1.959963984540054;
+  bool consistent = true;
+  std::string note;   // e.g. infinite variance for q >= 5/3
+  std::string basis;  // what the verdict rests on (filled in by the caller)
+};
+
+// Throws InvalidParameter for q >= 3, negative errors, or level outside (0, 1).
+[[nodiscard]] LinkTest test_q_gamma_link(
+    double gamma, double gamma_err, double q, double q_err, double level = 0.95);
+
+}  // namespace anomdiff::stats

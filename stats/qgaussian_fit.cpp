@@ -1,0 +1,465 @@
+#include "stats/qgaussian_fit.hpp"
+
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multimin.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "nlde/errors.hpp"
+#include "nlde/portable_random.hpp"
+#include "nlde/qgaussian.hpp"
+
+namespace anomdiff::stats {
+
+const char* fit_status_name(FitStatus s) noexcept {
+  switch (s) {
+    case FitStatus::kConverged:
+      return "converged";
+    case FitStatus::kAtBound:
+      return "at the search bound of q";
+    case FitStatus::kMaxIterations:
+      return "iteration limit reached";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Below |(1-q) w| = 1e-2 the closed forms of L_q and dL_q/d(1-q) lose digits to cancellation;
+// the series -w sum_{k>=1} a^(k-1)/k (a = (1-q) w) has terms below 1e-20 after k = 10 there.
+constexpr double kSeriesBelow = 1e-2;
+constexpr int kSeriesTerms = 11;
+
+struct Sums {
+  double L = 0.0, dL_deps = 0.0, u_dL_dw = 0.0, w_dL_dw = 0.0;
+  bool feasible = true;
+};
+
+Sums block_sums(std::span<const double> x, double eps, double mu, double inv_s) {
+  Sums s;
+  for (double xi : x) {
+    const double u = (xi - mu) * inv_s;
+    const double w = u * u;
+    const double a = eps * w;
+    if (a >= 1.0) {
+      s.feasible = false;
+      return s;
+    }
+    double L, dL_deps;
+    if (std::abs(a) < kSeriesBelow) {
+      // L = -w sum_{k>=1} a^(k-1)/k,  dL/deps = -w^2 sum_{k>=2} (k-1)/k a^(k-2).
+      double sum_l = 1.0, sum_d = 0.0, power = 1.0;  // power = a^(k-2) at step k
+      for (int k = 2; k <= kSeriesTerms; ++k) {
+        sum_d += (k - 1.0) / k * power;
+        power *= a;
+        sum_l += power / k;
+      }
+      L = -w * sum_l;
+      dL_deps = -w * w * sum_d;
+    } else {
+      const double l1p = std::log1p(-a);
+      L = l1p / eps;
+      dL_deps = (-a / (1.0 - a) - l1p) / (eps * eps);
+    }
+    const double dL_dw = -1.0 / (1.0 - a);
+    s.L += L;
+    s.dL_deps += dL_deps;
+    s.u_dL_dw += u * dL_dw;
+    s.w_dL_dw += w * dL_dw;
+  }
+  return s;
+}
+
+int thread_count(int requested) {
+  if (requested > 0) return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : static_cast<int>(hw);
+}
+
+// d log C_q / dq by a central difference (step 1e-6: truncation ~1e-12 times the third
+// derivative, rounding ~1e-16/1e-6 = 1e-10 of log C_q, both far below the Newton tolerance).
+double dlogc_dq(double q) {
+  constexpr double kH = 1e-6;
+  const double hi = std::min(q + kH, 3.0 - 1e-9);
+  const double lo = q - kH;
+  return (nlde::log_normalisation(hi) - nlde::log_normalisation(lo)) / (hi - lo);
+}
+
+}  // namespace
+
+double qgaussian_negative_log_likelihood(std::span<const double> x,
+                                         const Eigen::Vector3d& theta,
+                                         Eigen::Vector3d* gradient,
+                                         int threads) {
+  const double q = theta(0), mu = theta(1), log_s = theta(2);
+  if (!(q < 3.0) || !std::isfinite(q) || !std::isfinite(mu) || !std::isfinite(log_s)) return kInf;
+  const double eps = 1.0 - q;
+  const double inv_s = std::exp(-log_s);
+  // Fixed blocks reduced in order: the same digits whatever the thread count.
+  constexpr std::size_t kBlocks = 16;
+  std::array<Sums, kBlocks> parts{};
+  const std::size_t n = x.size();
+  const int nthreads = std::min<int>(thread_count(threads), static_cast<int>(kBlocks));
+  auto work = [&](std::size_t first, std::size_t stride) {
+    for (std::size_t b = first; b < kBlocks; b += stride) {
+      parts[b] = block_sums(x.subspan(n * b / kBlocks, n * (b + 1) / kBlocks - n * b / kBlocks),
+                            eps, mu, inv_s);
+    }
+  };
+  if (nthreads <= 1 || n < 20000) {
+    work(0, 1);
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < nthreads; ++t) pool.emplace_back(work, t, nthreads);
+    work(0, static_cast<std::size_t>(nthreads));
+    for (std::thread& t : pool) t.join();
+  }
+  Sums s;
+  for (const Sums& p : parts) {
+    if (!p.feasible) return kInf;
+    s.L += p.L;
+    s.dL_deps += p.dL_deps;
+    s.u_dL_dw += p.u_dL_dw;
+    s.w_dL_dw += p.w_dL_dw;
+  }
+  const double nd = static_cast<double>(n);
+  const double nll = nd * (nlde::log_normalisation(q) + log_s) - s.L;
+  if (gradient != nullptr) {
+    (*gradient)(0) = nd * dlogc_dq(q) + s.dL_deps;
+    (*gradient)(1) = 2.0 * inv_s * s.u_dL_dw;
+    (*gradient)(2) = nd + 2.0 * s.w_dL_dw;
+  }
+  return nll;
+}
+
+namespace {
+
+struct Problem {
+  std::span<const double> x;
+  const QFitOptions& options;
+};
+
+double nll(const Problem& p, const Eigen::Vector3d& theta, Eigen::Vector3d* g = nullptr) {
+  if (theta(0) < p.options.q_min || theta(0) > p.options.q_max) return kInf;
+  return qgaussian_negative_log_likelihood(p.x, theta, g, p.options.threads);
+}
+
+// Hessian by central differences of the analytic gradient; steps shrink if a probe leaves the
+// support. Returns false if no finite Hessian could be formed.
+bool hessian(const Problem& p, const Eigen::Vector3d& theta, Eigen::Matrix3d& H) {
+  for (int j = 0; j < 3; ++j) {
+    // 1e-5 in each coordinate (mu relative to the scale): the O(h^2) truncation is ~1e-10
+    // relative, well below what the standard errors need.
+    double h = j == 1 ? 1e-5 * std::exp(theta(2)) : 1e-5;
+    bool ok = false;
+    for (int tries = 0; tries < 30 && !ok; ++tries, h *= 0.5) {
+      Eigen::Vector3d up = theta, down = theta, gu, gd;
+      up(j) += h;
+      down(j) -= h;
+      // Probe inside q's search bounds too, one-sided at a bound.
+      if (nll(p, up, &gu) < kInf && nll(p, down, &gd) < kInf) {
+        H.col(j) = (gu - gd) / (2.0 * h);
+        ok = true;
+      }
+    }
+    if (!ok) return false;
+  }
+  H = 0.5 * (H + H.transpose()).eval();
+  return H.allFinite();
+}
+
+struct NewtonResult {
+  Eigen::Vector3d theta;
+  double f = kInf;
+  int iterations = 0;
+  bool converged = false;
+  bool at_bound = false;
+};
+
+NewtonResult newton(const Problem& p, Eigen::Vector3d theta, int max_iterations = 100) {
+  NewtonResult r;
+  Eigen::Vector3d g;
+  double f = nll(p, theta, &g);
+  for (int it = 0; it < max_iterations; ++it) {
+    r.iterations = it + 1;
+    Eigen::Matrix3d H;
+    if (!hessian(p, theta, H)) break;
+    // Saddle-free Newton: |eigenvalues| floored, so the step always descends.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(H);
+    Eigen::Vector3d lambda = eig.eigenvalues().cwiseAbs();
+    const double floor = std::max(1e-12 * lambda.maxCoeff(), 1e-300);
+    lambda = lambda.cwiseMax(floor);
+    Eigen::Vector3d step =
+        -eig.eigenvectors() * (eig.eigenvectors().transpose() * g).cwiseQuotient(lambda);
+    const double decrement = -g.dot(step);  // Newton decrement squared, >= 0
+    // Trust limits: the quadratic model is not trusted beyond these.
+    const double s = std::exp(theta(2));
+    const double limit =
+        std::max({std::abs(step(0)) / 0.5, std::abs(step(1)) / s, std::abs(step(2)) / 1.0, 1.0});
+    step /= limit;
+    bool accepted = false;
+    for (double t = 1.0; t > 1e-12; t *= 0.5) {
+      Eigen::Vector3d cand = theta + t * step;
+      cand(0) = std::clamp(cand(0), p.options.q_min, p.options.q_max);
+      Eigen::Vector3d gc;
+      const double fc = nll(p, cand, &gc);
+      if (fc < f || (fc == f && t == 1.0)) {
+        theta = cand;
+        f = fc;
+        g = gc;
+        accepted = true;
+        break;
+      }
+    }
+    // Converged: the expected gain of a full Newton step is below 1e-10 in log-likelihood
+    // units (far below the 0.5 that separates likelihood intervals), or no step improves.
+    if (decrement < 1e-10 || !accepted) {
+      r.converged = true;
+      break;
+    }
+  }
+  r.theta = theta;
+  r.f = f;
+  const bool low = theta(0) <= p.options.q_min + 1e-12 && g(0) > 0.0;
+  const bool high = theta(0) >= p.options.q_max - 1e-12 && g(0) < 0.0;
+  r.at_bound = low || high;
+  return r;
+}
+
+double median_of(std::vector<double> v) {
+  const auto mid = v.begin() + static_cast<long>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+double quantile_of(std::vector<double> v, double p) {
+  const auto k = static_cast<long>(p * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[static_cast<std::size_t>(k)];
+}
+
+// A feasible scale for q < 1: every point strictly inside the support.
+double feasible_log_scale(std::span<const double> x, double q, double mu, double log_s) {
+  if (q >= 1.0) return log_s;
+  double reach = 0.0;
+  for (double v : x) reach = std::max(reach, std::abs(v - mu));
+  const double needed = 1.01 * std::sqrt(1.0 - q) * reach;  // 1% inside the edge
+  return std::max(log_s, std::log(std::max(needed, 1e-300)));
+}
+
+NewtonResult fit_from_starts(std::span<const double> x, const QFitOptions& options) {
+  // Starting points: a subsample (every k-th value), several q, mu = median, s from the
+  // interquartile range matched to the member's own.
+  const std::size_t k =
+      std::max<std::size_t>(1, (x.size() + options.start_subsample - 1) / options.start_subsample);
+  std::vector<double> sub;
+  for (std::size_t i = 0; i < x.size(); i += k) sub.push_back(x[i]);
+  const double mu0 = median_of(sub);
+  const double iqr = quantile_of(sub, 0.75) - quantile_of(sub, 0.25);
+  const Problem ps{sub, options};
+  // Rank the starts by their likelihood and run Newton from the best two (a third never won
+  // in the tests' q range, and each run costs ~7 passes over the subsample per iteration).
+  std::vector<std::pair<double, Eigen::Vector3d>> starts;
+  for (double q0 : {0.5, 1.0, 1.5, 2.0, 2.5}) {
+    if (q0 < options.q_min || q0 > options.q_max) continue;
+    const double unit_q3 = nlde::quantile(nlde::QGaussian(q0), 0.75);
+    double log_s = std::log(std::max(iqr, 1e-300) / (2.0 * unit_q3));
+    log_s = feasible_log_scale(sub, q0, mu0, log_s);
+    const Eigen::Vector3d theta(q0, mu0, log_s);
+    starts.emplace_back(nll(ps, theta), theta);
+  }
+  std::sort(starts.begin(), starts.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  NewtonResult best;
+  for (std::size_t i = 0; i < std::min<std::size_t>(2, starts.size()); ++i) {
+    const NewtonResult r = newton(ps, starts[i].second);
+    if (r.f < best.f) best = r;
+  }
+  if (k == 1) return best;
+  Eigen::Vector3d theta = best.theta;
+  theta(2) = feasible_log_scale(x, theta(0), theta(1), theta(2));
+  return newton(Problem{x, options}, theta);
+}
+
+void check_sample(std::span<const double> x) {
+  constexpr std::size_t kMinimum = 10;  // three parameters need a few points each
+  if (x.size() < kMinimum) {
+    throw InvalidParameter("fit_qgaussian_ml", "sample size", static_cast<double>(x.size()),
+                           "must be >= 10");
+  }
+  double lo = x[0], hi = x[0];
+  for (double v : x) {
+    if (!std::isfinite(v))
+      throw InvalidParameter("fit_qgaussian_ml", "sample value", v, "must be finite");
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (!(hi > lo))
+    throw InvalidParameter("fit_qgaussian_ml", "sample range", hi - lo, "must be > 0");
+}
+
+}  // namespace
+
+QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& options) {
+  check_sample(x);
+  if (!(options.q_min < options.q_max && options.q_max < 3.0)) {
+    throw InvalidParameter("fit_qgaussian_ml", "q_max", options.q_max, "must be in (q_min, 3)");
+  }
+  const NewtonResult r = fit_from_starts(x, options);
+  QGaussianFit fit;
+  fit.sample_size = static_cast<long>(x.size());
+  fit.iterations = r.iterations;
+  fit.q = r.theta(0);
+  fit.location = r.theta(1);
+  fit.scale = std::exp(r.theta(2));
+  fit.log_likelihood = -r.f;
+  fit.status = r.at_bound ? FitStatus::kAtBound
+                          : (r.converged ? FitStatus::kConverged : FitStatus::kMaxIterations);
+  Eigen::Matrix3d H;
+  const Problem p{x, options};
+  if (hessian(p, r.theta, H) && H.llt().info() == Eigen::Success) {
+    fit.covariance = H.inverse();
+    fit.q_err = std::sqrt(fit.covariance(0, 0));
+    fit.location_err = std::sqrt(fit.covariance(1, 1));
+    fit.scale_err = fit.scale * std::sqrt(fit.covariance(2, 2));
+    fit.message = fit_status_name(fit.status);
+  } else {
+    fit.q_err = fit.location_err = fit.scale_err = kInf;
+    fit.message = std::string(fit_status_name(fit.status)) +
+                  "; observed information not positive definite: no standard errors";
+  }
+
+  if (options.bootstrap > 0) {
+    std::mt19937_64 rng(options.seed);
+    std::vector<double> resample(x.size());
+    double sum = 0.0, sum2 = 0.0;
+    for (int b = 0; b < options.bootstrap; ++b) {
+      for (double& v : resample) {
+        const auto i =
+            static_cast<std::size_t>(nlde::uniform_open01(rng) * static_cast<double>(x.size()));
+        v = x[std::min(i, x.size() - 1)];
+      }
+      Eigen::Vector3d start = r.theta;
+      start(2) = feasible_log_scale(resample, start(0), start(1), start(2));
+      const double qb = newton(Problem{resample, options}, start).theta(0);
+      sum += qb;
+      sum2 += qb * qb;
+    }
+    const double nb = options.bootstrap;
+    fit.bootstrap_resamples = options.bootstrap;
+    fit.q_err_bootstrap = options.bootstrap > 1
+                              ? std::sqrt(std::max(0.0, (sum2 - sum * sum / nb) / (nb - 1.0)))
+                              : 0.0;
+  }
+
+  // The Gaussian's maximum likelihood in closed form: mean and the 1/n variance.
+  const double n = static_cast<double>(x.size());
+  double mean = 0.0;
+  for (double v : x) mean += v;
+  mean /= n;
+  double ss = 0.0;
+  for (double v : x) ss += (v - mean) * (v - mean);
+  const double var = ss / n;
+  fit.gaussian_log_likelihood = -0.5 * n * std::log(2.0 * std::numbers::pi * var) - 0.5 * n;
+  fit.lr_statistic = std::max(0.0, 2.0 * (fit.log_likelihood - fit.gaussian_log_likelihood));
+  fit.lr_p_value = gsl_cdf_chisq_Q(fit.lr_statistic, 1.0);
+
+  if (options.goodness_of_fit) {
+    const nlde::QGaussian g(fit.q, fit.location, fit.scale);
+    // Every k-th value, at most options.goodness_of_fit_max of them: the CDF costs ~1 us a point
+    // and a test on millions of points rejects any model for its tiniest imperfection.
+    const std::size_t k = std::max<std::size_t>(
+        1, (x.size() + options.goodness_of_fit_max - 1) / options.goodness_of_fit_max);
+    std::vector<double> tested;
+    for (std::size_t i = 0; i < x.size(); i += k) tested.push_back(x[i]);
+    fit.ks = kolmogorov_smirnov_test(tested, [&g](double v) { return nlde::cdf(g, v); });
+    fit.ad = anderson_darling_test(
+        tested, [&g](double v) { return nlde::cdf(g, v); },
+        [&g](double v) { return nlde::cdf_complement(g, v); });
+  }
+  return fit;
+}
+
+namespace {
+
+struct HistogramData {
+  std::vector<double> x, h, sigma;
+};
+
+double chi2(const gsl_vector* v, void* params) {
+  const auto* d = static_cast<const HistogramData*>(params);
+  const double q = gsl_vector_get(v, 0), mu = gsl_vector_get(v, 1), log_s = gsl_vector_get(v, 2);
+  if (!(q < 2.999) || !std::isfinite(mu) || !(std::abs(log_s) < 50.0)) return 1e300;
+  // pdf = exp(L_q(u^2)) / (C_q s), with C_q computed once per evaluation rather than per bin.
+  const double inv_s = std::exp(-log_s);
+  const double log_norm = nlde::log_normalisation(q) + log_s;
+  const double eps = 1.0 - q;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < d->x.size(); ++i) {
+    const double u = (d->x[i] - mu) * inv_s;
+    const double a = eps * u * u;
+    double density = 0.0;
+    if (a < 1.0)
+      density = std::exp((std::abs(eps) < 1e-12 ? -u * u : std::log1p(-a) / eps) - log_norm);
+    const double r = (d->h[i] - density) / d->sigma[i];
+    sum += r * r;
+  }
+  return sum;
+}
+
+}  // namespace
+
+HistogramQFit fit_qgaussian_histogram(const Histogram& hist) {
+  if (hist.logarithmic) throw std::invalid_argument("fit_qgaussian_histogram: needs linear bins");
+  HistogramData d;
+  double mean = 0.0, weight = 0.0;
+  for (std::size_t b = 0; b < hist.counts.size(); ++b) {
+    if (hist.counts[b] == 0) continue;
+    d.x.push_back(hist.centre[b]);
+    d.h.push_back(hist.density[b]);
+    d.sigma.push_back(hist.density_err[b]);
+    mean += hist.centre[b] * static_cast<double>(hist.counts[b]);
+    weight += static_cast<double>(hist.counts[b]);
+  }
+  HistogramQFit out;
+  if (d.x.size() < 4) return out;  // three parameters need more than three bins
+  mean /= weight;
+  gsl_multimin_function fn{&chi2, 3, &d};
+  gsl_vector* x0 = gsl_vector_alloc(3);
+  gsl_vector* step = gsl_vector_alloc(3);
+  // Start at q = 1.2 with the scale of unit variance, sqrt(5 - 3q): the histograms we fit are
+  // of normalised displacements.
+  gsl_vector_set(x0, 0, 1.2);
+  gsl_vector_set(x0, 1, mean);
+  gsl_vector_set(x0, 2, 0.5 * std::log(5.0 - 3.6));
+  gsl_vector_set_all(step, 0.1);
+  gsl_multimin_fminimizer* m = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 3);
+  gsl_multimin_fminimizer_set(m, &fn, x0, step);
+  for (int it = 0; it < 5000; ++it) {
+    if (gsl_multimin_fminimizer_iterate(m) != GSL_SUCCESS) break;
+    if (gsl_multimin_test_size(gsl_multimin_fminimizer_size(m), 1e-9) == GSL_SUCCESS) {
+      out.converged = true;
+      break;
+    }
+  }
+  out.q = gsl_vector_get(m->x, 0);
+  out.location = gsl_vector_get(m->x, 1);
+  out.scale = std::exp(gsl_vector_get(m->x, 2));
+  out.chi2 = m->fval;
+  out.dof = static_cast<int>(d.x.size()) - 3;
+  gsl_multimin_fminimizer_free(m);
+  gsl_vector_free(x0);
+  gsl_vector_free(step);
+  return out;
+}
+
+}  // namespace anomdiff::stats

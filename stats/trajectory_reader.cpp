@@ -1,0 +1,143 @@
+#include "stats/trajectory_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "nlde/errors.hpp"
+#include "stats/format_parsers.hpp"
+#include "stats/number_parsing.hpp"
+
+namespace anomdiff::stats {
+
+TrajectoryFormat parse_format_name(std::string_view name) {
+  if (name == "auto") return TrajectoryFormat::kAuto;
+  if (name == "csv") return TrajectoryFormat::kCsv;
+  if (name == "trackpy") return TrajectoryFormat::kTrackpy;
+  if (name == "lammps") return TrajectoryFormat::kLammps;
+  throw std::invalid_argument("--format '" + std::string(name) +
+                              "' is not one of auto, csv, trackpy, lammps");
+}
+
+const char* format_name(TrajectoryFormat format) noexcept {
+  switch (format) {
+    case TrajectoryFormat::kAuto:
+      return "auto";
+    case TrajectoryFormat::kCsv:
+      return "csv";
+    case TrajectoryFormat::kTrackpy:
+      return "trackpy";
+    case TrajectoryFormat::kLammps:
+      return "lammps";
+  }
+  return "unknown";
+}
+
+Window parse_window(std::string_view text) {
+  const std::string shown(text);
+  auto bad = [&](const char* why) {
+    return std::invalid_argument("--window '" + shown + "': " + why +
+                                 " (expected x0:x1,y0:y1, e.g. -5:5,10:20)");
+  };
+  const std::size_t comma = text.find(',');
+  if (comma == std::string_view::npos) throw bad("no comma between the x and y ranges");
+  double v[4];
+  const std::string_view parts[2] = {text.substr(0, comma), text.substr(comma + 1)};
+  for (int i = 0; i < 2; ++i) {
+    const std::size_t colon = parts[i].find(':');
+    if (colon == std::string_view::npos) throw bad("a range lacks its ':'");
+    const ParsedNumber lo = parse_finite_double(trim(parts[i].substr(0, colon)));
+    const ParsedNumber hi = parse_finite_double(trim(parts[i].substr(colon + 1)));
+    if (lo.error || hi.error) throw bad("a bound is not a finite number");
+    v[2 * i] = lo.value;
+    v[2 * i + 1] = hi.value;
+  }
+  Window w{v[0], v[1], v[2], v[3]};
+  if (!(w.x1 > w.x0 && w.y1 > w.y0)) throw bad("each range must have x1 > x0");
+  return w;
+}
+
+void validate(const ReadOptions& options) {
+  if (!(std::isfinite(options.dt) && options.dt > 0.0)) {
+    throw InvalidParameter("read_trajectories", "--dt", options.dt, "must be finite and > 0");
+  }
+  if (!(options.max_jump > 0.0)) {
+    throw InvalidParameter("read_trajectories", "--max-jump", options.max_jump, "must be > 0");
+  }
+  if (options.window &&
+      !(options.window->x1 > options.window->x0 && options.window->y1 > options.window->y0)) {
+    throw std::invalid_argument("read_trajectories: the window is empty");
+  }
+}
+
+TrajectoryFormat detect_format(std::string_view first_line) {
+  const std::string_view line = trim(first_line);
+  if (line.substr(0, 5) == "ITEM:") return TrajectoryFormat::kLammps;
+  std::vector<std::string_view> names;
+  split_fields(line, ',', names);
+  auto has = [&](std::string_view n) {
+    return std::find(names.begin(), names.end(), n) != names.end();
+  };
+  if (has("frame") && has("particle")) return TrajectoryFormat::kTrackpy;
+  if (has("id") && has("t")) return TrajectoryFormat::kCsv;
+  return TrajectoryFormat::kAuto;
+}
+
+namespace detail {
+void truncated_record(ParseContext& ctx, long line, const std::string& what) {
+  if (ctx.options.strict) {
+    throw TrajectoryInputError(ctx.source, line, what + " (--strict)");
+  }
+  ctx.summary.warnings.push_back(ctx.source + ":" + std::to_string(line) + ": " + what +
+                                 "; dropped");
+}
+}  // namespace detail
+
+TrackSet read_trajectories(std::istream& in,
+                           const std::string& source,
+                           const ReadOptions& options,
+                           ReadSummary* summary) {
+  validate(options);
+  ReadSummary local;
+  ReadSummary& s = summary != nullptr ? *summary : local;
+  s = ReadSummary{};
+  LineReader lines(in);
+  std::string_view first;
+  bool found = false;
+  while (lines.next(first)) {
+    if (!trim(first).empty()) {
+      found = true;
+      break;
+    }
+  }
+  if (!found) throw TrajectoryInputError(source, 0, "empty file");
+  TrajectoryFormat format = options.format;
+  if (format == TrajectoryFormat::kAuto) {
+    format = detect_format(first);
+    if (format == TrajectoryFormat::kAuto) {
+      throw TrajectoryInputError(source, lines.line_number(),
+                                 "cannot detect the format: the first line is neither a CSV "
+                                 "header with id,t nor with frame,particle, nor 'ITEM:'");
+    }
+  }
+  s.format = format;
+  detail::SampleCollector collector(source, options);
+  detail::ParseContext ctx{lines, source, options, collector, s};
+  if (format == TrajectoryFormat::kLammps) {
+    detail::parse_lammps_dump(ctx, first);
+  } else {
+    detail::parse_csv(ctx, format, first);
+  }
+  s.lines = lines.line_number();
+  return collector.finish(s, lines.line_number());
+}
+
+TrackSet read_trajectories(const std::filesystem::path& path,
+                           const ReadOptions& options,
+                           ReadSummary* summary) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::ios_base::failure("cannot open " + path.string() + " for reading");
+  return read_trajectories(in, path.string(), options, summary);
+}
+
+}  // namespace anomdiff::stats

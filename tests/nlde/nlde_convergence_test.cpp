@@ -1,0 +1,129 @@
+// Observed order of accuracy in L1 against the exact cell averages of the source solution
+// (issue requirement: 2 +- 0.1 for nu in {0.5, 0.8, 1} on >= 4 meshes), and a manufactured
+// solution that shows order 2 without the exact solution, including the porous-medium
+// exponents (the front, not the scheme, limits the order there: nlde_porous_order_test.cpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "nlde/mol_solver.hpp"
+#include "nlde/nlde_solve.hpp"
+#include "tests/nlde/convergence.hpp"
+
+namespace anomdiff::nlde {
+namespace {
+
+using testing_support::observed_order;
+using testing_support::pairwise_order;
+
+const std::vector<int> kMeshes = {50, 100, 200, 400};  // half-line cells, refined by 2
+constexpr double kOrderTolerance = 0.1;                // the issue's 2 +- 0.1
+
+class ExactConvergence : public ::testing::TestWithParam<double> {};
+
+TEST_P(ExactConvergence, SecondOrderInL1AgainstExactCellAverages) {
+  const double nu = GetParam();
+  std::vector<double> errors;
+  for (int n : kMeshes) {
+    NldeProblem p;
+    p.nu = nu;
+    p.t0 = 1.0;
+    p.times = {10.0};
+    p.cells = n;
+    p.half_line = true;
+    p.moment_bias = 0.0;  // the tail-mass domain suffices for the profile; keeps cells central
+    SolverOptions o;
+    o.rtol = 1e-11;  // time error ~1e-11 relative, far below the finest L1 error (~1e-5)
+    const NldeResult r = solve(p, o);
+    ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+    errors.push_back(r.outputs.back().error_l1);
+  }
+  const double order = observed_order(kMeshes, errors);
+  std::printf("nu = %.2f  L1 errors:", nu);
+  for (double e : errors) std::printf(" %.3e", e);
+  std::printf("  order (least squares) = %.3f\n", order);
+  EXPECT_NEAR(order, 2.0, kOrderTolerance) << "nu = " << nu;
+  for (std::size_t i = 1; i < kMeshes.size(); ++i) {
+    EXPECT_NEAR(pairwise_order(kMeshes[i - 1], errors[i - 1], kMeshes[i], errors[i]), 2.0,
+                kOrderTolerance)
+        << "nu = " << nu << ", meshes " << kMeshes[i - 1] << " -> " << kMeshes[i];
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(FastAndLinear, ExactConvergence, ::testing::Values(0.5, 0.8, 1.0));
+
+// Manufactured solution p = 1 + a e^(-t) cos(pi x) on [-1, 1]: smooth, positive, zero flux
+// at x = +-1 (p_x = 0 there), with the source S = p_t - D (p^nu)_xx,
+// (p^nu)_xx = nu (nu-1) p^(nu-2) p_x^2 + nu p^(nu-1) p_xx.
+struct Manufactured {
+  double nu;
+  double D = 0.5;
+  double a = 0.5;
+  [[nodiscard]] double p(double x, double t) const {
+    return 1 + a * std::exp(-t) * std::cos(M_PI * x);
+  }
+  [[nodiscard]] double source(double x, double t) const {
+    const double e = a * std::exp(-t);
+    const double v = p(x, t);
+    const double px = -M_PI * e * std::sin(M_PI * x);
+    const double pxx = -M_PI * M_PI * e * std::cos(M_PI * x);
+    const double uxx =
+        nu * (nu - 1) * std::pow(v, nu - 2) * px * px + nu * std::pow(v, nu - 1) * pxx;
+    return -e * std::cos(M_PI * x) - D * uxx;
+  }
+  // Exact cell average over [lo, hi].
+  [[nodiscard]] double average(double lo, double hi, double t) const {
+    return 1 + a * std::exp(-t) * (std::sin(M_PI * hi) - std::sin(M_PI * lo)) / (M_PI * (hi - lo));
+  }
+};
+
+struct ManufacturedCase {
+  double nu;
+  MeshKind mesh;
+};
+
+class ManufacturedConvergence : public ::testing::TestWithParam<ManufacturedCase> {};
+
+TEST_P(ManufacturedConvergence, SecondOrderWithASource) {
+  const ManufacturedCase c = GetParam();
+  const Manufactured m{c.nu};
+  const std::vector<int> meshes = {25, 50, 100, 200};
+  std::vector<double> errors;
+  for (int n : meshes) {
+    const Grid g = make_grid({c.mesh, n, 1.0, 0.4, false});
+    MolEquation e;
+    e.nu = m.nu;
+    e.D = m.D;
+    e.source = [&m](double x, double t) { return m.source(x, t); };
+    std::vector<double> p0(n);
+    for (int i = 0; i < n; ++i) p0[i] = m.average(g.faces()[i], g.faces()[i + 1], 0.0);
+    SolverOptions o;
+    o.rtol = 1e-11;  // time error far below the finest spatial error (~1e-6)
+    o.atol = 1e-13;
+    const std::vector<double> t_out = {1.0};
+    const MolSolution s = integrate(e, g, p0, 0.0, t_out, o);
+    ASSERT_EQ(s.status, SolveStatus::success) << s.message;
+    double l1 = 0.0;
+    for (int i = 0; i < n; ++i) {
+      l1 += g.widths()[i] *
+            std::abs(s.profiles[0][i] - m.average(g.faces()[i], g.faces()[i + 1], 1.0));
+    }
+    errors.push_back(l1);
+  }
+  const double order = observed_order(meshes, errors);
+  std::printf("manufactured nu = %.1f %s mesh: L1 %.3e -> %.3e, order = %.3f\n", c.nu,
+              to_string(c.mesh), errors.front(), errors.back(), order);
+  EXPECT_NEAR(order, 2.0, kOrderTolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(Regimes,
+                         ManufacturedConvergence,
+                         ::testing::Values(ManufacturedCase{0.5, MeshKind::uniform},
+                                           ManufacturedCase{1.0, MeshKind::sinh},
+                                           ManufacturedCase{2.0, MeshKind::uniform},
+                                           ManufacturedCase{3.0, MeshKind::sinh}));
+
+}  // namespace
+}  // namespace anomdiff::nlde

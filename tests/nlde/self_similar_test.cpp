@@ -1,0 +1,126 @@
+// The self-similar mode (nlde/self_similar.hpp): the exact solution is stationary in
+// xi = x/(D t)^beta, s = ln t, so a fixed grid follows it to t = 1e8 t0; the upwind drift flux
+// creates no undershoots at a porous-medium front; mass is conserved; a Gaussian start
+// relaxes to the exact profile.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "nlde/nlde_solve.hpp"
+#include "nlde/self_similar.hpp"
+
+namespace anomdiff::nlde {
+namespace {
+
+constexpr double kT0 = 1.0;
+constexpr double kMassTolerance = 1e-12;  // the bound for zero-flux boundaries
+constexpr double kAtol = 1e-14;           // SolverOptions' default absolute tolerance
+// The semi-discrete scheme keeps P >= 0 exactly; the BDF steps may undershoot ahead of a
+// porous-medium front by about the absolute tolerance (measured <= 10 atol).
+constexpr double kUndershoot = 100 * kAtol;
+
+NldeResult run(
+    double nu, int cells, InitialKind initial, double half_width = 0.0, bool nonnegative = false) {
+  NldeProblem p;
+  p.nu = nu;
+  p.D = 0.7;
+  p.t0 = kT0;
+  p.times = {1e2 * kT0, 1e4 * kT0, 1e8 * kT0};
+  p.cells = cells;
+  p.half_line = true;
+  p.self_similar = true;
+  p.initial = initial;
+  p.half_width = half_width;
+  SolverOptions o;
+  o.rtol = 1e-9;
+  o.atol = kAtol;
+  o.nonnegative = nonnegative;
+  return solve(p, o);
+}
+
+class SelfSimilar : public ::testing::TestWithParam<double> {};
+
+TEST_P(SelfSimilar, FollowsTheExactSolutionToOneHundredMillionT0) {
+  const double nu = GetParam();
+  std::vector<double> final_errors;
+  for (int cells : {200, 400}) {
+    const NldeResult r = run(nu, cells, InitialKind::exact);
+    ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+    ASSERT_EQ(r.outputs.size(), 3u);
+    for (const NldeOutput& out : r.outputs) {
+      EXPECT_GE(out.min_p_raw, -kUndershoot) << "undershoot at t = " << out.t;
+      EXPECT_GE(out.min_p, 0.0);
+      EXPECT_LT(std::abs(out.mass / r.mass_initial - 1), kMassTolerance) << "t = " << out.t;
+    }
+    final_errors.push_back(r.outputs.back().error_l1);
+    std::printf(
+        "self-similar nu = %.1f cells = %d: L1 error at t = 1e2, 1e4, 1e8: %.3e %.3e "
+        "%.3e; steps %ld\n",
+        nu, cells, r.outputs[0].error_l1, r.outputs[1].error_l1, r.outputs[2].error_l1,
+        r.stats.steps);
+    // Stationary: the error settles at the discrete steady state's distance to the exact one;
+    // from 1e4 to 1e8 t0 it changes by less than 1% of itself.
+    EXPECT_NEAR(r.outputs[2].error_l1, r.outputs[1].error_l1, 1e-2 * r.outputs[1].error_l1);
+  }
+  // Well balanced: the steady state is the exact profile at the centres, second order where
+  // the profile is smooth (nu <= 1: ratio 4.0 measured; > 3.0 asserted, order > 1.58). For
+  // nu > 1 the front cell dominates and the ratio wanders with the front's position in its
+  // cell (docs/nlde.md); only the size is asserted there.
+  if (nu <= 1.0) {
+    EXPECT_GT(final_errors[0] / final_errors[1], 3.0);
+  }
+  EXPECT_LT(final_errors[1], 1e-3);  // measured 2.6e-4 (nu = 0.5) and below
+}
+
+TEST_P(SelfSimilar, GaussianStartRelaxesToTheExactProfile) {
+  const double nu = GetParam();
+  // One mesh for both runs (the Gaussian's default domain is the wider one).
+  NldeProblem probe;
+  probe.nu = nu;
+  probe.D = 0.7;
+  probe.times = {1e8 * kT0};
+  probe.cells = 200;
+  probe.half_line = true;
+  probe.self_similar = true;
+  probe.initial = InitialKind::gaussian;
+  const double L = resolve_mesh(probe).half_width;
+  const NldeResult gauss = run(nu, 200, InitialKind::gaussian, L);
+  const NldeResult exact = run(nu, 200, InitialKind::exact, L);
+  ASSERT_EQ(gauss.status, SolveStatus::success) << gauss.message;
+  ASSERT_EQ(exact.status, SolveStatus::success) << exact.message;
+  std::printf(
+      "self-similar nu = %.1f Gaussian start: L1 distance to exact at 1e2, 1e4, 1e8: "
+      "%.3e %.3e %.3e (exact start: %.3e)\n",
+      nu, gauss.outputs[0].error_l1, gauss.outputs[1].error_l1, gauss.outputs[2].error_l1,
+      exact.outputs[2].error_l1);
+  // Relaxation: at 1e8 t0 the Gaussian start sits at the exact start's discrete steady state
+  // (to 1% of its distance from the exact profile, or the rtol-level floor).
+  EXPECT_NEAR(gauss.outputs[2].error_l1, exact.outputs[2].error_l1,
+              1e-2 * exact.outputs[2].error_l1 + 1e-8);
+  for (const NldeOutput& out : gauss.outputs) {
+    EXPECT_GE(out.min_p_raw, -kUndershoot);
+    EXPECT_GE(out.min_p, 0.0);
+    // Mass of the reported (clamped, rescaled) profile; the clamped amount is bounded too.
+    EXPECT_LT(out.undershoot_mass, 1e3 * kAtol);  // ~100 cells ahead of the front at <= 10 atol
+    EXPECT_LT(std::abs(out.mass / gauss.mass_initial - 1), kMassTolerance);
+  }
+  // CVODE's inequality constraints shrink the BDF undershoots to far below atol (its test
+  // tolerates tiny violations: measured -1e-62 and smaller), at a cost in mass conservation.
+  const NldeResult constrained = run(nu, 200, InitialKind::gaussian, L, true);
+  ASSERT_EQ(constrained.status, SolveStatus::success) << constrained.message;
+  for (const NldeOutput& out : constrained.outputs) EXPECT_GE(out.min_p_raw, -1e-6 * kAtol);
+}
+
+INSTANTIATE_TEST_SUITE_P(Regimes, SelfSimilar, ::testing::Values(0.5, 1.0, 2.0, 3.0));
+
+TEST(SelfSimilar, EquationHasUnitDiffusivityAndDriftBeta) {
+  const MolEquation e = self_similar_equation(3.0);
+  EXPECT_EQ(e.D, 1.0);
+  EXPECT_EQ(e.drift, 0.25);
+  EXPECT_DOUBLE_EQ(similarity_length(3.0, 2.0, 8.0), 2.0);  // (2*8)^(1/4)
+}
+
+}  // namespace
+}  // namespace anomdiff::nlde

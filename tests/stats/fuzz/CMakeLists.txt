@@ -1,0 +1,17 @@
+# libFuzzer targets, one per parser; configured only with -DANOMDIFF_FUZZ=ON and clang
+# (scripts/fuzz.sh does both and runs each for a fixed budget).
+foreach(format auto csv trackpy lammps)
+  if(format STREQUAL "auto")
+    set(code 0)
+  elseif(format STREQUAL "csv")
+    set(code 1)
+  elseif(format STREQUAL "trackpy")
+    set(code 2)
+  else()
+    set(code 3)
+  endif()
+  add_executable(fuzz_trajectory_${format} trajectory_fuzzer.cpp)
+  target_compile_definitions(fuzz_trajectory_${format} PRIVATE ANOMDIFF_FUZZ_FORMAT=${code})
+  target_link_libraries(fuzz_trajectory_${format} PRIVATE anomdiff::stats)
+  target_link_options(fuzz_trajectory_${format} PRIVATE -fsanitize=fuzzer)
+endforeach()

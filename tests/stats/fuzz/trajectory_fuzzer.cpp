@@ -1,0 +1,31 @@
+// libFuzzer target for the trajectory readers: any input must either parse or raise
+// std::invalid_argument (TrajectoryInputError, InvalidParameter); a crash, a sanitizer report,
+// a hang or any other exception is a bug. ANOMDIFF_FUZZ_FORMAT picks the parser (0 auto,
+// 1 csv, 2 trackpy, 3 lammps); scripts/fuzz.sh builds one executable per parser.
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "stats/trajectory_reader.hpp"
+
+#ifndef ANOMDIFF_FUZZ_FORMAT
+#define ANOMDIFF_FUZZ_FORMAT 0
+#endif
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using anomdiff::stats::TrajectoryFormat;
+  constexpr TrajectoryFormat kFormats[] = {TrajectoryFormat::kAuto, TrajectoryFormat::kCsv,
+                                           TrajectoryFormat::kTrackpy, TrajectoryFormat::kLammps};
+  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+  anomdiff::stats::ReadOptions options;
+  options.format = kFormats[ANOMDIFF_FUZZ_FORMAT];
+  options.max_jump = 5.0;  // exercise the splitting too
+  try {
+    (void)anomdiff::stats::read_trajectories(in, "fuzz", options);
+  } catch (const std::invalid_argument&) {
+    // the documented answer to bad input
+  }
+  return 0;
+}

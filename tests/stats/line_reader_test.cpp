@@ -1,0 +1,56 @@
+#include "stats/line_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace anomdiff::stats {
+namespace {
+
+std::vector<std::string> lines_of(const std::string& text,
+                                  std::size_t chunk,
+                                  bool* unterminated = nullptr) {
+  std::istringstream in(text);
+  LineReader r(in, chunk);
+  std::vector<std::string> out;
+  std::string_view line;
+  while (r.next(line)) {
+    out.emplace_back(line);
+    EXPECT_EQ(r.line_number(), static_cast<long>(out.size()));
+    if (unterminated != nullptr) *unterminated = r.last_line_unterminated();
+  }
+  return out;
+}
+
+TEST(LineReader, GivesTheSameLinesForEveryChunkSize) {
+  // Chunk boundaries fall inside lines, on "\r\n" pairs and on newlines for some size below.
+  const std::string text = "id,t,x,y\r\n1,0,0.5,2\n\n22,1,3,4\r\nlast line without newline";
+  const std::vector<std::string> expected = {"id,t,x,y", "1,0,0.5,2", "", "22,1,3,4",
+                                             "last line without newline"};
+  for (std::size_t chunk : {1, 2, 3, 5, 7, 16, 4096, 1 << 20}) {
+    bool unterminated = false;
+    EXPECT_EQ(lines_of(text, chunk, &unterminated), expected) << "chunk " << chunk;
+    EXPECT_TRUE(unterminated) << "chunk " << chunk;
+  }
+}
+
+TEST(LineReader, ReportsATerminatedLastLineAsSuch) {
+  bool unterminated = true;
+  EXPECT_EQ(lines_of("a\nb\n", 2, &unterminated), (std::vector<std::string>{"a", "b"}));
+  EXPECT_FALSE(unterminated);
+  EXPECT_TRUE(lines_of("", 3).empty());
+}
+
+TEST(LineReader, StreamsALongInputAcrossGrowingChunks) {
+  std::string text;
+  for (int i = 0; i < 100000; ++i) text += std::to_string(i) + "\n";
+  const std::vector<std::string> lines = lines_of(text, 1 << 16);
+  ASSERT_EQ(lines.size(), 100000u);
+  EXPECT_EQ(lines[99999], "99999");
+  EXPECT_EQ(lines[4321], "4321");
+}
+
+}  // namespace
+}  // namespace anomdiff::stats

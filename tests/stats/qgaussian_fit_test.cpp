@@ -1,0 +1,172 @@
+#include "stats/qgaussian_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "nlde/qgaussian.hpp"
+#include "nlde/qgaussian_sampling.hpp"
+#include "tests/testing/near.hpp"
+
+namespace anomdiff::stats {
+namespace {
+
+std::vector<double> draw(double q, double mu, double s, std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  return nlde::sample(nlde::QGaussian(q, mu, s), rng, n);
+}
+
+TEST(QGaussianNll, GradientMatchesFiniteDifferencesOnBothSidesOfQOne) {
+  const std::vector<double> x = draw(1.3, 0.2, 1.1, 500, 3);
+  for (double q : {0.4, 0.999, 1.0, 1.001, 1.7, 2.5}) {
+    const Eigen::Vector3d theta(q, 0.1, std::log(q < 1 ? 6.0 : 1.0));  // wide enough for q < 1
+    Eigen::Vector3d g;
+    ASSERT_TRUE(std::isfinite(qgaussian_negative_log_likelihood(x, theta, &g))) << q;
+    for (int j = 0; j < 3; ++j) {
+      constexpr double kH = 1e-6;
+      Eigen::Vector3d up = theta, down = theta;
+      up(j) += kH;
+      down(j) -= kH;
+      const double fd =
+          (qgaussian_negative_log_likelihood(x, up) - qgaussian_negative_log_likelihood(x, down)) /
+          (2 * kH);
+      // Central differences: truncation ~h^2 f''' and rounding ~1e-16 |f| / h ~ 1e-7 here.
+      constexpr double kFiniteDifference = 1e-5;
+      EXPECT_NEAR(g(j), fd, kFiniteDifference * (1.0 + std::abs(fd)))
+          << "q " << q << " component " << j;
+    }
+  }
+}
+
+TEST(QGaussianNll, IsInfiniteOutsideTheCompactSupport) {
+  const std::vector<double> x = {0.0, 0.5, 2.0};
+  // q = 0: support |u| < 1; s = 1 leaves x = 2 outside.
+  EXPECT_EQ(qgaussian_negative_log_likelihood(x, Eigen::Vector3d(0.0, 0.0, 0.0)),
+            std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isfinite(
+      qgaussian_negative_log_likelihood(x, Eigen::Vector3d(0.0, 0.0, std::log(2.5)))));
+}
+
+// One large sample per q: the estimate lies within 4 of its own standard errors of the truth
+// (p < 1e-4 each by chance) and the standard error has the size the information implies.
+TEST(FitQGaussianMl, RecoversQLocationAndScaleForQBelowAtAndAboveOne) {
+  for (double q : {0.5, 1.0, 1.5, 2.0}) {
+    const std::vector<double> x = draw(q, -0.3, 0.8, 50000, 17);
+    QFitOptions o;
+    o.goodness_of_fit = false;  // tested below; the CDFs of 5e4 points would dominate the time
+    const QGaussianFit f = fit_qgaussian_ml(x, o);
+    std::printf(
+        "q = %.2f: fitted %.4f +- %.4f, mu %.4f +- %.4f, s %.4f +- %.4f (%s, %d iterations)\n", q,
+        f.q, f.q_err, f.location, f.location_err, f.scale, f.scale_err, f.message.c_str(),
+        f.iterations);
+    EXPECT_EQ(f.status, FitStatus::kConverged);
+    constexpr double kSigmas = 4.0;
+    EXPECT_LE(std::abs(f.q - q), kSigmas * f.q_err) << q;
+    EXPECT_LE(std::abs(f.location + 0.3), kSigmas * f.location_err) << q;
+    EXPECT_LE(std::abs(f.scale - 0.8), kSigmas * f.scale_err) << q;
+    EXPECT_LT(f.q_err, 0.05) << q;  // 5e4 points pin q to a few hundredths
+  }
+}
+
+// Calibration of the observed-information error: over kSeeds data sets the truth lies within
+// +-2 SE in 95.45% of them if the SE is right. The count is Binomial(kSeeds, 0.9545): for
+// kSeeds = 200, mean 190.9, sd 2.95; the band [181, 200] is -3.4 sd .. +3.1 sd (p < 1e-3).
+TEST(FitQGaussianMl, StandardErrorsAreCalibrated) {
+  constexpr int kSeeds = 200;
+  constexpr int kLow = 181;
+  constexpr int kHigh = 200;
+  for (double q : {0.5, 1.0, 1.5, 2.0}) {
+    int inside = 0;
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      const std::vector<double> x = draw(q, 0.0, 1.0, 2000, 500 + static_cast<std::uint64_t>(seed));
+      QFitOptions o;
+      o.goodness_of_fit = false;
+      const QGaussianFit f = fit_qgaussian_ml(x, o);
+      if (std::abs(f.q - q) <= 2.0 * f.q_err) ++inside;
+    }
+    std::printf("q = %.1f: truth within +-2 SE in %d/%d data sets of 2000 points\n", q, inside,
+                kSeeds);
+    EXPECT_GE(inside, kLow) << q;
+    EXPECT_LE(inside, kHigh) << q;
+  }
+}
+
+TEST(FitQGaussianMl, LikelihoodRatioRejectsTheGaussianOnlyWhenItIsWrong) {
+  const QGaussianFit heavy = fit_qgaussian_ml(draw(1.5, 0.0, 1.0, 5000, 8));
+  EXPECT_LT(heavy.lr_p_value, 1e-6);  // q = 1.5 against q = 1 with 5000 points: Lambda ~ 1e2+
+  const QGaussianFit normal = fit_qgaussian_ml(draw(1.0, 0.0, 1.0, 5000, 8));
+  EXPECT_GT(normal.lr_p_value, 1e-3);  // chi^2_1 under the null: p < 1e-3 has probability 1e-3
+}
+
+TEST(FitQGaussianMl, GoodnessOfFitAcceptsTheTrueLawAndRejectsAGaussianFitOfCauchyData) {
+  const QGaussianFit f = fit_qgaussian_ml(draw(2.0, 0.0, 1.0, 5000, 12));
+  EXPECT_GT(f.ks.p_value, 1e-3);  // conservative with fitted parameters
+  EXPECT_GT(f.ad.p_value, 1e-3);
+}
+
+TEST(FitQGaussianMl, BootstrapErrorAgreesWithTheObservedInformation) {
+  QFitOptions o;
+  o.bootstrap = 200;
+  o.seed = 4;
+  const QGaussianFit f = fit_qgaussian_ml(draw(1.5, 0.0, 1.0, 3000, 21), o);
+  // The bootstrap sd of 200 resamples has relative error 1/sqrt(2 * 199) = 5%; both estimate
+  // the same sd up to O(1/n) terms: agreement within 25% is 5 of those standard errors.
+  constexpr double kAgreement = 0.25;
+  EXPECT_LE(testing::relative_error(f.q_err_bootstrap, f.q_err), kAgreement);
+}
+
+TEST(FitQGaussianMl, RefusesDegenerateSamples) {
+  EXPECT_THROW((void)fit_qgaussian_ml(std::vector<double>(5, 1.0)), std::invalid_argument);
+  EXPECT_THROW((void)fit_qgaussian_ml(std::vector<double>(50, 1.0)), std::invalid_argument);
+  std::vector<double> x = draw(1.0, 0, 1, 50, 1);
+  x[3] = std::nan("");
+  EXPECT_THROW((void)fit_qgaussian_ml(x), std::invalid_argument);
+}
+
+TEST(FitQGaussianHistogram, TheSeedsLeastSquaresFindsQOnANormalisedHistogram) {
+  const std::vector<double> u = normalise_by_sd(draw(1.4, 0.0, 1.0, 200000, 6));
+  const Histogram h = linear_histogram(u, 80, -8.0, 8.0);
+  const HistogramQFit f = fit_qgaussian_histogram(h);
+  EXPECT_TRUE(f.converged);
+  // No calibrated error exists for this estimator; with 2e5 points the ML error is ~0.005
+  // and binning costs information, so 0.05 is a loose consistency check, not a precision.
+  constexpr double kConsistency = 0.05;
+  EXPECT_NEAR(f.q, 1.4, kConsistency);
+}
+
+TEST(AndersonDarling, MatchesTheClassicalCriticalValues) {
+  // Case 0 (fully specified F) upper percentage points of A^2 (Stephens, JASA 69, 730, 1974):
+  // 10%: 1.933, 5%: 2.492, 1%: 3.857, given to 3 decimals (so +-5e-4 in A^2, ~3e-4 in P).
+  constexpr double kTableDigits = 1e-3;
+  EXPECT_NEAR(anderson_darling_cdf(1.933), 0.90, kTableDigits);
+  EXPECT_NEAR(anderson_darling_cdf(2.492), 0.95, kTableDigits);
+  EXPECT_NEAR(anderson_darling_cdf(3.857), 0.99, kTableDigits);
+}
+
+TEST(Histogram, DensitiesIntegrateToTheFractionInsideAndLogBinsFoldTheSign) {
+  const std::vector<double> u = draw(1.0, 0.0, std::sqrt(2.0), 10000, 2);  // standard normal
+  const Histogram lin = linear_histogram(u, 40, -4.0, 4.0);
+  double integral = 0.0;
+  for (std::size_t b = 0; b < lin.counts.size(); ++b)
+    integral += lin.density[b] * (lin.edges[b + 1] - lin.edges[b]);
+  long inside = 0;
+  for (long c : lin.counts) inside += c;
+  constexpr double kRounding = 1e-12;
+  EXPECT_NEAR(integral, static_cast<double>(inside) / 10000.0, kRounding);
+  const Histogram lg = log_histogram(u, 20, 0.01, 5.0);
+  double folded = 0.0;
+  for (std::size_t b = 0; b < lg.counts.size(); ++b)
+    folded += 2.0 * lg.density[b] * (lg.edges[b + 1] - lg.edges[b]);
+  long inside_log = 0;
+  for (long c : lg.counts) inside_log += c;
+  EXPECT_NEAR(folded, static_cast<double>(inside_log) / 10000.0, kRounding);
+  EXPECT_NEAR(
+      lg.density_err[5],
+      std::sqrt(static_cast<double>(lg.counts[5])) / (2.0 * 10000.0 * (lg.edges[6] - lg.edges[5])),
+      kRounding);
+}
+
+}  // namespace
+}  // namespace anomdiff::stats

@@ -1,0 +1,324 @@
+#include "stats/trajectory_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "stats/msd.hpp"
+
+namespace anomdiff::stats {
+namespace {
+
+TrackSet read(const std::string& text, ReadOptions options = {}, ReadSummary* summary = nullptr) {
+  std::istringstream in(text);
+  return read_trajectories(in, "test.dat", options, summary);
+}
+
+// The message of the TrajectoryInputError the text raises ("" if none).
+std::string error_of(const std::string& text, ReadOptions options = {}) {
+  try {
+    (void)read(text, options);
+  } catch (const TrajectoryInputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kOurCsv =
+    "id,t,x,y\n"
+    "1,0,0.0,0.0\n"
+    "2,0,5.0,5.0\n"
+    "1,0.5,0.1,0.2\n"
+    "2,0.5,5.5,4.5\n"
+    "1,1.0,0.3,0.1\n"
+    "2,1.0,6.0,4.0\n";
+
+TEST(TrajectoryReader, ReadsOurCsvIntoTracksOnTheFrameGrid) {
+  ReadSummary summary;
+  const TrackSet s = read(kOurCsv, {}, &summary);
+  EXPECT_EQ(summary.format, TrajectoryFormat::kCsv);
+  ASSERT_EQ(s.tracks.size(), 2u);
+  EXPECT_EQ(s.n_frames, 3);
+  EXPECT_EQ(s.frame_dt, 0.5);
+  EXPECT_EQ(s.tracks[0].id, 1);
+  EXPECT_EQ(s.tracks[0].x, (std::vector<double>{0.0, 0.1, 0.3}));
+  EXPECT_EQ(s.tracks[1].y, (std::vector<double>{5.0, 4.5, 4.0}));
+}
+
+TEST(TrajectoryReader, AcceptsColumnsInAnyOrderAnOptionalZAndWindowsLineEnds) {
+  const TrackSet s = read("t,x,z,y,id\r\n0,1,9,2,7\r\n1,1.5,9,2.5,7\r\n0,0,9,0,8\r\n1,1,9,1,8\r\n");
+  ASSERT_EQ(s.tracks.size(), 2u);
+  EXPECT_EQ(s.tracks[0].id, 7);
+  EXPECT_EQ(s.tracks[0].y, (std::vector<double>{2.0, 2.5}));
+}
+
+TEST(TrajectoryReader, ReadsTrackpyCsvWithAnIndexColumnAndExtraColumns) {
+  ReadOptions o;
+  o.dt = 0.25;
+  ReadSummary summary;
+  const TrackSet s = read(
+      ",y,x,mass,size,frame,particle\n"
+      "0,2.0,1.0,10,1.1,0,3\n"
+      "1,5.0,4.0,10,1.1,0,4\n"
+      "2,2.5,1.5,11,1.2,1,3\n"
+      "3,5.5,4.5,12,1.2,1,4\n",
+      o, &summary);
+  EXPECT_EQ(summary.format, TrajectoryFormat::kTrackpy);
+  ASSERT_EQ(s.tracks.size(), 2u);
+  EXPECT_EQ(s.frame_dt, 0.25);  // time = frame * dt
+  EXPECT_EQ(s.tracks[0].id, 3);
+  EXPECT_EQ(s.tracks[0].x, (std::vector<double>{1.0, 1.5}));
+  EXPECT_EQ(s.tracks[1].y, (std::vector<double>{5.0, 5.5}));
+}
+
+// Two frames of a custom dump, atoms unsorted, the atom count changing, with ITEM: TIME.
+const char* kDump =
+    "ITEM: TIME\n0\nITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n3\n"
+    "ITEM: BOX BOUNDS pp pp pp\n0 10\n0 20\n-0.5 0.5\n"
+    "ITEM: ATOMS type yu id xu vx\n"
+    "1 5.0 2 5.0 0\n1 0.0 1 0.0 0\n1 9.0 3 9.0 0\n"
+    "ITEM: TIME\n0.5\nITEM: TIMESTEP\n1000\nITEM: NUMBER OF ATOMS\n2\n"
+    "ITEM: BOX BOUNDS pp pp pp\n0 10\n0 20\n-0.5 0.5\n"
+    "ITEM: ATOMS type yu id xu vx\n"
+    "1 4.5 2 5.5 0\n1 0.2 1 0.1 0\n"
+    "ITEM: TIME\n1.0\nITEM: TIMESTEP\n2000\nITEM: NUMBER OF ATOMS\n2\n"
+    "ITEM: BOX BOUNDS pp pp pp\n0 10\n0 20\n-0.5 0.5\n"
+    "ITEM: ATOMS type yu id xu vx\n"
+    "1 0.1 1 0.3 0\n1 4.0 2 6.0 0\n";
+
+TEST(TrajectoryReader, ReadsALammpsDumpWithUnsortedRowsAndAChangingAtomCount) {
+  ReadSummary summary;
+  const TrackSet s = read(kDump, {}, &summary);
+  EXPECT_EQ(summary.format, TrajectoryFormat::kLammps);
+  ASSERT_EQ(s.tracks.size(), 2u);  // atom 3 appears once: too short for a displacement
+  EXPECT_EQ(summary.dropped_short_tracks, 1);
+  EXPECT_EQ(s.tracks[0].x, (std::vector<double>{0.0, 0.1, 0.3}));
+  EXPECT_EQ(s.tracks[1].y, (std::vector<double>{5.0, 4.5, 4.0}));
+}
+
+TEST(TrajectoryReader, CsvAndDumpOfTheSameDataGiveIdenticalResults) {
+  const TrackSet a = read(kOurCsv);
+  const TrackSet b = read(kDump);
+  ASSERT_EQ(a.tracks.size(), b.tracks.size());
+  EXPECT_EQ(a.t0, b.t0);
+  EXPECT_EQ(a.frame_dt, b.frame_dt);
+  for (std::size_t i = 0; i < a.tracks.size(); ++i) {
+    EXPECT_EQ(a.tracks[i].id, b.tracks[i].id);
+    EXPECT_EQ(a.tracks[i].first_frame, b.tracks[i].first_frame);
+    EXPECT_EQ(a.tracks[i].x, b.tracks[i].x);
+    EXPECT_EQ(a.tracks[i].y, b.tracks[i].y);
+  }
+  for (MsdKind kind : {MsdKind::kAging, MsdKind::kTimeAveraged}) {
+    MsdOptions o;
+    o.kind = kind;
+    EXPECT_EQ(compute_msd(a, Axis::kY, o).msd, compute_msd(b, Axis::kY, o).msd);
+  }
+}
+
+TEST(TrajectoryReader, TakesTimeAsStepTimesDtWithoutAnItemTime) {
+  ReadOptions o;
+  o.dt = 1e-4;
+  const std::string dump =
+      "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+      "ITEM: ATOMS id x y\n1 0.1 0.1\n2 0.5 0.5\n"
+      "ITEM: TIMESTEP\n200\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+      "ITEM: ATOMS id x y\n1 0.2 0.1\n2 0.6 0.5\n";
+  ReadSummary summary;
+  const TrackSet s = read(dump, o, &summary);
+  EXPECT_EQ(s.t0, 100 * 1e-4);
+  EXPECT_EQ(s.frame_dt, 200 * 1e-4 - 100 * 1e-4);
+  EXPECT_EQ(summary.warnings.size(), 1u);  // wrapped positions without image flags
+}
+
+TEST(TrajectoryReader, ConvertsScaledCoordinatesInATriclinicBox) {
+  // Tilt xy = 2: bounds of the enclosing box are xlo_bound = 0 + min(0, 2) = 0,
+  // xhi_bound = 10 + 2; the cell is x in [0, 10], y in [0, 5], x = xlo + xs lx + ys xy.
+  const std::string frame_head =
+      "ITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS xy xz yz pp pp pp\n0 12 2\n0 5 0\n-1 1 0\n"
+      "ITEM: ATOMS id xs ys zs\n";
+  const TrackSet s = read("ITEM: TIMESTEP\n0\n" + frame_head + "1 0.5 0.5 0.5\n2 0.1 0.2 0.5\n" +
+                          "ITEM: TIMESTEP\n1\n" + frame_head + "1 0.6 0.4 0.5\n2 0.1 0.2 0.5\n");
+  ASSERT_EQ(s.tracks.size(), 2u);
+  constexpr double kRounding = 1e-14;  // a few ulps of the products and sums
+  EXPECT_NEAR(s.tracks[0].x[0], 0.5 * 10 + 0.5 * 2, kRounding);
+  EXPECT_NEAR(s.tracks[0].y[0], 0.5 * 5, kRounding);
+  EXPECT_NEAR(s.tracks[0].x[1], 0.6 * 10 + 0.4 * 2, kRounding);
+}
+
+TEST(TrajectoryReader, UnwrapsWithImageFlags) {
+  const std::string head =
+      "ITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 10\n0 10\n0 1\nITEM: ATOMS id x y ix "
+      "iy\n";
+  const TrackSet s = read("ITEM: TIMESTEP\n0\n" + head + "1 9.9 1 0 0\n2 1 1 0 0\n" +
+                          "ITEM: TIMESTEP\n1\n" + head + "1 0.1 1 1 0\n2 1 1 0 0\n");
+  constexpr double kRounding = 1e-14;  // 0.1 + 10 in binary
+  EXPECT_NEAR(s.tracks[0].x[1], 10.1, kRounding);
+}
+
+TEST(TrajectoryReader, SplitsTracksAtGapsAndAtLongJumps) {
+  ReadOptions o;
+  o.max_jump = 1.0;
+  ReadSummary summary;
+  const TrackSet s = read(
+      "id,t,x,y\n"
+      "1,0,0,0\n1,1,0.1,0\n1,2,0.2,0\n1,4,0.3,0\n1,5,0.4,0\n"              // gap at t = 3
+      "2,0,0,0\n2,1,0.5,0\n2,2,5.0,0\n2,3,5.1,0\n2,4,5.2,0\n2,5,5.3,0\n",  // jump 0.5 -> 5.0
+      o, &summary);
+  EXPECT_EQ(summary.splits_at_gaps, 1);
+  EXPECT_EQ(summary.splits_at_jumps, 1);
+  ASSERT_EQ(s.tracks.size(), 4u);
+  EXPECT_EQ(s.tracks[1].first_frame, 4);
+  EXPECT_EQ(s.tracks[3].first_frame, 2);
+  EXPECT_EQ(s.tracks[3].size(), 4);
+}
+
+TEST(TrajectoryReader, KeepsOnlyTheWindow) {
+  ReadOptions o;
+  o.window = parse_window("-1:1,-1:1");
+  const TrackSet s = read("id,t,x,y\n1,0,0,0\n1,1,0.5,0\n1,2,3,0\n2,0,0,0\n2,1,0,0.5\n", o);
+  ASSERT_EQ(s.tracks.size(), 2u);
+  EXPECT_EQ(s.tracks[0].size(), 2);
+}
+
+// --- every bad-input class names file and line ------------------------------------------------
+
+TEST(TrajectoryReaderErrors, MalformedDumpLine) {
+  EXPECT_EQ(error_of("ITEM: TIMESTEP\n0\nhello\n"),
+            "test.dat:3: expected an 'ITEM:' line, found 'hello'");
+}
+
+TEST(TrajectoryReaderErrors, WrongColumnCount) {
+  EXPECT_EQ(error_of("id,t,x,y\n1,0,0,0\n1,1,0\n"),
+            "test.dat:3: wrong column count: 3 fields, the header has 4");
+}
+
+TEST(TrajectoryReaderErrors, NonNumericToken) {
+  EXPECT_EQ(error_of("id,t,x,y\n1,0,0,0\n1,1,abc,0\n"),
+            "test.dat:3: column 'x' = 'abc': not a number");
+}
+
+TEST(TrajectoryReaderErrors, NaNAndInfinity) {
+  EXPECT_EQ(error_of("id,t,x,y\n1,0,nan,0\n"),
+            "test.dat:2: column 'x' = 'nan': NaN or infinity is not a valid coordinate or time");
+  EXPECT_EQ(error_of("id,t,x,y\n1,0,0,-inf\n"),
+            "test.dat:2: column 'y' = '-inf': NaN or infinity is not a valid coordinate or time");
+}
+
+TEST(TrajectoryReaderErrors, EmptyFileAndHeaderOnly) {
+  EXPECT_EQ(error_of(""), "test.dat: empty file");
+  EXPECT_EQ(error_of("\n  \n"), "test.dat: empty file");
+  EXPECT_EQ(error_of("id,t,x,y\n"), "test.dat:1: no data rows (empty file or header only)");
+}
+
+TEST(TrajectoryReaderErrors, TruncatedLastFrameIsDroppedWithAWarningOrRefusedWhenStrict) {
+  const std::string cut = std::string(kDump).substr(0, std::string(kDump).size() - 10);
+  ReadSummary summary;
+  const TrackSet s = read(cut, {}, &summary);
+  ASSERT_EQ(summary.warnings.size(), 1u);
+  EXPECT_NE(summary.warnings[0].find("truncated last frame"), std::string::npos);
+  EXPECT_EQ(s.n_frames, 2);  // the third frame is gone
+  ReadOptions strict;
+  strict.strict = true;
+  EXPECT_EQ(error_of(cut, strict).rfind("test.dat:28: truncated last frame", 0), 0u)
+      << error_of(cut, strict);
+  // A CSV whose last line was cut mid-row.
+  ReadSummary csv_summary;
+  (void)read("id,t,x,y\n1,0,0,0\n2,0,1,1\n1,1,0,0\n2,1,1,1\n2,2,1", {}, &csv_summary);
+  EXPECT_EQ(csv_summary.warnings.size(), 1u);
+  EXPECT_EQ(error_of("id,t,x,y\n1,0,0,0\n2,0,1,1\n1,1,0,0\n2,1,1,1\n2,2,1", strict),
+            "test.dat:6: wrong column count: 3 fields, the header has 4 (--strict)");
+}
+
+TEST(TrajectoryReaderErrors, DuplicatedIdAndTime) {
+  EXPECT_EQ(error_of("id,t,x,y\n1,0,0,0\n1,0,1,1\n"),
+            "test.dat:3: duplicated (id, t) = (1, 0), first seen at line 2");
+  const std::string frame =
+      "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
+      "ITEM: ATOMS id xu yu\n1 0 0\n1 0 0\n";
+  EXPECT_EQ(error_of(frame), "test.dat:11: duplicated (id, t) = (1, 5), first seen at line 10");
+}
+
+TEST(TrajectoryReaderErrors, DecreasingTime) {
+  EXPECT_EQ(error_of("id,t,x,y\n1,1,0,0\n1,0,1,1\n"),
+            "test.dat:3: time decreases for id 1: t = 0 after t = 1 at line 2");
+  const std::string head =
+      "ITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
+      "ITEM: ATOMS id xu yu\n1 0 0\n";
+  EXPECT_EQ(error_of("ITEM: TIMESTEP\n5\n" + head + "ITEM: TIMESTEP\n3\n" + head),
+            "test.dat:12: time decreases: t = 3 after t = 5 in the frame before");
+}
+
+TEST(TrajectoryReaderErrors, SingleParticle) {
+  EXPECT_EQ(error_of("id,t,x,y\n1,0,0,0\n1,1,1,1\n"),
+            "test.dat:3: a single particle (id 1): the ensemble averages need at least two");
+}
+
+TEST(TrajectoryReaderErrors, SingleFrame) {
+  EXPECT_EQ(error_of("id,t,x,y\n1,0,0,0\n2,0,1,1\n"),
+            "test.dat:2: a single frame (t = 0): displacements need at least two");
+}
+
+TEST(TrajectoryReaderErrors, EmptyWindow) {
+  ReadOptions o;
+  o.window = parse_window("10:20,10:20");
+  EXPECT_EQ(error_of(kOurCsv, o), "test.dat:7: empty window: none of the 6 samples lies inside it");
+}
+
+TEST(TrajectoryReaderErrors, TimesOffAUniformGrid) {
+  EXPECT_EQ(error_of("id,t,x,y\n1,0,0,0\n1,1,0,0\n1,2.5,0,0\n2,0,0,0\n2,1,0,0\n")
+                .rfind("test.dat:4: t = 2.5 is not on the frame grid", 0),
+            0u);
+}
+
+TEST(TrajectoryReaderErrors, UndetectableFormatAndUnknownColumn) {
+  EXPECT_EQ(error_of("a,b,c\n1,2,3\n").rfind("test.dat:1: cannot detect the format", 0), 0u);
+  ReadOptions csv;
+  csv.format = TrajectoryFormat::kCsv;
+  EXPECT_EQ(error_of("id,t,x,y,w\n", csv).rfind("test.dat:1: unknown column 'w'", 0), 0u);
+  EXPECT_EQ(error_of("id,t,x\n", csv), "test.dat:1: header lacks the column 'y' (csv format)");
+}
+
+TEST(TrajectoryReaderErrors, BadOptionsAndWindowText) {
+  EXPECT_THROW((void)parse_window("1:0,0:1"), std::invalid_argument);
+  EXPECT_THROW((void)parse_window("0:1"), std::invalid_argument);
+  EXPECT_THROW((void)parse_format_name("xyz"), std::invalid_argument);
+  ReadOptions o;
+  o.dt = -1.0;
+  EXPECT_THROW((void)read(kOurCsv, o), std::invalid_argument);
+}
+
+TEST(TrajectoryReader, ParsesNumbersIndependentlyOfTheLocale) {
+  // std::from_chars ignores LC_NUMERIC; with a comma-decimal locale installed the global C
+  // locale would make strtod stop at '.', so the same file must read the same under "C".
+  const TrackSet s = read("id,t,x,y\n1,0,1.5e-3,+2.25\n1,1,0,0\n2,0,0,0\n2,1,0,0\n");
+  EXPECT_EQ(s.tracks[0].x[0], 1.5e-3);
+  EXPECT_EQ(s.tracks[0].y[0], 2.25);
+}
+
+}  // namespace
+}  // namespace anomdiff::stats
+
+namespace anomdiff::stats {
+namespace {
+
+TEST(TrajectoryReader, TheCliTestFilesInCsvAndDumpFormAreTheSameData) {
+  // tests/stats/data/make_cli_data.py writes both from one set of numbers (dump: step * 0.01).
+  ReadOptions dump_options;
+  dump_options.dt = 0.01;
+  const TrackSet csv =
+      read_trajectories(std::filesystem::path("tests/stats/data/brownian.csv"), {});
+  const TrackSet dump =
+      read_trajectories(std::filesystem::path("tests/stats/data/brownian.dump"), dump_options);
+  ASSERT_EQ(csv.tracks.size(), 40u);
+  ASSERT_EQ(csv.tracks.size(), dump.tracks.size());
+  EXPECT_EQ(csv.frame_dt, dump.frame_dt);
+  for (std::size_t i = 0; i < csv.tracks.size(); ++i) {
+    EXPECT_EQ(csv.tracks[i].x, dump.tracks[i].x);
+    EXPECT_EQ(csv.tracks[i].y, dump.tracks[i].y);
+  }
+}
+
+}  // namespace
+}  // namespace anomdiff::stats

@@ -1,0 +1,135 @@
+#include "validation/cases/nlde_claims_cases.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "nlde/nlde_solve.hpp"
+#include "nlde/qgaussian.hpp"
+
+namespace anomdiff::validation {
+
+namespace {
+
+std::string format(const char* fmt, double a, double b, double c) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, fmt, a, b, c);
+  return buffer;
+}
+
+// L1 distance between the numerical profile, rescaled to unit mass and unit variance, and the
+// unit-variance member of the q-Gaussian family: sum_i h_i |p_i/M - f(x_i/sigma)/sigma|.
+double unit_variance_l1(const nlde::NldeOutput& out, double q_reference) {
+  const double sigma = std::sqrt(out.second_moment / out.mass);
+  const nlde::QGaussian reference(q_reference, 0.0, sigma * std::sqrt(5.0 - 3.0 * q_reference));
+  double l1 = 0.0;
+  for (std::size_t i = 0; i < out.p.size(); ++i) {
+    l1 += out.width[i] * std::abs(out.p[i] / out.mass - nlde::pdf(reference, out.x[i]));
+  }
+  return l1;
+}
+
+}  // namespace
+
+Claim claim_msd_scaling(bool full) {
+  Claim claim;
+  claim.id = 1;
+  claim.claim = "for the NLDE, <x^2> ~ t^(2/(3-q)) (Sec. 4, after Zanette 1999)";
+  // The issue's accuracy target for the measured exponent; the solver's own tests show the
+  // discretisation error of <x^2> is ~1e-5 at these meshes, so a correct scaling passes by far.
+  constexpr double kTolerance = 1e-3;
+  const double t_last = full ? 1e4 : 1e2;
+  std::string result =
+      "gamma measured (exact 2/(3-q)) from t = 1 to " + format("%.0f", t_last, 0, 0) + ":";
+  double worst = 0.0;
+  bool all_ran = true;
+  for (double q : {-1.0, 0.0, 0.5, 1.0, 1.2, 1.5}) {
+    nlde::NldeProblem problem;
+    problem.nu = 2.0 - q;
+    problem.t0 = 1.0;
+    problem.times = {t_last};
+    problem.cells = full ? 1600 : 400;
+    // Even data on the half line; the sinh mesh resolves sigma(t0) and sigma(t_last) alike
+    // (a uniform mesh sized for t_last under-resolves t0 and biases gamma by ~3e-3).
+    problem.half_line = true;
+    problem.mesh = nlde::MeshKind::sinh;
+    nlde::SolverOptions options;
+    options.rtol = 1e-10;  // time error far below the ~1e-5 spatial error of <x^2>
+    const nlde::NldeResult r = nlde::solve(problem, options);
+    if (r.status != nlde::SolveStatus::success) {
+      all_ran = false;
+      result += " q = " + format("%g", q, 0, 0) + ": solver failed (" + r.message + ");";
+      continue;
+    }
+    worst = std::max(worst, std::abs(r.gamma_measured - r.gamma_exact));
+    result += format(" q = %g: %.6f (%.6f);", q, r.gamma_measured, r.gamma_exact);
+  }
+  result += format(" worst |difference| = %.1e", worst, 0, 0);
+  claim.result = result;
+  if (!all_ran) {
+    claim.verdict = Verdict::kInconclusive;
+    claim.reason = "a solve failed; see the result";
+  } else {
+    claim.verdict = worst <= kTolerance ? Verdict::kHolds : Verdict::kFails;
+    claim.reason =
+        "agreement within 1e-3 at every q (the solution is self-similar with "
+        "sigma ~ t^(1/(3-q)), docs/nlde_exact_solution.md)";
+  }
+  return claim;
+}
+
+Claim claim_tends_to_gaussian(bool full) {
+  Claim claim;
+  claim.id = 5;
+  claim.claim =
+      "\"as time increases the solutions provided by the Tsallis formalism tend to a Gaussian "
+      "for q < 5/3\" (Sec. 4)";
+  const double t_last = full ? 1e6 : 1e3;
+  std::string result =
+      "Gaussian start (variance 0.1 at t0 = 1), unit-variance L1 distance at t = " +
+      format("%.0e", t_last, 0, 0) + " to the Gaussian / to the q-Gaussian:";
+  bool tends_to_gaussian = true;
+  bool tends_to_q_gaussian = true;
+  bool all_ran = true;
+  for (double q : {0.5, 1.5}) {
+    nlde::NldeProblem problem;
+    problem.nu = 2.0 - q;
+    problem.t0 = 1.0;
+    problem.times = {t_last};
+    problem.initial = nlde::InitialKind::gaussian;
+    problem.gaussian_variance = 0.1;
+    problem.cells = full ? 1600 : 600;
+    const nlde::NldeResult r = nlde::solve(problem);
+    if (r.status != nlde::SolveStatus::success) {
+      all_ran = false;
+      result += " q = " + format("%g", q, 0, 0) + ": solver failed (" + r.message + ");";
+      continue;
+    }
+    const double to_gauss = unit_variance_l1(r.outputs.back(), 1.0);
+    const double to_q = unit_variance_l1(r.outputs.back(), q);
+    result += format(" q = %g: %.3g / %.3g;", q, to_gauss, to_q);
+    // A profile "tends to" a shape when its distance to it is far below its distance to the
+    // other candidate: the two unit-variance shapes are ~0.05-0.1 apart in L1 at these q.
+    tends_to_gaussian = tends_to_gaussian && to_gauss < 0.1 * to_q;
+    tends_to_q_gaussian = tends_to_q_gaussian && to_q < 0.1 * to_gauss;
+  }
+  claim.result = result;
+  if (!all_ran) {
+    claim.verdict = Verdict::kInconclusive;
+    claim.reason = "a solve failed; see the result";
+  } else if (tends_to_gaussian) {
+    claim.verdict = Verdict::kHolds;
+    claim.reason = "the late-time profile is closer to the Gaussian by 10x";
+  } else if (tends_to_q_gaussian) {
+    claim.verdict = Verdict::kFails;
+    claim.reason =
+        "the late-time profile approaches the q-Gaussian of the same q (the self-similar "
+        "Barenblatt attractor), not the Gaussian; only for q = 1 are the two the same";
+  } else {
+    claim.verdict = Verdict::kInconclusive;
+    claim.reason = "neither shape is 10x closer at this time; the full run goes further";
+  }
+  return claim;
+}
+
+}  // namespace anomdiff::validation
