@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # All set-up (scripts/setup.sh) and then the whole default test suite of one build preset
 # (default: release). Excludes the `long` label; run those with
-#   ctest --preset release -L long
+#   ctest --test-dir build/release -L long   (the presets exclude `long`)
 set -euo pipefail
 preset="${1:-release}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

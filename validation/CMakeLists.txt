@@ -8,5 +8,6 @@ anomdiff_module(validation
     cases/qgaussian_cases.cpp
     cases/nlde_printed_solution_case.cpp
     cases/nlde_claims_cases.cpp
+    cases/nlde_verification.cpp
   DEPENDS anomdiff::nlde anomdiff::stats anomdiff::dem GSL::gsl Boost::headers
     nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@
 
 #include "validation/cases/nlde_claims_cases.hpp"
 #include "validation/cases/nlde_printed_solution_case.hpp"
+#include "validation/cases/nlde_verification.hpp"
 #include "validation/cases/qgaussian_cases.hpp"
 
 namespace anomdiff::validation {
@@ -15,6 +16,7 @@ Report run_validation(const ValidationOptions& options) {
   Report report;
   report.mode = options.full ? "full" : "quick";
   for (Check& check : qgaussian_verification()) report.checks.push_back(std::move(check));
+  for (Check& check : nlde_verification()) report.checks.push_back(std::move(check));
   report.claims.push_back(claim_gamma_four_thirds_gives_q_three_halves());
   report.claims.push_back(claim_unit_variance_profile());
   report.claims.push_back(claim_printed_solution_solves_nlde());

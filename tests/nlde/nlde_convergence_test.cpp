@@ -10,13 +10,10 @@
 
 #include "nlde/mol_solver.hpp"
 #include "nlde/nlde_solve.hpp"
-#include "tests/nlde/convergence.hpp"
+#include "nlde/observed_order.hpp"
 
 namespace anomdiff::nlde {
 namespace {
-
-using testing_support::observed_order;
-using testing_support::pairwise_order;
 
 const std::vector<int> kMeshes = {50, 100, 200, 400};  // half-line cells, refined by 2
 constexpr double kOrderTolerance = 0.1;                // the 2 +- 0.1

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "nlde/nlde_solve.hpp"
-#include "tests/nlde/convergence.hpp"
+#include "nlde/observed_order.hpp"
 
 namespace anomdiff::nlde {
 namespace {
@@ -34,11 +34,10 @@ TEST_P(PorousOrder, MeasuredOrderLiesBetweenTheFrontBoundAndTwo) {
                 r.outputs.back().error_linf, r.stats.steps);
   }
   for (std::size_t i = 1; i < meshes.size(); ++i) {
-    std::printf(
-        "nu = %.0f order %d -> %d: %.3f\n", nu, meshes[i - 1], meshes[i],
-        testing_support::pairwise_order(meshes[i - 1], errors[i - 1], meshes[i], errors[i]));
+    std::printf("nu = %.0f order %d -> %d: %.3f\n", nu, meshes[i - 1], meshes[i],
+                pairwise_order(meshes[i - 1], errors[i - 1], meshes[i], errors[i]));
   }
-  const double order = testing_support::observed_order(meshes, errors);
+  const double order = observed_order(meshes, errors);
   std::printf("nu = %.0f order (least squares) = %.3f\n", nu, order);
   // The front cell alone carries an error ~ h * h^(1/(nu-1)): L1 order >= 1 + 1/(nu-1).
   const double front_bound = 1.0 + 1.0 / (nu - 1.0);

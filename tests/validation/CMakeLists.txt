@@ -4,4 +4,5 @@ anomdiff_test_suite(validation
     qgaussian_cases_test.cpp
     nlde_printed_solution_case_test.cpp
     nlde_claims_cases_test.cpp
+    nlde_verification_test.cpp
   DEPENDS anomdiff::validation nlohmann_json::nlohmann_json)

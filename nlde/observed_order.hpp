@@ -1,11 +1,12 @@
-// Observed order of accuracy from errors on a sequence of meshes (tests only).
+// Observed order of accuracy from errors on a sequence of meshes (the convergence tests and
+// the validation report's tables).
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <vector>
 
-namespace anomdiff::nlde::testing_support {
+namespace anomdiff::nlde {
 
 // Least-squares slope of -ln(error) against ln(cells): the observed order p in error ~ N^-p.
 inline double observed_order(const std::vector<int>& cells, const std::vector<double>& errors) {
@@ -27,4 +28,4 @@ inline double pairwise_order(int n0, double e0, int n1, double e1) {
   return std::log(e0 / e1) / std::log(static_cast<double>(n1) / n0);
 }
 
-}  // namespace anomdiff::nlde::testing_support
+}  // namespace anomdiff::nlde
