@@ -1,4 +1,4 @@
-// Streaming outputs of a silo run (formats in docs/trajectory_format.md). Every file is written
+// Streaming outputs of a silo run (formats in docs/dem_output_format.md). Every file is written
 // as "<name>.part" while the run goes on and renamed to <name> when the run completes. A
 // checkpoint records each file's length; a resumed run truncates the files back to those
 // lengths and appends, which makes the finished files byte-identical to an uninterrupted run's.
