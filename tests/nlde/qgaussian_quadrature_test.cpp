@@ -10,7 +10,7 @@
 #include <functional>
 
 #include "nlde/qgaussian.hpp"
-#include "tests/nlde/qgaussian_reference.hpp"
+#include "validation/reference/boost_qgaussian.hpp"
 
 namespace anomdiff::nlde {
 namespace {
@@ -62,7 +62,7 @@ TEST(QGaussianQuadrature, NormalisationIsOneOverTheQGrid) {
   // The tolerance is GSL's own error estimate (at most a few times the requested 1e-13 where
   // the integrand is smooth), floored at 1e-12 for the accumulation of ~1000 panel sums.
   double worst = 0.0;
-  for (double q : testing::q_grid()) {
+  for (double q : validation::q_grid()) {
     const QGaussian g(q, 0.0, 1.0);
     const Quadrature mass = integrate_over_support(g, [&](double x) { return pdf(g, x); });
     if (q > 2.5) {
@@ -83,7 +83,7 @@ TEST(QGaussianQuadrature, VarianceMatchesTheClosedFormBelowFiveThirds) {
   // x^2 pdf decays like x^(2 - 2/(q-1)); up to q = 1.5 (x^-2) QAGIU converges to 1e-13, above
   // it the slowly decaying tail limits the quadrature: we use GSL's error estimate there too.
   double worst = 0.0;
-  for (double q : testing::q_grid()) {
+  for (double q : validation::q_grid()) {
     if (q >= 5.0 / 3.0 - 1e-12) continue;
     const QGaussian g(q, 0.0, 1.3);
     const Quadrature second =

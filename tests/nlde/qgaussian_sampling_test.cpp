@@ -10,7 +10,7 @@
 
 #include "nlde/portable_random.hpp"
 #include "stats/kolmogorov_smirnov.hpp"
-#include "tests/nlde/qgaussian_reference.hpp"
+#include "validation/reference/boost_qgaussian.hpp"
 
 namespace anomdiff::nlde {
 namespace {
@@ -29,7 +29,7 @@ TEST(QGaussianSampling, PassesKolmogorovSmirnovAgainstBoost) {
     std::mt19937_64 rng(seed++);
     const QGaussian g(q, 0.3, 1.7);
     const std::vector<double> draws = sample(g, rng, kSampleSize);
-    const testing::BoostQGaussian ref{q, 1.7};
+    const validation::BoostQGaussian ref{q, 1.7};
     const stats::KsResult ks =
         stats::kolmogorov_smirnov_test(draws, [&](double x) { return ref.cdf(x - 0.3); });
     std::printf("[ks] q = %-12.10g D = %.5f p = %.4f\n", q, ks.statistic, ks.p_value);
@@ -42,7 +42,7 @@ TEST(QGaussianSampling, DetectsAWrongScale) {
   // 0.1 max|x f(x)| ~ 0.03, i.e. lambda = sqrt(20000) 0.03 ~ 4, far into the rejection region.
   std::mt19937_64 rng(99);
   const std::vector<double> draws = sample(QGaussian(1.5, 0.0, 1.1), rng, kSampleSize);
-  const testing::BoostQGaussian ref{1.5, 1.0};
+  const validation::BoostQGaussian ref{1.5, 1.0};
   const stats::KsResult ks =
       stats::kolmogorov_smirnov_test(draws, [&](double x) { return ref.cdf(x); });
   EXPECT_LT(ks.p_value, kSignificance);

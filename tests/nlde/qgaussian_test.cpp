@@ -13,16 +13,16 @@
 #include <vector>
 
 #include "nlde/errors.hpp"
-#include "tests/nlde/qgaussian_reference.hpp"
 #include "tests/testing/near.hpp"
+#include "validation/reference/boost_qgaussian.hpp"
 
 namespace anomdiff::nlde {
 namespace {
 
-using testing::BoostQGaussian;
 using testing::kEps;
-using testing::q_grid;
 using testing::relative_error;
+using validation::BoostQGaussian;
+using validation::q_grid;
 
 // Standardised abscissae u = x/s, kept inside the support for q < 1 (|u| < 1/sqrt(1-q)).
 std::vector<double> abscissae(double q) {

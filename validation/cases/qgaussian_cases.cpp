@@ -4,9 +4,6 @@
 #include <gsl/gsl_integration.h>
 
 #include <algorithm>
-#include <boost/math/distributions/beta.hpp>
-#include <boost/math/distributions/normal.hpp>
-#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -15,6 +12,7 @@
 
 #include "nlde/q_maps.hpp"
 #include "nlde/qgaussian.hpp"
+#include "validation/reference/boost_qgaussian.hpp"
 
 namespace anomdiff::validation {
 
@@ -27,40 +25,11 @@ double relative_error(double actual, double expected) {
   return std::abs(actual - expected) / std::abs(expected);
 }
 
-// Boost.Math's distribution for the standardised variable of a q-Gaussian (location 0,
-// scale 1), through the equivalences of docs/qgaussian.md.
-struct Reference {
-  double q;
-  double pdf(double u) const {
-    if (q > 1.0) {
-      const double k = std::sqrt(3.0 - q);
-      return k * boost::math::pdf(boost::math::students_t((3.0 - q) / (q - 1.0)), k * u);
-    }
-    if (q == 1.0) return boost::math::pdf(boost::math::normal(0.0, std::sqrt(0.5)), u);
-    const double k = std::sqrt(1.0 - q);
-    const double a = (2.0 - q) / (1.0 - q);
-    return 0.5 * k * boost::math::pdf(boost::math::beta_distribution<>(a, a), 0.5 * (1.0 + k * u));
-  }
-  double cdf(double u) const {
-    if (q > 1.0) {
-      return boost::math::cdf(boost::math::students_t((3.0 - q) / (q - 1.0)),
-                              std::sqrt(3.0 - q) * u);
-    }
-    if (q == 1.0) return boost::math::cdf(boost::math::normal(0.0, std::sqrt(0.5)), u);
-    const double a = (2.0 - q) / (1.0 - q);
-    return boost::math::cdf(boost::math::beta_distribution<>(a, a),
-                            0.5 * (1.0 + std::sqrt(1.0 - q) * u));
-  }
-};
-
 std::vector<double> q_values() {
-  std::vector<double> qs;
   // Boost's distribution objects lose digits for |q - 1| < 1e-3 (huge shape parameters); the
   // unit tests cover that range against 50-digit arithmetic instead.
-  for (int i = 0; i <= 119; ++i) {
-    const double q = -3.0 + 0.05 * i;
-    if (std::abs(q - 1.0) >= 1e-3 || q == 1.0) qs.push_back(q);
-  }
+  std::vector<double> qs = q_grid();
+  std::erase_if(qs, [](double q) { return std::abs(q - 1.0) < 1e-3 && q != 1.0; });
   return qs;
 }
 
@@ -93,7 +62,7 @@ std::vector<Check> qgaussian_verification() {
   double worst_pdf = 0.0, worst_cdf = 0.0, worst_quantile = 0.0, worst_mass = 0.0;
   for (double q : q_values()) {
     const nlde::QGaussian g(q);
-    const Reference ref{q};
+    const BoostQGaussian ref{q, 1.0};
     const double half_width = q < 1.0 ? 1.0 / std::sqrt(1.0 - q) : 1e300;
     for (double u : {0.0, 0.3, 1.0, 2.0, 5.0}) {
       if (u >= 0.99 * half_width) continue;

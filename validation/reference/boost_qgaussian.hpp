@@ -1,6 +1,7 @@
 // Independent references for the q-Gaussian family, written with Boost.Math's distribution
 // objects (students_t, beta, normal) through the exact equivalences of nlde/qgaussian.hpp.
 // The library itself uses only special functions (incomplete beta, erfc), never these objects.
+// Shared by the nlde tests and the validation report, so that both compare with one reference.
 #pragma once
 
 #include <boost/math/distributions/beta.hpp>
@@ -9,7 +10,7 @@
 #include <cmath>
 #include <vector>
 
-namespace anomdiff::testing {
+namespace anomdiff::validation {
 
 // The q grid of the issue, [-3, 2.95] in steps of 0.05, and the points next to q = 1.
 inline std::vector<double> q_grid() {
@@ -65,4 +66,4 @@ struct BoostQGaussian {
   }
 };
 
-}  // namespace anomdiff::testing
+}  // namespace anomdiff::validation
