@@ -13,5 +13,6 @@ anomdiff_module(nlde
     mol_solver.cpp
     nlde_problem.cpp
     nlde_solve.cpp
+    manufactured_solution.cpp
   DEPENDS Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared)

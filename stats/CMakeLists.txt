@@ -22,4 +22,5 @@ anomdiff_module(stats
     qgaussian_fit.cpp
     q_gamma_link.cpp
     fit_analysis.cpp
+    interval_coverage.cpp
   DEPENDS anomdiff::nlde Eigen3::Eigen Boost::headers GSL::gsl PkgConfig::FFTW3 Threads::Threads)

@@ -203,6 +203,17 @@ std::vector<double> squared_displacement_sums_fft(std::span<const double> x, lon
   return s;
 }
 
+double squared_displacement_sums_error_bound(std::span<const double> x) {
+  if (x.empty()) return 0.0;
+  const auto n = static_cast<double>(x.size());
+  double mean = 0.0;
+  for (double v : x) mean += v / n;
+  double sum_a2 = 0.0;
+  for (double v : x) sum_a2 += (v - mean) * (v - mean);
+  const double eta = 7.0 * std::numeric_limits<double>::epsilon();  // Higham Thm 24.2
+  return 3.0 * std::log2(2.0 * n) * eta * sum_a2;
+}
+
 std::vector<double> squared_displacement_sums_direct(std::span<const double> x, long max_lag) {
   const long n = static_cast<long>(x.size());
   if (n < 1 || max_lag < 0 || max_lag >= n) {

@@ -16,8 +16,11 @@
 //   A(m) = sum_{k<N-m} a_k a_{k+m} = IFFT(|FFT(a zero-padded to >= 2N)|^2)(m).
 // Because sum_i A_i = IFFT(sum_i |FFT(a_i)|^2) for tracks padded to the same length, the
 // ensemble needs one forward FFT per track and one inverse FFT per padded length. Rounding:
-// the relative error at lag m is about eps log2(N) sum a^2 / S(m), i.e. well below 1e-10 for
-// the track lengths of our data (tested against the direct O(N^2) sum).
+// the absolute error of every S(m) is below 3 log2(2N) eta sum a^2, eta ~ 7 eps (a length-M
+// FFT has relative 2-norm error <= log2(M) eta: Higham, Accuracy and Stability of Numerical
+// Algorithms, 2nd ed., Thm 24.2; forward, |.|^2, inverse). Relative to S(m) that is ~1e-12 at
+// short lags but can be large at the longest ones, where S(m) has few terms and may be tiny
+// (squared_displacement_sums_error_bound; tested against the direct O(N^2) sum).
 #pragma once
 
 #include <Eigen/Dense>
@@ -58,6 +61,8 @@ struct MsdCurve {
                                                                 long max_lag);
 [[nodiscard]] std::vector<double> squared_displacement_sums_direct(std::span<const double> x,
                                                                    long max_lag);
+// The a priori bound above on |S_fft(m) - S(m)|, the same for every lag.
+[[nodiscard]] double squared_displacement_sums_error_bound(std::span<const double> x);
 
 // Per-track MSDs at the given lags for the tracks that cover every one of them (aging: the
 // track spans t_ref .. t_ref + max(lags); time-averaged: N_i > max(lags)), one row per track:

@@ -9,5 +9,9 @@ anomdiff_module(validation
     cases/nlde_printed_solution_case.cpp
     cases/nlde_claims_cases.cpp
     cases/nlde_verification.cpp
+    cases/stats_verification.cpp
+    cases/dem_verification.cpp
+    reference/two_disk_collision.cpp
+    reference/random_packing.cpp
   DEPENDS anomdiff::nlde anomdiff::stats anomdiff::dem GSL::gsl Boost::headers
     nlohmann_json::nlohmann_json)

@@ -7,7 +7,7 @@ anomdiff_test_suite(dem
     collision_test.cpp
     tangential_test.cpp
     silo_test.cpp
-  DEPENDS anomdiff::dem GSL::gsl OpenMP::OpenMP_CXX)
+  DEPENDS anomdiff::dem anomdiff::validation OpenMP::OpenMP_CXX)
 
 # Checkpoint/restart through the CLI, with kill -9 of a real process (bash + coreutils).
 add_test(NAME dem.restart_after_kill9

@@ -1,104 +1,20 @@
-// Two-disk head-on collision. Reference: the same contact ODE in the relative coordinate,
-//   m* xi'' = -F_n(xi, v_n = -xi'),  F_n = max(k_n xi^{3/2} + gamma_n xi', 0),  m* = m/2,
-// integrated independently with GSL's rk8pd at rtol 1e-12, the end of the contact located by
-// bisection. The simulator (dem::System: cell list, kernel, velocity Verlet) must reproduce the
-// contact time and the restitution coefficient to within its time-discretisation error.
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_odeiv2.h>
+// Two-disk head-on collision: the simulator (dem::System: cell list, kernel, velocity Verlet)
+// must reproduce the contact time and the restitution coefficient of an independent GSL
+// integration of the same contact ODE (validation/reference/two_disk_collision.hpp) to within
+// its time-discretisation error.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
-#include "dem/system.hpp"
+#include "validation/reference/two_disk_collision.hpp"
 
 namespace anomdiff::dem {
 namespace {
 
-struct Outcome {
-  double contact_time;
-  double restitution;
-  double max_energy_error;  // max |E(t) - E(0)| / E(0) during the contact (damping off)
-};
-
-struct OdeParams {
-  ContactParams c;
-  double m_eff;
-};
-
-int rhs(double /*t*/, const double y[], double dydt[], void* params) {
-  const auto* p = static_cast<const OdeParams*>(params);
-  const double xi = y[0], xidot = y[1];
-  double f = 0.0;
-  if (xi > 0.0) {
-    f = p->c.kn * xi * std::sqrt(xi) + p->c.gamma_n * xidot;
-    if (!p->c.allow_attractive) f = std::max(f, 0.0);
-  }
-  dydt[0] = xidot;
-  dydt[1] = -f / p->m_eff;
-  return GSL_SUCCESS;
-}
-
-// GSL reference: xi(0) = 0, xi'(0) = v0; the contact ends at the first xi = 0 after t = 0.
-Outcome reference(const ContactParams& c, double v0) {
-  OdeParams params{c, 0.5};
-  gsl_odeiv2_system sys{rhs, nullptr, 2, &params};
-  auto integrate = [&](double t_end, double y[2]) {
-    gsl_odeiv2_driver* d =
-        gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-7, 1e-12, 1e-12);
-    y[0] = 0.0;
-    y[1] = v0;
-    double t = 0.0;
-    const int status = gsl_odeiv2_driver_apply(d, &t, t_end, y);
-    gsl_odeiv2_driver_free(d);
-    if (status != GSL_SUCCESS) throw std::runtime_error("GSL ODE failed");
-  };
-  // March until xi < 0, then bisect on the end time.
-  double y[2];
-  double lo = 1e-6, hi = lo;
-  for (;; hi += 1e-3) {
-    integrate(hi, y);
-    if (y[0] < 0.0) break;
-    lo = hi;
-  }
-  for (int k = 0; k < 60; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    integrate(mid, y);
-    (y[0] > 0.0 ? lo : hi) = mid;
-  }
-  integrate(hi, y);
-  return {hi, -y[1] / v0, 0.0};
-}
-
-// The simulator: disks at x = -/+ 0.5 (touching), velocities +/- v0/2, no gravity.
-Outcome simulate(const ContactParams& c, double v0, double dt) {
-  System s;
-  s.contact = c;
-  s.dt = dt;
-  s.gravity = 0.0;
-  s.particles.add(-0.5, 0.0, 0.5, 1.0, 0);
-  s.particles.add(0.5, 0.0, 0.5, 1.0, 1);
-  s.particles.vx = {0.5 * v0, -0.5 * v0};
-  s.refresh_forces();
-  const double e0 = s.kinetic_energy();
-  double max_err = 0.0;
-  double t = 0.0, xi_prev = 0.0;
-  for (long step = 0; step < 10'000'000; ++step) {
-    s.step();
-    t += dt;
-    const double xi = 1.0 - (s.particles.x[1] - s.particles.x[0]);
-    const double e = s.kinetic_energy() + elastic_energy(c, s.particles, s.walls);
-    max_err = std::max(max_err, std::fabs(e - e0) / e0);
-    if (xi <= 0.0) {
-      const double t_end = t - dt * (-xi) / (xi_prev - xi);  // linear interpolation of xi(t)
-      const double v_rel = s.particles.vx[1] - s.particles.vx[0];
-      return {t_end, v_rel / v0, max_err};
-    }
-    xi_prev = xi;
-  }
-  throw std::runtime_error("collision did not end");
-}
+using validation::CollisionOutcome;
+using validation::contact_ode_collision;
+using validation::simulated_collision;
 
 constexpr double kPaperDt = 1.25e-4;
 
@@ -114,9 +30,9 @@ TEST(TwoDiskCollision, MatchesTheContactOdeWithDamping) {
   const double kSecondOrderBound = h * h;  // relative residual after Richardson extrapolation
   constexpr double kOrderTolerance = 0.1;  // the O(h^2) correction shifts the order by ~h
   for (double v0 : {0.5, 2.0, 8.0}) {
-    const Outcome ref = reference(c, v0);
-    const Outcome a = simulate(c, v0, kPaperDt);
-    const Outcome b = simulate(c, v0, kPaperDt / 2);
+    const CollisionOutcome ref = contact_ode_collision(c, v0);
+    const CollisionOutcome a = simulated_collision(c, v0, kPaperDt);
+    const CollisionOutcome b = simulated_collision(c, v0, kPaperDt / 2);
     const double ea = std::fabs(a.restitution - ref.restitution);
     const double eb = std::fabs(b.restitution - ref.restitution);
     const double ta = std::fabs(a.contact_time - ref.contact_time);
@@ -145,11 +61,11 @@ TEST(TwoDiskCollision, ConservesEnergyToSecondOrderWithoutDamping) {
   c.gamma_n = 0.0;
   c.gamma_s = 0.0;
   const double v0 = 2.0;
-  const Outcome ref = reference(c, v0);
+  const CollisionOutcome ref = contact_ode_collision(c, v0);
   double prev = 0.0;
   for (int k = 0; k < 4; ++k) {
     const double dt = kPaperDt / (1 << k);
-    const Outcome o = simulate(c, v0, dt);
+    const CollisionOutcome o = simulated_collision(c, v0, dt);
     std::printf("dt %.4e: max energy error %.3e  e = %.12f  t_c = %.10f (ref %.10f)\n", dt,
                 o.max_energy_error, o.restitution, o.contact_time, ref.contact_time);
     if (k > 0) {

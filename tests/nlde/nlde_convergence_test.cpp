@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "nlde/manufactured_solution.hpp"
 #include "nlde/mol_solver.hpp"
 #include "nlde/nlde_solve.hpp"
 #include "nlde/observed_order.hpp"
@@ -51,31 +52,8 @@ TEST_P(ExactConvergence, SecondOrderInL1AgainstExactCellAverages) {
 
 INSTANTIATE_TEST_SUITE_P(FastAndLinear, ExactConvergence, ::testing::Values(0.5, 0.8, 1.0));
 
-// Manufactured solution p = 1 + a e^(-t) cos(pi x) on [-1, 1]: smooth, positive, zero flux
-// at x = +-1 (p_x = 0 there), with the source S = p_t - D (p^nu)_xx,
-// (p^nu)_xx = nu (nu-1) p^(nu-2) p_x^2 + nu p^(nu-1) p_xx.
-struct Manufactured {
-  double nu;
-  double D = 0.5;
-  double a = 0.5;
-  [[nodiscard]] double p(double x, double t) const {
-    return 1 + a * std::exp(-t) * std::cos(M_PI * x);
-  }
-  [[nodiscard]] double source(double x, double t) const {
-    const double e = a * std::exp(-t);
-    const double v = p(x, t);
-    const double px = -M_PI * e * std::sin(M_PI * x);
-    const double pxx = -M_PI * M_PI * e * std::cos(M_PI * x);
-    const double uxx =
-        nu * (nu - 1) * std::pow(v, nu - 2) * px * px + nu * std::pow(v, nu - 1) * pxx;
-    return -e * std::cos(M_PI * x) - D * uxx;
-  }
-  // Exact cell average over [lo, hi].
-  [[nodiscard]] double average(double lo, double hi, double t) const {
-    return 1 + a * std::exp(-t) * (std::sin(M_PI * hi) - std::sin(M_PI * lo)) / (M_PI * (hi - lo));
-  }
-};
-
+// The manufactured solution of nlde/manufactured_solution.hpp (a source makes the cosine
+// profile exact), on four meshes refined by 2.
 struct ManufacturedCase {
   double nu;
   MeshKind mesh;
@@ -85,30 +63,8 @@ class ManufacturedConvergence : public ::testing::TestWithParam<ManufacturedCase
 
 TEST_P(ManufacturedConvergence, SecondOrderWithASource) {
   const ManufacturedCase c = GetParam();
-  const Manufactured m{c.nu};
   const std::vector<int> meshes = {25, 50, 100, 200};
-  std::vector<double> errors;
-  for (int n : meshes) {
-    const Grid g = make_grid({c.mesh, n, 1.0, 0.4, false});
-    MolEquation e;
-    e.nu = m.nu;
-    e.D = m.D;
-    e.source = [&m](double x, double t) { return m.source(x, t); };
-    std::vector<double> p0(n);
-    for (int i = 0; i < n; ++i) p0[i] = m.average(g.faces()[i], g.faces()[i + 1], 0.0);
-    SolverOptions o;
-    o.rtol = 1e-11;  // time error far below the finest spatial error (~1e-6)
-    o.atol = 1e-13;
-    const std::vector<double> t_out = {1.0};
-    const MolSolution s = integrate(e, g, p0, 0.0, t_out, o);
-    ASSERT_EQ(s.status, SolveStatus::success) << s.message;
-    double l1 = 0.0;
-    for (int i = 0; i < n; ++i) {
-      l1 += g.widths()[i] *
-            std::abs(s.profiles[0][i] - m.average(g.faces()[i], g.faces()[i + 1], 1.0));
-    }
-    errors.push_back(l1);
-  }
+  const std::vector<double> errors = manufactured_l1_errors({c.nu}, c.mesh, meshes);
   const double order = observed_order(meshes, errors);
   std::printf("manufactured nu = %.1f %s mesh: L1 %.3e -> %.3e, order = %.3f\n", c.nu,
               to_string(c.mesh), errors.front(), errors.back(), order);

@@ -6,72 +6,60 @@
 #include <cstdio>
 #include <functional>
 
+#include "stats/interval_coverage.hpp"
 #include "stats/synthetic_tracks.hpp"
 
 namespace anomdiff::stats {
 namespace {
 
-// Coverage of the 95% interval over kSeeds independent data sets. The number of intervals
-// that contain the truth is Binomial(kSeeds, 0.95) when the interval is calibrated: for
-// kSeeds = 300, mean 285, sd 3.77; the band [272, 298] is mean +- 3.5 sd and fails by chance
-// with p < 5e-4.
+// Coverage of the 95% interval over kSeeds independent data sets
+// (stats/interval_coverage.hpp). The number of intervals that contain the truth is
+// Binomial(kSeeds, 0.95) when the interval is calibrated; the acceptance band holds it with
+// probability 1 - kAlpha, so a calibrated interval fails this test by chance once in 1/kAlpha.
 constexpr int kSeeds = 300;
-constexpr int kCoverageLow = 272;
-constexpr int kCoverageHigh = 298;
+constexpr double kAlpha = 1e-3;
 
-struct Coverage {
-  int sandwich = 0;
-  int naive = 0;
-};
-
-Coverage coverage(const std::function<TrackSet(std::uint64_t)>& make,
-                  MsdKind kind,
-                  double truth,
-                  const std::vector<long>& lags) {
-  Coverage c;
-  for (int seed = 0; seed < kSeeds; ++seed) {
-    const TrackSet s = make(1000 + static_cast<std::uint64_t>(seed));
-    MsdOptions m;
-    m.kind = kind;
-    ExponentOptions o;
-    o.lags = lags;
-    const ExponentFit f = fit_exponent(s, Axis::kX, m, o);
-    if (f.ci_low <= truth && truth <= f.ci_high) ++c.sandwich;
-    const double t = (f.ci_high - f.gamma) / f.gamma_err;  // the same t quantile
-    if (std::abs(f.gamma - truth) <= t * f.naive_gamma_err) ++c.naive;
-  }
+ExponentCoverage coverage(const std::function<TrackSet(std::uint64_t)>& make,
+                          MsdKind kind,
+                          double truth,
+                          const std::vector<long>& lags) {
+  const ExponentCoverage c = exponent_interval_coverage(make, kind, truth, lags, kSeeds, 1000);
   std::printf("coverage of the 95%% interval, %s MSD: sandwich %d/%d, naive %d/%d\n",
-              msd_kind_name(kind), c.sandwich, kSeeds, c.naive, kSeeds);
+              msd_kind_name(kind), c.sandwich.inside, kSeeds, c.naive.inside, kSeeds);
   return c;
+}
+
+void expect_calibrated(const CoverageCount& c, const char* what) {
+  const BinomialBand band = binomial_acceptance_band(c.trials, c.nominal, kAlpha);
+  EXPECT_GE(c.inside, band.low) << what;
+  EXPECT_LE(c.inside, band.high) << what;
 }
 
 const std::vector<long> kLags = {1, 2, 3, 4, 6, 8, 11, 16};
 
 TEST(FitExponent, IntervalCoversGammaOneForBrownianMotionAtTheNominalRate) {
   for (MsdKind kind : {MsdKind::kAging, MsdKind::kTimeAveraged}) {
-    const Coverage c =
+    const ExponentCoverage c =
         coverage([](std::uint64_t seed) { return brownian_tracks(60, 33, 0.5, 1.0, seed); }, kind,
                  1.0, kLags);
-    EXPECT_GE(c.sandwich, kCoverageLow) << msd_kind_name(kind);
-    EXPECT_LE(c.sandwich, kCoverageHigh) << msd_kind_name(kind);
+    expect_calibrated(c.sandwich, msd_kind_name(kind));
   }
 }
 
 TEST(FitExponent, IntervalCoversFourThirdsForFractionalBrownianMotion) {
-  const Coverage c =
+  const ExponentCoverage c =
       coverage([](std::uint64_t seed) { return fbm_tracks(60, 33, 2.0 / 3.0, 1.0, 1.0, seed); },
                MsdKind::kAging, 4.0 / 3.0, kLags);
-  EXPECT_GE(c.sandwich, kCoverageLow);
-  EXPECT_LE(c.sandwich, kCoverageHigh);
+  expect_calibrated(c.sandwich, "fBm, H = 2/3");
 }
 
 TEST(FitExponent, NaiveErrorsThatIgnoreTheLagCorrelationUnderCover) {
   // The aging MSDs of one track at different lags share the same path: treating the lags as
   // independent makes the interval too narrow. Its coverage must fall below the calibrated band.
-  const Coverage c =
+  const ExponentCoverage c =
       coverage([](std::uint64_t seed) { return brownian_tracks(60, 33, 0.5, 1.0, seed); },
                MsdKind::kAging, 1.0, kLags);
-  EXPECT_LT(c.naive, kCoverageLow);
+  EXPECT_LT(c.naive.inside, binomial_acceptance_band(kSeeds, 0.95, kAlpha).low);
 }
 
 TEST(FitExponent, BallisticMotionHasGammaTwoToRounding) {

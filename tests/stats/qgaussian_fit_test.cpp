@@ -8,6 +8,7 @@
 
 #include "nlde/qgaussian.hpp"
 #include "nlde/qgaussian_sampling.hpp"
+#include "stats/interval_coverage.hpp"
 #include "tests/testing/near.hpp"
 
 namespace anomdiff::stats {
@@ -70,26 +71,19 @@ TEST(FitQGaussianMl, RecoversQLocationAndScaleForQBelowAtAndAboveOne) {
   }
 }
 
-// Calibration of the observed-information error: over kSeeds data sets the truth lies within
-// +-2 SE in 95.45% of them if the SE is right. The count is Binomial(kSeeds, 0.9545): for
-// kSeeds = 200, mean 190.9, sd 2.95; the band [181, 200] is -3.4 sd .. +3.1 sd (p < 1e-3).
+// Calibration of the observed-information error (stats/interval_coverage.hpp): over kSeeds
+// data sets the truth lies within +-2 SE in 95.45% of them if the SE is right. The count is
+// Binomial(kSeeds, 0.9545); a calibrated SE leaves the acceptance band with probability kAlpha.
 TEST(FitQGaussianMl, StandardErrorsAreCalibrated) {
   constexpr int kSeeds = 200;
-  constexpr int kLow = 181;
-  constexpr int kHigh = 200;
+  constexpr double kAlpha = 1e-3;
   for (double q : {0.5, 1.0, 1.5, 2.0}) {
-    int inside = 0;
-    for (int seed = 0; seed < kSeeds; ++seed) {
-      const std::vector<double> x = draw(q, 0.0, 1.0, 2000, 500 + static_cast<std::uint64_t>(seed));
-      QFitOptions o;
-      o.goodness_of_fit = false;
-      const QGaussianFit f = fit_qgaussian_ml(x, o);
-      if (std::abs(f.q - q) <= 2.0 * f.q_err) ++inside;
-    }
-    std::printf("q = %.1f: truth within +-2 SE in %d/%d data sets of 2000 points\n", q, inside,
-                kSeeds);
-    EXPECT_GE(inside, kLow) << q;
-    EXPECT_LE(inside, kHigh) << q;
+    const CoverageCount c = q_error_coverage(q, 2000, kSeeds, 2.0, 500);
+    const BinomialBand band = binomial_acceptance_band(c.trials, c.nominal, kAlpha);
+    std::printf("q = %.1f: truth within +-2 SE in %d/%d data sets of 2000 points (band %d..%d)\n",
+                q, c.inside, kSeeds, band.low, band.high);
+    EXPECT_GE(c.inside, band.low) << q;
+    EXPECT_LE(c.inside, band.high) << q;
   }
 }
 

@@ -1,5 +1,6 @@
 #include "validation/cases/nlde_claims_cases.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -31,23 +32,18 @@ double unit_variance_l1(const nlde::NldeOutput& out, double q_reference) {
 
 }  // namespace
 
-Claim claim_msd_scaling(bool full) {
-  Claim claim;
-  claim.id = 1;
-  claim.claim = "for the NLDE, <x^2> ~ t^(2/(3-q)) (Sec. 4, after Zanette 1999)";
-  // The accuracy target for the measured exponent; the solver's own tests show the
-  // discretisation error of <x^2> is ~1e-5 at these meshes, so a correct scaling passes by far.
-  constexpr double kTolerance = 1e-3;
-  const double t_last = full ? 1e4 : 1e2;
-  std::string result =
-      "gamma measured (exact 2/(3-q)) from t = 1 to " + format("%.0f", t_last, 0, 0) + ":";
-  double worst = 0.0;
-  bool all_ran = true;
+// The accuracy target for the measured exponent; the solver's own tests show the
+// discretisation error of <x^2> is ~1e-5 at these meshes, so a correct scaling passes by far.
+constexpr double kGammaTolerance = 1e-3;
+
+GammaTable nlde_gamma_table(bool full) {
+  GammaTable table;
+  table.t_last = full ? 1e4 : 1e2;
   for (double q : {-1.0, 0.0, 0.5, 1.0, 1.2, 1.5}) {
     nlde::NldeProblem problem;
     problem.nu = 2.0 - q;
     problem.t0 = 1.0;
-    problem.times = {t_last};
+    problem.times = {table.t_last};
     problem.cells = full ? 1600 : 400;
     // Even data on the half line; the sinh mesh resolves sigma(t0) and sigma(t_last) alike
     // (a uniform mesh sized for t_last under-resolves t0 and biases gamma by ~3e-3).
@@ -56,13 +52,52 @@ Claim claim_msd_scaling(bool full) {
     nlde::SolverOptions options;
     options.rtol = 1e-10;  // time error far below the ~1e-5 spatial error of <x^2>
     const nlde::NldeResult r = nlde::solve(problem, options);
-    if (r.status != nlde::SolveStatus::success) {
+    GammaRow row;
+    row.q = q;
+    row.solved = r.status == nlde::SolveStatus::success;
+    row.message = r.message;
+    row.gamma_measured = r.gamma_measured;
+    row.gamma_exact = r.gamma_exact;
+    table.rows.push_back(row);
+  }
+  return table;
+}
+
+std::vector<Check> nlde_gamma_checks(const GammaTable& table) {
+  std::vector<Check> checks;
+  for (const GammaRow& row : table.rows) {
+    Check c;
+    c.section = "NLDE solver";
+    c.name = format("gamma(q) from <x^2>(t), t = 1 to %.0f, q = %g", table.t_last, row.q, 0);
+    c.reference = format("2/(3-q) = %.6f", row.gamma_exact, 0, 0);
+    c.measured = row.solved ? std::abs(row.gamma_measured - row.gamma_exact) : std::nan("");
+    c.tolerance = kGammaTolerance;
+    c.basis = "the issue's 1e-3 on gamma; |gamma - 2/(3-q)| decides";
+    c.digits = row.solved ? std::clamp(-std::log10(std::max(c.measured, 1e-16) / row.gamma_exact),
+                                       0.0, 15.9)
+                          : 0.0;
+    c.verdict = row.solved && c.measured <= kGammaTolerance ? Verdict::kHolds : Verdict::kFails;
+    checks.push_back(c);
+  }
+  return checks;
+}
+
+Claim claim_msd_scaling(const GammaTable& table) {
+  Claim claim;
+  claim.id = 1;
+  claim.claim = "for the NLDE, <x^2> ~ t^(2/(3-q)) (Sec. 4, after Zanette 1999)";
+  std::string result =
+      "gamma measured (exact 2/(3-q)) from t = 1 to " + format("%.0f", table.t_last, 0, 0) + ":";
+  double worst = 0.0;
+  bool all_ran = true;
+  for (const GammaRow& row : table.rows) {
+    if (!row.solved) {
       all_ran = false;
-      result += " q = " + format("%g", q, 0, 0) + ": solver failed (" + r.message + ");";
+      result += " q = " + format("%g", row.q, 0, 0) + ": solver failed (" + row.message + ");";
       continue;
     }
-    worst = std::max(worst, std::abs(r.gamma_measured - r.gamma_exact));
-    result += format(" q = %g: %.6f (%.6f);", q, r.gamma_measured, r.gamma_exact);
+    worst = std::max(worst, std::abs(row.gamma_measured - row.gamma_exact));
+    result += format(" q = %g: %.6f (%.6f);", row.q, row.gamma_measured, row.gamma_exact);
   }
   result += format(" worst |difference| = %.1e", worst, 0, 0);
   claim.result = result;
@@ -70,13 +105,15 @@ Claim claim_msd_scaling(bool full) {
     claim.verdict = Verdict::kInconclusive;
     claim.reason = "a solve failed; see the result";
   } else {
-    claim.verdict = worst <= kTolerance ? Verdict::kHolds : Verdict::kFails;
+    claim.verdict = worst <= kGammaTolerance ? Verdict::kHolds : Verdict::kFails;
     claim.reason =
         "agreement within 1e-3 at every q (the solution is self-similar with "
         "sigma ~ t^(1/(3-q)), docs/nlde_exact_solution.md)";
   }
   return claim;
 }
+
+Claim claim_msd_scaling(bool full) { return claim_msd_scaling(nlde_gamma_table(full)); }
 
 Claim claim_tends_to_gaussian(bool full) {
   Claim claim;

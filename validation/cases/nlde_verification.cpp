@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
 
+#include "nlde/manufactured_solution.hpp"
 #include "nlde/nlde_solve.hpp"
 #include "nlde/observed_order.hpp"
 
@@ -53,6 +55,35 @@ std::vector<Check> nlde_verification() {
     c.section = section;
     c.name = nu_label("observed L1 order, 50..400 cells", nu);
     c.reference = "2 (second-order finite volumes), exact cell averages";
+    c.measured = order;
+    c.tolerance = 0.1;
+    c.basis = "the issue's 2 +- 0.1; measured |order - 2| decides";
+    c.digits = std::isfinite(order)
+                   ? std::clamp(-std::log10(std::abs(order - 2.0) / 2.0), 0.0, 15.9)
+                   : 0.0;
+    c.verdict =
+        std::isfinite(order) && std::abs(order - 2.0) <= 0.1 ? Verdict::kHolds : Verdict::kFails;
+    checks.push_back(c);
+  }
+  // The manufactured solution (tests/nlde/nlde_convergence_test.cpp): order 2 with a source,
+  // porous-medium exponents included, without the exact solution's front.
+  const std::pair<double, nlde::MeshKind> manufactured[] = {{0.5, nlde::MeshKind::uniform},
+                                                            {1.0, nlde::MeshKind::sinh},
+                                                            {2.0, nlde::MeshKind::uniform},
+                                                            {3.0, nlde::MeshKind::sinh}};
+  for (const auto& [nu, mesh] : manufactured) {
+    const std::vector<int> cells = {25, 50, 100, 200};
+    double order = std::numeric_limits<double>::quiet_NaN();
+    try {
+      order = nlde::observed_order(cells, nlde::manufactured_l1_errors({nu}, mesh, cells));
+    } catch (const std::exception&) {
+      // a failed solve leaves the order NaN: the check fails below
+    }
+    Check c;
+    c.section = section;
+    c.name = nu_label("observed L1 order, manufactured solution, 25..200 cells", nu) + ", " +
+             nlde::to_string(mesh) + " mesh";
+    c.reference = "2, exact cell averages of p = 1 + e^-t cos(pi x)/2 with its source";
     c.measured = order;
     c.tolerance = 0.1;
     c.basis = "the issue's 2 +- 0.1; measured |order - 2| decides";

@@ -1,0 +1,83 @@
+#include "stats/interval_coverage.hpp"
+
+#include <boost/math/distributions/binomial.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <cmath>
+#include <random>
+
+#include "nlde/errors.hpp"
+#include "nlde/qgaussian.hpp"
+#include "nlde/qgaussian_sampling.hpp"
+#include "stats/anomalous_exponent.hpp"
+#include "stats/qgaussian_fit.hpp"
+
+namespace anomdiff::stats {
+
+BinomialBand binomial_acceptance_band(int trials, double nominal, double alpha) {
+  constexpr const char* kWhere = "binomial_acceptance_band";
+  if (trials < 1) throw InvalidParameter(kWhere, "trials", trials, "must be >= 1");
+  if (!(nominal > 0.0 && nominal < 1.0))
+    throw InvalidParameter(kWhere, "nominal", nominal, "must lie in (0, 1)");
+  if (!(alpha > 0.0 && alpha < 1.0))
+    throw InvalidParameter(kWhere, "alpha", alpha, "must lie in (0, 1)");
+  // The tightest equal-tail band: low is the smallest k with P(X <= k) > alpha/2 (so that
+  // P(X < low) <= alpha/2), high the largest k with P(X >= k) > alpha/2. Boost's outward-
+  // rounded quantiles give a start at most one step away.
+  using boost::math::policies::discrete_quantile;
+  using boost::math::policies::integer_round_outwards;
+  using Policy = boost::math::policies::policy<discrete_quantile<integer_round_outwards>>;
+  const boost::math::binomial_distribution<double, Policy> b(trials, nominal);
+  const double tail = alpha / 2;
+  BinomialBand band;
+  band.low = static_cast<int>(boost::math::quantile(b, tail));
+  while (band.low < trials && boost::math::cdf(b, band.low) <= tail) ++band.low;
+  band.high = static_cast<int>(boost::math::quantile(boost::math::complement(b, tail)));
+  while (band.high > 0 && boost::math::cdf(boost::math::complement(b, band.high - 1)) <= tail)
+    --band.high;
+  return band;
+}
+
+ExponentCoverage exponent_interval_coverage(const std::function<TrackSet(std::uint64_t)>& make,
+                                            MsdKind kind,
+                                            double truth,
+                                            std::span<const long> lags,
+                                            int trials,
+                                            std::uint64_t first_seed) {
+  ExponentCoverage c;
+  c.sandwich.trials = c.naive.trials = trials;
+  for (int k = 0; k < trials; ++k) {
+    const TrackSet s = make(first_seed + static_cast<std::uint64_t>(k));
+    MsdOptions m;
+    m.kind = kind;
+    m.threads = 1;  // the trials are small; threads would only add overhead
+    ExponentOptions o;
+    o.lags.assign(lags.begin(), lags.end());
+    const ExponentFit f = fit_exponent(s, Axis::kX, m, o);
+    c.sandwich.nominal = c.naive.nominal = f.level;
+    if (f.ci_low <= truth && truth <= f.ci_high) ++c.sandwich.inside;
+    const double t = (f.ci_high - f.gamma) / f.gamma_err;  // the interval's own t quantile
+    if (std::abs(f.gamma - truth) <= t * f.naive_gamma_err) ++c.naive.inside;
+  }
+  return c;
+}
+
+CoverageCount q_error_coverage(
+    double q, std::size_t n, int trials, double k_sigma, std::uint64_t first_seed) {
+  CoverageCount c;
+  c.trials = trials;
+  const boost::math::normal standard;
+  c.nominal = 2.0 * boost::math::cdf(standard, k_sigma) - 1.0;
+  const nlde::QGaussian law(q, 0.0, 1.0);
+  for (int k = 0; k < trials; ++k) {
+    std::mt19937_64 rng(first_seed + static_cast<std::uint64_t>(k));
+    const std::vector<double> x = nlde::sample(law, rng, n);
+    QFitOptions o;
+    o.goodness_of_fit = false;  // only q and its error are needed
+    o.threads = 1;
+    const QGaussianFit f = fit_qgaussian_ml(x, o);
+    if (std::abs(f.q - q) <= k_sigma * f.q_err) ++c.inside;
+  }
+  return c;
+}
+
+}  // namespace anomdiff::stats
