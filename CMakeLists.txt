@@ -23,6 +23,28 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# MPI for `anomdiff campaign` under mpirun (validation/campaign/campaign_mpi.cpp); without it the
+# campaign spreads its runs over local processes and the MPI test is not registered.
+set(ANOMDIFF_MPI AUTO CACHE STRING "Build the campaign with MPI (OpenMPI): AUTO, ON or OFF")
+set_property(CACHE ANOMDIFF_MPI PROPERTY STRINGS AUTO ON OFF)
+set(ANOMDIFF_HAVE_MPI OFF)
+if(ANOMDIFF_MPI STREQUAL "OFF")
+  message(STATUS "anomdiff: ANOMDIFF_MPI=OFF: campaign without MPI; the MPI test is not registered")
+else()
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (OpenMPI's C++ bindings warn under -Wextra)
+  if(ANOMDIFF_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    find_package(MPI COMPONENTS CXX)
+  endif()
+  if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    set(ANOMDIFF_HAVE_MPI ON)
+    message(STATUS "anomdiff: campaign built with MPI ${MPI_CXX_VERSION} (${MPIEXEC_EXECUTABLE})")
+  else()
+    message(STATUS "anomdiff: MPI not found (install libopenmpi-dev openmpi-bin): campaign "
+      "without MPI; the MPI test campaign.mpi_merge is NOT registered")
+  endif()
+endif()
 
 # --- warnings and sanitizers, applied to every target of ours through one interface library ---
 add_library(anomdiff_build_flags INTERFACE)

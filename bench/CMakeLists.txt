@@ -12,3 +12,7 @@ target_link_libraries(stats_bench PRIVATE anomdiff_build_flags anomdiff::stats)
 # root: build/<dir>/bench/nlde_bench workprecision | scaling.
 add_executable(nlde_bench nlde_bench.cpp)
 target_link_libraries(nlde_bench PRIVATE anomdiff_build_flags anomdiff::nlde)
+
+# anomdiff-only quick timing of the silo discharge steps, with a state hash (bit-identity).
+add_executable(dem_step_bench dem_step_bench.cpp)
+target_link_libraries(dem_step_bench PRIVATE anomdiff_build_flags anomdiff::dem)

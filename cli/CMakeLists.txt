@@ -22,7 +22,8 @@ add_executable(anomdiff
   nlde_command.cpp
   fit_command.cpp
   silo_command.cpp
-  validate_command.cpp)
+  validate_command.cpp
+  campaign_command.cpp)
 target_include_directories(anomdiff PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(anomdiff PRIVATE
   anomdiff::nlde anomdiff::stats anomdiff::dem anomdiff::validation

@@ -27,7 +27,7 @@ constexpr int kInterrupted = 130;
 struct SiloArgs {
   dem::SiloConfig config;
   std::vector<double> window;  // W H [centre_y]
-  std::string out, resume, json, lever_arm = "radius";
+  std::string out, resume, json, lever_arm = "radius", prepare_pile, from_pile;
   bool no_reinsert = false, no_png = false, no_dump = false;
 };
 
@@ -48,8 +48,39 @@ void apply(SiloArgs& a, const CLI::App& cmd) {
   if (a.no_png) c.output.png = false;
 }
 
+// --prepare-pile FILE: fill and settle only, write the pile; no output directory.
+void prepare(SiloArgs& a, const CLI::App& cmd) {
+  for (const char* other : {"--out", "--resume", "--from-pile"}) {
+    if (cmd.count(other) > 0) {
+      throw std::invalid_argument(std::string("--prepare-pile: ") + other +
+                                  " does not apply (a pile is prepared without a run)");
+    }
+  }
+  apply(a, cmd);
+  nlohmann::json r = dem::prepare_pile(a.config, a.prepare_pile);
+  r["pile"] = a.prepare_pile;
+  if (!a.json.empty()) {
+    AtomicOutput out(a.json);
+    out.stream() << r.dump(2) << '\n';
+    out.commit();
+  }
+  if (!a.config.output.quiet) {
+    std::printf("silo: pile %s: %d grains, seed %s, prepared for %.2f tau, settled %s\n",
+                a.prepare_pile.c_str(), a.config.silo.grains, r["seed"].dump().c_str(),
+                r["preparation_time"].get<double>(), r["settled"].get<bool>() ? "yes" : "no");
+  }
+}
+
 void run(SiloArgs& a, const CLI::App& cmd) {
+  if (!a.prepare_pile.empty()) {
+    prepare(a, cmd);
+    return;
+  }
   dem::RunSiloOptions opt;
+  if (!a.resume.empty() && !a.from_pile.empty()) {
+    throw std::invalid_argument("--from-pile: not with --resume (the run's checkpoint has it)");
+  }
+  opt.from_pile = a.from_pile;
   if (!a.resume.empty()) {
     if (!a.out.empty() && a.out != a.resume) {
       throw std::invalid_argument("--out " + a.out + " differs from --resume " + a.resume);
@@ -92,6 +123,7 @@ void run(SiloArgs& a, const CLI::App& cmd) {
         a.config.protocol.max_preparation_time);
     set("--settle-ke", again.config.protocol.settle_ke_per_grain,
         a.config.protocol.settle_ke_per_grain);
+    set("--floor-spacing", again.config.silo.floor_spacing, a.config.silo.floor_spacing);
     apply(again, cmd);
     a.config = again.config;
   } else {
@@ -162,6 +194,13 @@ void add_silo_command(CLI::App& app) {
   cmd->add_flag("--no-reinsert", args->no_reinsert, "remove grains that leave instead");
   cmd->add_flag("--no-lammps-dump", args->no_dump, "skip trajectories.lammpstrj");
   cmd->add_flag("--no-png", args->no_png, "skip the gnuplot heat map");
+  cmd->add_option("--floor-spacing", c.silo.floor_spacing,
+                  "floor grains every this many d; (D + 1)/2 must be a multiple of it")
+      ->capture_default_str();
+  cmd->add_option("--prepare-pile", args->prepare_pile,
+                  "only fill and settle (outlet closed) and write the pile to this file");
+  cmd->add_option("--from-pile", args->from_pile,
+                  "skip the preparation: open the outlet of this pile (same settings)");
   cmd->callback([args, cmd]() { run(*args, *cmd); });
 }
 

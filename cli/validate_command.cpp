@@ -16,14 +16,20 @@ struct ValidateArgs {
   bool full = false;
   std::string out_dir = "validation-report";
   unsigned long long seed = validation::ValidationOptions{}.seed;
+  std::string campaign_dir;
+  int jobs = validation::ValidationOptions{}.jobs;
+  bool no_verification = false;
 };
 
 void run_validate(const ValidateArgs& args) {
   validation::ValidationOptions options;
   options.full = args.full;
   options.seed = args.seed;
-  const validation::Report report = validation::run_validation(options);
-  validation::write_report(report, args.out_dir);
+  options.out_dir = args.out_dir;
+  options.campaign_dir = args.campaign_dir;
+  options.jobs = args.jobs;
+  options.verification = !args.no_verification;
+  const validation::Report report = validation::validate(options);
   std::printf("%-4s %-13s %s\n", "id", "verdict", "claim");
   for (const validation::Claim& claim : report.claims) {
     std::printf("%-4d %-13s %s\n", claim.id, std::string(to_string(claim.verdict)).c_str(),
@@ -48,6 +54,13 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--out", args->out_dir, "report directory (report.md, claims.json, ...)")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of every stochastic case")->capture_default_str();
+  cmd->add_option("--campaign", args->campaign_dir,
+                  "analyse the silo runs in this directory (a campaign, or `anomdiff silo` "
+                  "output directories) instead of running the campaign");
+  cmd->add_option("--jobs", args->jobs, "local processes for the campaign's runs")
+      ->capture_default_str();
+  cmd->add_flag("--no-verification", args->no_verification,
+                "only the paper's claims (e.g. re-analysing a campaign with --campaign)");
   cmd->callback([args] { run_validate(*args); });
 }
 

@@ -15,4 +15,8 @@ anomdiff_module(dem
     silo_outputs.cpp
     checkpoint.cpp
     run_silo.cpp
+    flow_intermittency.cpp
+    pile.cpp
+    velocity_field_plot.cpp
+    velocity_field_average.cpp
   DEPENDS OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

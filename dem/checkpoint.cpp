@@ -15,7 +15,7 @@ namespace anomdiff::dem {
 namespace {
 
 constexpr char kMagic[8] = {'A', 'N', 'D', 'M', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: exit ids, exits.csv, sample displacements, pile rows
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -109,6 +109,7 @@ std::string serialize(const Checkpoint& c) {
   w.put_vector(s.walls.radius);
   w.put_vector(s.walls.group);
   w.put_vector(s.exit_times);
+  w.put_vector(s.exit_ids);
   const auto& o = c.outputs;
   w.put(o.window_x0);
   w.put(o.window_y0);
@@ -118,6 +119,15 @@ std::string serialize(const Checkpoint& c) {
   w.put_vector(o.field_sum_vy);
   w.put_vector(o.field_count);
   w.put_vector(o.file_sizes);
+  w.put(o.exits_written);
+  w.put_vector(o.prev_x);
+  w.put_vector(o.prev_y);
+  w.put_vector(o.prev_id);
+  w.put(o.disp_sum_all);
+  w.put(o.disp_sum_stationary);
+  w.put(o.disp_pairs_all);
+  w.put(o.disp_pairs_stationary);
+  w.put_string(c.energy_rows);
   w.put(c.wall_seconds);
   w.put(c.discharge_wall_steps);
   w.put(c.discharge_wall_seconds);
@@ -147,10 +157,14 @@ std::optional<Checkpoint> deserialize(const std::string& bytes) {
       r.get(s.next_id) && r.get(s.rng) &&
       for_each_array(s.particles, [&](auto& v) { return r.get_vector(v); }) &&
       r.get_vector(s.walls.x) && r.get_vector(s.walls.y) && r.get_vector(s.walls.radius) &&
-      r.get_vector(s.walls.group) && r.get_vector(s.exit_times) && r.get(o.window_x0) &&
-      r.get(o.window_y0) && r.get(o.field_nx) && r.get(o.field_ny) && r.get(o.field_y_top) &&
-      r.get_vector(o.field_sum_vy) && r.get_vector(o.field_count) && r.get_vector(o.file_sizes) &&
-      r.get(c.wall_seconds) && r.get(c.discharge_wall_steps) && r.get(c.discharge_wall_seconds);
+      r.get_vector(s.walls.group) && r.get_vector(s.exit_times) && r.get_vector(s.exit_ids) &&
+      r.get(o.window_x0) && r.get(o.window_y0) && r.get(o.field_nx) && r.get(o.field_ny) &&
+      r.get(o.field_y_top) && r.get_vector(o.field_sum_vy) && r.get_vector(o.field_count) &&
+      r.get_vector(o.file_sizes) && r.get(o.exits_written) && r.get_vector(o.prev_x) &&
+      r.get_vector(o.prev_y) && r.get_vector(o.prev_id) && r.get(o.disp_sum_all) &&
+      r.get(o.disp_sum_stationary) && r.get(o.disp_pairs_all) && r.get(o.disp_pairs_stationary) &&
+      r.get_string(c.energy_rows) && r.get(c.wall_seconds) && r.get(c.discharge_wall_steps) &&
+      r.get(c.discharge_wall_seconds);
   if (!ok) return std::nullopt;
   s.settled = settled != 0;
   return c;
@@ -158,6 +172,13 @@ std::optional<Checkpoint> deserialize(const std::string& bytes) {
 
 void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& c) {
   write_rotating(dir / "checkpoint.bin", dir / "checkpoint.prev.bin", serialize(c));
+}
+
+std::optional<Checkpoint> read_checkpoint_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return deserialize(bytes);
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& dir) {

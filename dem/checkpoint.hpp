@@ -18,6 +18,8 @@ struct Checkpoint {
   std::string config_json;  // the run's effective configuration (config.json's content)
   SiloSimulation::State simulation;
   SiloOutputs::State outputs;
+  // A prepared pile (dem/pile.hpp) only: the preparation's rows of kinetic_energy.csv.
+  std::string energy_rows;
   double wall_seconds = 0.0;  // wall clock spent so far (only for timing.json)
   long discharge_wall_steps = 0;
   double discharge_wall_seconds = 0.0;
@@ -28,6 +30,8 @@ struct Checkpoint {
 [[nodiscard]] std::optional<Checkpoint> deserialize(const std::string& bytes);
 
 void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& c);
+// One file; nullopt if it is missing, truncated, corrupted or of another version.
+[[nodiscard]] std::optional<Checkpoint> read_checkpoint_file(const std::filesystem::path& file);
 // The newest valid checkpoint in dir (checkpoint.bin, else checkpoint.prev.bin); throws
 // std::invalid_argument naming the directory if there is none.
 [[nodiscard]] Checkpoint read_checkpoint(const std::filesystem::path& dir);

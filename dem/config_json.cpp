@@ -22,6 +22,7 @@ nlohmann::json to_json(const SiloConfig& c) {
                {"width", c.silo.width},
                {"orifice", c.silo.orifice},
                {"wall_grain_diameter", c.silo.wall_grain_diameter},
+               {"floor_spacing", c.silo.floor_spacing},
                {"polydispersity", c.silo.polydispersity},
                {"density", c.silo.density}};
   j["protocol"] = {{"seed", c.protocol.seed},
@@ -79,6 +80,7 @@ SiloConfig config_from_json(const nlohmann::json& j) {
   c.silo.width = get<double>(j, "silo", "width");
   c.silo.orifice = get<double>(j, "silo", "orifice");
   c.silo.wall_grain_diameter = get<double>(j, "silo", "wall_grain_diameter");
+  c.silo.floor_spacing = get<double>(j, "silo", "floor_spacing");
   c.silo.polydispersity = get<double>(j, "silo", "polydispersity");
   c.silo.density = get<double>(j, "silo", "density");
   c.protocol.seed = get<std::uint64_t>(j, "protocol", "seed");

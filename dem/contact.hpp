@@ -33,8 +33,10 @@ struct ContactForce {
   double fn = p.kn * xi * std::sqrt(xi) - p.gamma_n * vn;
   if (!p.allow_attractive) fn = std::max(fn, 0.0);
   const double magnitude = std::min(p.mu * std::fabs(fn), p.gamma_s * std::fabs(vs));
-  // vs == 0 gives no tangential force (sign(0) = 0), as in LAMMPS's vrel == 0 branch.
-  const double ft = vs > 0.0 ? -magnitude : (vs < 0.0 ? magnitude : 0.0);
+  // -magnitude sign(vs) without a branch. vs = +-0 gives magnitude = +0, so F_t = -+0: no
+  // tangential force (sign(0) = 0), as in LAMMPS's vrel == 0 branch. (The sign of a zero never
+  // shows: every force sum starts at +0, and +0 + -0 = +0.)
+  const double ft = std::copysign(magnitude, -vs);
   return {fn, ft};
 }
 

@@ -1,6 +1,7 @@
 #include "dem/forces.hpp"
 
 #include <cmath>
+#include <span>
 
 #include "dem/contact.hpp"
 
@@ -10,6 +11,7 @@ namespace {
 
 struct PairResult {
   double fx, fy, torque;  // on grain i
+  double ft, xi;          // F_t and the overlap, for the torque on j
 };
 
 // One contact seen from grain i: j has position (xj, yj), velocity (vxj, vyj), spin wj,
@@ -47,16 +49,25 @@ inline bool pair_force(const ContactParams& c,
   out.fx = f.normal * nx + f.tangential * sx;
   out.fy = f.normal * ny + f.tangential * sy;
   out.torque = torque_arm(c.lever_arm, ri, xi) * f.tangential;
+  out.ft = f.tangential;
+  out.xi = xi;
   return true;
 }
 
-}  // namespace
-
-void compute_forces(const ContactParams& c,
-                    Particles& p,
-                    const WallGrains& w,
-                    const NeighborList& list) {
+void forces_impl(const ContactParams& c,
+                 Particles& p,
+                 const WallGrains& w,
+                 const NeighborList& list,
+                 PairForces& scratch,
+                 bool kick,
+                 double dt,
+                 double gravity) {
   const std::size_t n = p.size();
+  const std::size_t pairs = list.pair_count();
+  scratch.resize(pairs);
+  PairForce* pf = scratch.data();
+  const int* first = list.pair_first().data();
+  const int* second = list.pair_second().data();
   const double* x = p.x.data();
   const double* y = p.y.data();
   const double* vx = p.vx.data();
@@ -69,30 +80,95 @@ void compute_forces(const ContactParams& c,
   double* fx = p.fx.data();
   double* fy = p.fy.data();
   double* tq = p.torque.data();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    double sfx = 0.0, sfy = 0.0, stq = 0.0;
-    PairResult pr;
-    for (int j : list.mobile_neighbors(i)) {
-      if (pair_force(c, x[i], y[i], vx[i], vy[i], om[i], rad[i], x[j], y[j], vx[j], vy[j], om[j],
-                     rad[j], pr)) {
-        sfx += pr.fx;
-        sfy += pr.fy;
-        stq += pr.torque;
+  double* kvx = p.vx.data();
+  double* kvy = p.vy.data();
+  double* kom = p.omega.data();
+  const double* im = p.inv_mass.data();
+  const double* ii = p.inv_inertia.data();
+  const double h = 0.5 * dt;
+  const ContactParams cp = c;  // a local copy: the stores to pf cannot alias it
+  const PairInputs in{x, y, vx, vy, om, rad};
+#pragma omp parallel
+  {
+    // Blocks of two pairs (dem/pair_kernel.hpp); the last block may hold one.
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < (pairs + 1) / 2; ++b) {
+      const std::size_t k = 2 * b;
+#if defined(__SSE2__)
+      if (k + 1 < pairs) {
+        half_pair_force_x2(cp, in, first[k], second[k], first[k + 1], second[k + 1], pf + k);
+        continue;
+      }
+#endif
+      pf[k] = half_pair_force(cp, in, first[k], second[k]);
+      if (k + 1 < pairs) pf[k + 1] = half_pair_force(cp, in, first[k + 1], second[k + 1]);
+    }
+    // (implicit barrier: every pair is evaluated before any grain sums)
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      double sfx = 0.0, sfy = 0.0, stq = 0.0;
+      const std::span<const int> index = list.mobile_pair_index(i);
+      const int lower = list.lower_count(i);
+      const int count = static_cast<int>(index.size());
+      for (int m = 0; m < lower; ++m) {  // j < i: i is the pair's second grain
+        const PairForce& f = pf[index[m]];
+        sfx -= f.fx;
+        sfy -= f.fy;
+        stq += f.torque_second;
+      }
+      for (int m = lower; m < count; ++m) {  // j > i: i is the first
+        const PairForce& f = pf[index[m]];
+        sfx += f.fx;
+        sfy += f.fy;
+        stq += f.torque_first;
+      }
+      PairResult pr;
+      for (int j : list.wall_neighbors(i)) {
+        if (pair_force(c, x[i], y[i], vx[i], vy[i], om[i], rad[i], wx[j], wy[j], 0.0, 0.0, 0.0,
+                       wr[j], pr)) {
+          sfx += pr.fx;
+          sfy += pr.fy;
+          stq += pr.torque;
+        }
+      }
+      fx[i] = sfx;
+      fy[i] = sfy;
+      tq[i] = stq;
+      if (kick) {  // half_kick, dem/integrator.cpp, operation for operation
+        kvx[i] += h * (fx[i] * im[i]);
+        kvy[i] += h * (fy[i] * im[i] - gravity);
+        kom[i] += h * (tq[i] * ii[i]);
       }
     }
-    for (int j : list.wall_neighbors(i)) {
-      if (pair_force(c, x[i], y[i], vx[i], vy[i], om[i], rad[i], wx[j], wy[j], 0.0, 0.0, 0.0, wr[j],
-                     pr)) {
-        sfx += pr.fx;
-        sfy += pr.fy;
-        stq += pr.torque;
-      }
-    }
-    fx[i] = sfx;
-    fy[i] = sfy;
-    tq[i] = stq;
   }
+}
+
+}  // namespace
+
+void compute_forces(const ContactParams& c,
+                    Particles& p,
+                    const WallGrains& w,
+                    const NeighborList& list,
+                    PairForces& scratch) {
+  forces_impl(c, p, w, list, scratch, false, 0.0, 0.0);
+}
+
+void compute_forces(const ContactParams& c,
+                    Particles& p,
+                    const WallGrains& w,
+                    const NeighborList& list) {
+  PairForces scratch;
+  compute_forces(c, p, w, list, scratch);
+}
+
+void compute_forces_and_half_kick(const ContactParams& c,
+                                  Particles& p,
+                                  const WallGrains& w,
+                                  const NeighborList& list,
+                                  PairForces& scratch,
+                                  double dt,
+                                  double gravity) {
+  forces_impl(c, p, w, list, scratch, true, dt, gravity);
 }
 
 void compute_forces_brute_force(const ContactParams& c, Particles& p, const WallGrains& w) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace anomdiff::dem {
 
@@ -62,14 +63,14 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
   const double* y = p.y.data();
   const double* x0 = x0_.data();
   const double* y0 = y0_.data();
-  bool far = false;
-#pragma omp parallel for schedule(static) reduction(|| : far)
+  // Serial: a few microseconds for thousands of grains, less than waking a thread team.
+  double max2 = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = x[i] - x0[i];
     const double dy = y[i] - y0[i];
-    far = far || (dx * dx + dy * dy > limit2);
+    max2 = std::max(max2, dx * dx + dy * dy);
   }
-  return far;
+  return max2 > limit2;
 }
 
 bool NeighborList::fill(const Particles& p, const WallGrains& w) {
@@ -174,11 +175,52 @@ void NeighborList::build(const Particles& p, const WallGrains& w) {
   wall_grid_.bin(w.x, w.y);
   while (!fill(p, w)) {
   }
+  make_half_list();
   x0_ = p.x;
   y0_ = p.y;
   built_size_ = p.size();
   valid_ = true;
   ++builds_;
+}
+
+void NeighborList::make_half_list() {
+  const std::size_t n = mobile_count_.size();
+  lower_count_.assign(n, 0);
+  pair_start_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::span<const int> nb = mobile_neighbors(i);
+    const auto upper = std::upper_bound(nb.begin(), nb.end(), static_cast<int>(i));
+    lower_count_[i] = static_cast<int>(upper - nb.begin());
+    pair_start_[i + 1] = pair_start_[i] + static_cast<int>(nb.end() - upper);
+  }
+  const auto pairs = static_cast<std::size_t>(pair_start_[n]);
+  pair_i_.resize(pairs);
+  pair_j_.resize(pairs);
+  pair_index_.resize(mobile_.size());
+  const int cap = mobile_cap_;
+  bool asymmetric = false;
+#pragma omp parallel for schedule(static) reduction(|| : asymmetric)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::span<const int> nb = mobile_neighbors(i);
+    int* index = pair_index_.data() + i * cap;
+    const int lower = lower_count_[i];
+    for (int m = lower; m < static_cast<int>(nb.size()); ++m) {
+      const int k = pair_start_[i] + (m - lower);
+      pair_i_[k] = static_cast<int>(i);
+      pair_j_[k] = nb[m];
+      index[m] = k;
+    }
+    for (int m = 0; m < lower; ++m) {
+      // The pair {j, i} with j < i sits in j's part of the half list, at i's place among j's
+      // upper neighbours (the cutoff test is symmetric in i and j, so i is there).
+      const int j = nb[m];
+      const std::span<const int> nj = mobile_neighbors(static_cast<std::size_t>(j));
+      const auto at = std::lower_bound(nj.begin() + lower_count_[j], nj.end(), static_cast<int>(i));
+      asymmetric = asymmetric || at == nj.end() || *at != static_cast<int>(i);
+      index[m] = pair_start_[j] + static_cast<int>(at - (nj.begin() + lower_count_[j]));
+    }
+  }
+  if (asymmetric) throw std::logic_error("NeighborList: the Verlet list is not symmetric");
 }
 
 std::vector<std::pair<int, int>> NeighborList::mobile_pairs(const Particles& p,

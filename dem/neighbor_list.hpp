@@ -3,9 +3,12 @@
 // R_i + R_j + skin. The list stays valid until some grain has moved more than skin/2 since the
 // build (two grains approaching each other then close at most the whole skin).
 //
-// Each grain's list is *full* (both i->j and j->i are stored) and sorted by index, so the force
-// on i is a gather over its neighbours in a fixed order: no write conflicts between threads and
-// a sum that does not depend on when the list was built (docs/dem.md "Determinism").
+// Each grain's list is *full* (both i->j and j->i are stored) and sorted by index. Besides it,
+// the build makes the *half* list of the same pairs, i < j, ordered by (i, j), and for every
+// entry of the full list the index of its pair in the half list: the force loop evaluates each
+// pair once (dem/forces.cpp) and then gathers, for each grain, the pair results in the order of
+// its full list. So there are no write conflicts between threads, and the sum does not depend
+// on when the list was built (docs/dem.md "Determinism").
 #pragma once
 
 #include <cstddef>
@@ -34,6 +37,17 @@ class NeighborList {
   [[nodiscard]] std::span<const int> wall_neighbors(std::size_t i) const noexcept {
     return {wall_.data() + i * wall_cap_, static_cast<std::size_t>(wall_count_[i])};
   }
+  // The half list: pair k joins pair_first(k) < pair_second(k); pairs ordered by (first, second).
+  [[nodiscard]] std::size_t pair_count() const noexcept { return pair_i_.size(); }
+  [[nodiscard]] std::span<const int> pair_first() const noexcept { return pair_i_; }
+  [[nodiscard]] std::span<const int> pair_second() const noexcept { return pair_j_; }
+  // For entry m of mobile_neighbors(i): the index k of the pair {i, mobile_neighbors(i)[m]}.
+  [[nodiscard]] std::span<const int> mobile_pair_index(std::size_t i) const noexcept {
+    return {pair_index_.data() + i * mobile_cap_, static_cast<std::size_t>(mobile_count_[i])};
+  }
+  // The number of entries of mobile_neighbors(i) below i (they come first: the list is sorted).
+  [[nodiscard]] int lower_count(std::size_t i) const noexcept { return lower_count_[i]; }
+
   [[nodiscard]] double skin() const noexcept { return skin_; }
   [[nodiscard]] long builds() const noexcept { return builds_; }
 
@@ -52,6 +66,7 @@ class NeighborList {
     [[nodiscard]] int cell_y(double y) const noexcept;
   };
   bool fill(const Particles& p, const WallGrains& w);
+  void make_half_list();
 
   double skin_;
   bool valid_ = false;
@@ -59,6 +74,7 @@ class NeighborList {
   std::size_t built_size_ = 0;
   int mobile_cap_ = 16, wall_cap_ = 8;
   std::vector<int> mobile_count_, wall_count_, mobile_, wall_;
+  std::vector<int> lower_count_, pair_start_, pair_i_, pair_j_, pair_index_;
   std::vector<double> x0_, y0_;  // positions at the last build
   Grid mobile_grid_, wall_grid_;
 };

@@ -51,6 +51,21 @@ void validate(const SiloParams& p) {
   if (!(p.orifice <= p.width - 2.0)) {
     fail("SiloParams", "orifice", p.orifice, "must leave >= 1 d of bottom on each side");
   }
+  positive("SiloParams", "floor_spacing", p.floor_spacing);
+  if (!(p.floor_spacing <= p.wall_grain_diameter)) {
+    fail("SiloParams", "floor_spacing", p.floor_spacing,
+         "must be <= wall_grain_diameter (no grain may fall through the floor)");
+  }
+  // The orifice is cut out of the floor lattice: its edges must be lattice points.
+  const double edges = 0.5 * (p.orifice + p.wall_grain_diameter) / p.floor_spacing;
+  constexpr double kLatticeTolerance = 1e-6;  // a decimal D such as 3.8 is not exact in binary
+  if (std::abs(edges - std::round(edges)) > kLatticeTolerance) {
+    std::ostringstream rule;
+    rule << "(D + wall_grain_diameter)/2 must be a multiple of floor_spacing = " << p.floor_spacing
+         << " d (orifices of the floor lattice: D = 2 k floor_spacing - " << p.wall_grain_diameter
+         << ")";
+    fail("SiloParams", "orifice", p.orifice, rule.str().c_str());
+  }
 }
 
 void validate(const ProtocolParams& p) {

@@ -40,9 +40,12 @@ struct SiloParams {
   int grains = 5000;                 // mobile grains [-]
   double width = 50.0;               // inner width of the flat bottom [d]
   double orifice = 11.0;             // outlet width at the bottom centre [d]
-  double wall_grain_diameter = 1.0;  // fixed wall grains, spaced by their diameter [d]
-  double polydispersity = 0.0;       // diameters uniform in [1 - p, 1 + p] d; 0 = monodisperse
-  double density = 1.0;              // areal mass density relative to m / (pi d^2 / 4) [-]
+  double wall_grain_diameter = 1.0;  // fixed wall grains, side walls spaced by it [d]
+  // Floor grains at x = k * floor_spacing [d]: the orifice D must make (D + d_w)/2 a multiple
+  // of it (0.1 d: 3.8, 11 and 16 d are exact). docs/interpretations.md "DEM: the orifice".
+  double floor_spacing = 0.1;
+  double polydispersity = 0.0;  // diameters uniform in [1 - p, 1 + p] d; 0 = monodisperse
+  double density = 1.0;         // areal mass density relative to m / (pi d^2 / 4) [-]
 };
 
 struct ProtocolParams {

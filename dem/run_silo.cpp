@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -17,6 +18,8 @@
 #include "dem/atomic_file.hpp"
 #include "dem/checkpoint.hpp"
 #include "dem/config_json.hpp"
+#include "dem/flow_intermittency.hpp"
+#include "dem/pile.hpp"
 #include "dem/silo_outputs.hpp"
 #include "dem/simulation.hpp"
 #include "dem/time_step.hpp"
@@ -53,8 +56,14 @@ class SignalGuard {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double kFlowSkipFraction = 0.25;  // the first quarter of the discharge is transient
-constexpr double kProgressInterval = 2.0;   // [s] of wall clock between progress lines
+constexpr double kFlowSkipFraction = kStationaryFraction;  // the start-up transient
+// A pause: a gap between exits longer than this many mean gaps (1/rate). For a Poisson
+// process P(gap > 10 mean gaps) = e^-10 = 4.5e-5, i.e. < 0.05 false pauses in 1000 exits.
+constexpr double kPauseMultiple = 10.0;
+// The paper's sampling: "a sampling time such that the mean displacement of the particles
+// during it is of about 0.01 d".
+constexpr double kTargetSampleDisplacement = 0.01;  // [d]
+constexpr double kProgressInterval = 2.0;           // [s] of wall clock between progress lines
 
 // The longest pause between consecutive exits (and after the last one), counted from the first
 // exit so that the start-up (a grain needs ~2 tau to fall below the exit line) is not a pause.
@@ -220,11 +229,26 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
                                   ": already holds a run (config.json); use --resume " +
                                   dir.string() + " or another directory");
     }
+    Checkpoint pile;
+    if (!options.from_pile.empty()) pile = read_pile(options.from_pile, config);  // or throws
     std::filesystem::create_directories(dir);
     write_file_atomically(dir / "config.json", config_text);
     outputs.start();
     ck.config_json = config_text;
-    outputs.observe(sim);  // t = 0 of the kinetic-energy series
+    if (options.from_pile.empty()) {
+      outputs.observe(sim);  // t = 0 of the kinetic-energy series
+    } else {
+      // Exactly where a run that prepared the pile itself stands after its settling step,
+      // before that step's observe(): its earlier energy rows, its state, the opening.
+      outputs.append_energy_rows(pile.energy_rows);
+      sim.restore(pile.simulation);
+      sim.open_outlet();
+      outputs.observe(sim);
+      if (!quiet) {
+        std::fprintf(stderr, "silo: opened the pile %s (prepared for %.2f tau)\n",
+                     options.from_pile.c_str(), sim.open_time());
+      }
+    }
   }
 
   SignalGuard signals;
@@ -319,6 +343,51 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
   s["flow_rate_window"] = {kFlowSkipFraction * T, T};
   s["first_exit"] = sim.exit_times().empty() ? T : sim.exit_times().front();
   s["longest_gap_between_exits"] = max_gap(sim.exit_times(), T);
+  {  // Intermittency over the flow-rate window (dem/flow_intermittency.hpp).
+    const double t0 = kFlowSkipFraction * T;
+    const auto& e = sim.exit_times();
+    const long n = std::count_if(e.begin(), e.end(), [&](double t) { return t >= t0 && t < T; });
+    const double pause = kPauseMultiple * (T - t0) / static_cast<double>(std::max(1L, n));
+    if (T > t0) {
+      const Intermittency im = flow_intermittency(e, t0, T, config.output.flow_bin, pause);
+      s["intermittency"] = {{"window", {t0, T}},
+                            {"exits", im.exits},
+                            {"rate", im.rate},
+                            {"mean_gap", im.mean_gap},
+                            {"longest_gap", im.longest_gap},
+                            {"bin", im.bin},
+                            {"bins", im.bins},
+                            {"fano_factor", im.fano_factor},
+                            {"fano_factor_err", im.fano_factor_err},
+                            {"pause_threshold", im.pause},
+                            {"pause_multiple_of_mean_gap", kPauseMultiple},
+                            {"pauses", im.pauses},
+                            {"paused_fraction", im.paused_fraction}};
+    }
+  }
+  {  // Mean displacement between consecutive samples of the window's grains.
+    const SiloOutputs::State& o = outputs.state();
+    const double sample_dt =
+        std::max(1L, std::lround(config.output.sample_dt / dt)) * dt;  // as sampled
+    nlohmann::json d;
+    d["sample_dt"] = sample_dt;
+    d["window"] = {kFlowSkipFraction * T, T};
+    d["pairs_stationary"] = o.disp_pairs_stationary;
+    d["pairs_all"] = o.disp_pairs_all;
+    const double mean_st =
+        o.disp_pairs_stationary > 0
+            ? o.disp_sum_stationary / static_cast<double>(o.disp_pairs_stationary)
+            : 0.0;
+    d["mean_stationary"] = mean_st;
+    d["mean_all"] =
+        o.disp_pairs_all > 0 ? o.disp_sum_all / static_cast<double>(o.disp_pairs_all) : 0.0;
+    d["target"] = kTargetSampleDisplacement;
+    // |dr| grows linearly with the interval at these short times (ballistic): the interval
+    // that would give the target displacement.
+    d["sample_dt_for_target"] =
+        mean_st > 0.0 ? sample_dt * kTargetSampleDisplacement / mean_st : 0.0;
+    s["sample_displacement"] = d;
+  }
   s["contact_time"] = ts.contact_time;
   s["steps_per_contact"] = ts.steps_per_contact;
   s["settings"] = summary_settings(config_json);
@@ -330,6 +399,7 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
   t["particle_steps_per_second"] =
       disch_wall > 0 ? disch_steps * static_cast<double>(grains) / disch_wall : 0.0;
   t["threads"] = config.output.threads;
+  if (!options.from_pile.empty()) t["from_pile"] = options.from_pile.string();
   write_file_atomically(dir / "timing.json", t.dump(2) + "\n");
   if (config.output.png) write_png(dir, quiet);
   return r;

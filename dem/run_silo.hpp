@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "dem/params.hpp"
 
@@ -15,6 +16,10 @@ namespace anomdiff::dem {
 struct RunSiloOptions {
   std::filesystem::path out_dir;
   bool resume = false;  // continue the run in out_dir from its last checkpoint
+  // Non-empty: skip the preparation and open the outlet of this prepared pile (prepare_pile);
+  // the files are byte-identical to a run that prepared the pile itself. Refused (before
+  // anything is written) when the pile's preparation settings differ from config's.
+  std::filesystem::path from_pile;
 };
 
 struct RunSiloResult {
@@ -26,6 +31,14 @@ struct RunSiloResult {
 // Throws std::invalid_argument for bad settings, for an out_dir that already holds a run (when
 // not resuming) and for a resume whose settings differ from the checkpoint's.
 RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options);
+
+// Fills and settles (outlet closed) as run_silo would and writes the state at the moment the
+// outlet would open, atomically, to `pile` (the checkpoint format, dem/checkpoint.hpp, with
+// the preparation's kinetic_energy.csv rows). The preparation does not depend on the orifice,
+// so one pile serves every orifice of a seed. Returns {"preparation_time", "settled",
+// "ke_per_grain_at_opening", "grains", "seed", "width", "steps", "wall_seconds"}.
+// Throws std::invalid_argument for bad settings or protocol.open_outlet = false.
+nlohmann::json prepare_pile(const SiloConfig& config, const std::filesystem::path& pile);
 
 // Flow rate over [t0, t1] from the exit times, with a batch-means standard error over
 // `blocks` equal sub-intervals.

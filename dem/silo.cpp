@@ -15,23 +15,21 @@ constexpr double kHopperClearance = 3.0;         // hopper outlet above the esti
 SiloGeometry build_silo(const SiloParams& silo, const ProtocolParams& protocol) {
   SiloGeometry g;
   const double dw = silo.wall_grain_diameter, rw = 0.5 * dw;
-  const double half_w = 0.5 * silo.width, half_d = 0.5 * silo.orifice;
+  const double half_w = 0.5 * silo.width;
   const double max_r = 0.5 * (1.0 + silo.polydispersity);
   // Mean disk area with diameters uniform in [1-p, 1+p]: (pi/4) (1 + p^2/3).
   const double grain_area =
       0.25 * std::numbers::pi * (1.0 + silo.polydispersity * silo.polydispersity / 3.0);
   g.fill_height = silo.grains * grain_area / (kRandomPackingFraction * silo.width);
 
-  // Bottom: from the orifice edges outward to below the side walls.
-  // Strictly inside the side-wall column (no duplicate corner grain); gaps stay <= d_w.
-  for (double x = half_d + rw; x < half_w + rw - 1e-9; x += dw) {
-    g.walls.add(-x, -rw, rw, WallGroup::kBottom);
-    g.walls.add(x, -rw, rw, WallGroup::kBottom);
-  }
-  // Plug over the orifice: spacing D / n <= d_w, so no grain fits through.
-  const int n_plug = static_cast<int>(std::ceil(silo.orifice / dw - 1e-9));
-  for (int k = 0; k < n_plug; ++k) {
-    g.walls.add(-half_d + (k + 0.5) * silo.orifice / n_plug, -rw, rw, WallGroup::kPlug);
+  // Floor: wall grains at x = k * floor_spacing (k integer) strictly inside the side-wall
+  // columns, the same for every orifice so that the preparation does not depend on it. The
+  // orifice is cut out at opening (SiloSimulation::open_outlet); validate() requires
+  // (D + d_w) / 2 to be a multiple of the spacing, which makes the gap exactly D.
+  const double s_floor = silo.floor_spacing;
+  const long k_max = static_cast<long>(std::ceil((half_w + rw) / s_floor - 1e-9)) - 1;
+  for (long k = -k_max; k <= k_max; ++k) {
+    g.walls.add(static_cast<double>(k) * s_floor, -rw, rw, WallGroup::kBottom);
   }
 
   // Hopper: 45-degree walls from the outlet half-width a up to the side walls.

@@ -6,11 +6,14 @@
 //   |  \______ outlet (hopper_outlet_fraction W) ___/   |  side walls down to the outlet
 //   |                                                  |  (removed at opening)
 //   |           flat-bottomed silo, width W            |
-//   |________________ plug (width D) ___________________|  y = 0: bottom surface
+//   |_________ floor (orifice of width D cut at opening) ______|  y = 0: bottom surface
 //
-// The bottom row of wall grains has its centres at y = -r_w, the side walls at
-// x = +-(W/2 + r_w). The orifice of width D is the gap between the innermost remaining bottom
-// grains; before opening it is closed by ceil(D / d_w) plug grains spread over the gap.
+// The floor is a row of wall grains with centres at y = -r_w and x = k * floor_spacing
+// (default 0.1 d: a flat floor), the side walls at x = +-(W/2 + r_w). Nothing here depends on
+// the orifice: at opening the floor grains reaching into |x| < D/2 are removed, and the
+// orifice of width D is the gap between the innermost remaining floor grains, exact when
+// (D + d_w)/2 is a multiple of floor_spacing (validate() requires it).
+// docs/interpretations.md "DEM: the orifice".
 #pragma once
 
 #include <vector>

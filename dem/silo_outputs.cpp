@@ -12,9 +12,9 @@ namespace anomdiff::dem {
 
 namespace {
 
-enum Stream { kCsv = 0, kDump = 1, kEnergy = 2, kField = 3, kStreams = 4 };
+enum Stream { kCsv = 0, kDump = 1, kEnergy = 2, kField = 3, kExits = 4, kStreams = 5 };
 const char* const kNames[kStreams] = {"trajectories.csv", "trajectories.lammpstrj",
-                                      "kinetic_energy.csv", "velocity_field.csv"};
+                                      "kinetic_energy.csv", "velocity_field.csv", "exits.csv"};
 
 [[noreturn]] void io_fail(const std::filesystem::path& p, const char* what) {
   throw std::ios_base::failure(std::string(what) + " '" + p.string() + "': " + std::strerror(errno),
@@ -54,6 +54,20 @@ void SiloOutputs::start() {
   std::fputs("id,t,x,y\n", files_[kCsv]);
   std::fputs("t,phase,ke_per_grain\n", files_[kEnergy]);
   std::fputs("window,t_start,t_end,x,y,vy,samples\n", files_[kField]);
+  std::fputs("t,id\n", files_[kExits]);
+}
+
+void SiloOutputs::append_energy_rows(const std::string& rows) {
+  std::fputs(rows.c_str(), files_[kEnergy]);
+}
+
+std::string SiloOutputs::energy_row(const SiloSimulation& sim, long energy_steps) {
+  if (sim.steps() % energy_steps != 0 && !sim.just_opened()) return {};
+  const Particles& p = sim.system().particles;
+  char row[96];
+  std::snprintf(row, sizeof row, "%.10g,%d,%.10g\n", sim.time(), static_cast<int>(sim.phase()),
+                p.size() ? sim.system().kinetic_energy() / static_cast<double>(p.size()) : 0.0);
+  return row;
 }
 
 void SiloOutputs::resume(const State& s) {
@@ -86,16 +100,15 @@ void SiloOutputs::setup_window(const SiloSimulation& sim) {
 }
 
 void SiloOutputs::observe(const SiloSimulation& sim) {
-  const Particles& p = sim.system().particles;
-  if (sim.steps() % energy_steps_ == 0 || sim.just_opened()) {
-    std::fprintf(files_[kEnergy], "%.10g,%d,%.10g\n", sim.time(), static_cast<int>(sim.phase()),
-                 p.size() ? sim.system().kinetic_energy() / static_cast<double>(p.size()) : 0.0);
-  }
+  const std::string row = energy_row(sim, energy_steps_);
+  if (!row.empty()) std::fputs(row.c_str(), files_[kEnergy]);
   if (sim.phase() != Phase::kDischarge) return;
   if (sim.just_opened()) setup_window(sim);
+  write_exits(sim);
   const long k = sim.discharge_steps();
   if (k % sample_steps_ == 0) {
     sample_trajectories(sim);
+    measure_displacements(sim);
     accumulate_field(sim);
   }
   if (k > 0 && k % window_steps_ == 0) {
@@ -130,6 +143,47 @@ void SiloOutputs::sample_trajectories(const SiloSimulation& sim) {
       std::fprintf(f, "%lld %.10g %.10g %.10g %.10g %.6g\n", static_cast<long long>(p.id[i]),
                    p.x[i], p.y[i], p.vx[i], p.vy[i], p.radius[i]);
     }
+  }
+}
+
+void SiloOutputs::write_exits(const SiloSimulation& sim) {
+  const auto& t = sim.exit_times();
+  const auto& id = sim.exit_ids();
+  for (auto k = static_cast<std::size_t>(state_.exits_written); k < t.size(); ++k) {
+    std::fprintf(files_[kExits], "%.10g,%lld\n", t[k], static_cast<long long>(id[k]));
+  }
+  state_.exits_written = static_cast<long>(t.size());
+}
+
+// Uses in_window_ of the sample just written. A grain counts when the same track was in the
+// window at the previous sample too (a reinserted grain has a new id).
+void SiloOutputs::measure_displacements(const SiloSimulation& sim) {
+  const Particles& p = sim.system().particles;
+  const bool stationary =
+      sim.discharge_time() >= kStationaryFraction * config_.protocol.discharge_time - 1e-12;
+  std::vector<double>& px = state_.prev_x;
+  std::vector<double>& py = state_.prev_y;
+  std::vector<std::int64_t>& pid = state_.prev_id;
+  if (pid.size() < p.size()) {
+    px.resize(p.size(), 0.0);
+    py.resize(p.size(), 0.0);
+    pid.resize(p.size(), -1);
+  }
+  for (int i : in_window_) {
+    if (pid[i] != p.id[i]) continue;
+    const double d = std::hypot(p.x[i] - px[i], p.y[i] - py[i]);
+    state_.disp_sum_all += d;
+    ++state_.disp_pairs_all;
+    if (stationary) {
+      state_.disp_sum_stationary += d;
+      ++state_.disp_pairs_stationary;
+    }
+  }
+  std::fill(pid.begin(), pid.end(), -1);
+  for (int i : in_window_) {
+    px[i] = p.x[i];
+    py[i] = p.y[i];
+    pid[i] = p.id[i];
   }
 }
 

@@ -7,8 +7,12 @@
 //   trajectories.lammpstrj the same samples as a LAMMPS text dump
 //   kinetic_energy.csv     t,phase,ke_per_grain every energy_dt, both phases
 //   velocity_field.csv     coarse-grained v_y on a grid, one block per time window
+//   exits.csv              t,id of every grain that left through the outlet, in exit order
+// It also measures the mean displacement of the window's grains between consecutive samples
+// (docs/dem_output_format.md "summary.json").
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -17,6 +21,10 @@
 #include "dem/simulation.hpp"
 
 namespace anomdiff::dem {
+
+// The stationary part of a discharge of length T is [kStationaryFraction T, T]: the first
+// quarter is the start-up transient (flow rate, sample displacement, intermittency).
+inline constexpr double kStationaryFraction = 0.25;
 
 class SiloOutputs {
  public:
@@ -28,6 +36,14 @@ class SiloOutputs {
     std::vector<double> field_sum_vy;
     std::vector<long> field_count;
     std::vector<long> file_sizes;  // one per stream, in open order
+    long exits_written = 0;        // rows in exits.csv
+    // Previous sample, per particle slot (id -1: not in the window then), and the sums of
+    // |r(t + sample_dt) - r(t)| over grains in the window at both samples: all samples, and
+    // the stationary part.
+    std::vector<double> prev_x, prev_y;
+    std::vector<std::int64_t> prev_id;
+    double disp_sum_all = 0, disp_sum_stationary = 0;
+    long disp_pairs_all = 0, disp_pairs_stationary = 0;
   };
 
   SiloOutputs(const std::filesystem::path& dir, const SiloConfig& config);
@@ -41,6 +57,10 @@ class SiloOutputs {
   void resume(const State& s);
   // Called after every step.
   void observe(const SiloSimulation& sim);
+  // Appends text to kinetic_energy.csv (the preparation's rows of a prepared pile).
+  void append_energy_rows(const std::string& rows);
+  // The kinetic_energy.csv row that observe() writes now, or "" (shared with dem/pile.cpp).
+  [[nodiscard]] static std::string energy_row(const SiloSimulation& sim, long energy_steps);
   // Flushes the streams; the returned state has their current lengths.
   [[nodiscard]] State checkpoint_state();
   // Flushes, closes and renames every .part file to its final name.
@@ -51,6 +71,8 @@ class SiloOutputs {
  private:
   void open_all(const char* mode);
   void sample_trajectories(const SiloSimulation& sim);
+  void measure_displacements(const SiloSimulation& sim);
+  void write_exits(const SiloSimulation& sim);
   void accumulate_field(const SiloSimulation& sim);
   void write_field_window(long window, double t0, double t1);
   void setup_window(const SiloSimulation& sim);

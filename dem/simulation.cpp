@@ -60,18 +60,37 @@ void SiloSimulation::check_settled() {
   if (all_in && calm) {
     settled_ = true;
     settle_step_ = steps_;
-    if (config_.protocol.open_outlet) open_outlet();
+    if (config_.protocol.open_outlet) end_preparation();
   } else if (time() >= config_.protocol.max_preparation_time && config_.protocol.open_outlet) {
-    open_outlet();  // the cap: open anyway, settled_ stays false and is reported
+    end_preparation();  // the cap: open anyway, settled_ stays false and is reported
+  }
+}
+
+void SiloSimulation::end_preparation() {
+  if (hold_) {
+    ready_to_open_ = true;  // the caller saves the pile (or opens) before the next step
+  } else {
+    open_outlet();
   }
 }
 
 void SiloSimulation::open_outlet() {
+  ready_to_open_ = false;
   ke_at_opening_ = system_.kinetic_energy();
-  system_.walls.keep_if(
-      [](WallGroup g) { return g == WallGroup::kBottom || g == WallGroup::kSide; });
+  // The floor is the same for every orifice (dem/silo.hpp); cut the orifice out of it.
+  const double half_d = 0.5 * config_.silo.orifice;
+  const double kCut = 1e-9;  // [d] a floor grain whose edge is exactly at +-D/2 stays
+  const WallGrains& old = system_.walls;
+  WallGrains kept;
+  for (std::size_t k = 0; k < old.size(); ++k) {
+    const WallGroup g = old.group[k];
+    if (g == WallGroup::kHopper || g == WallGroup::kPlug) continue;
+    if (g == WallGroup::kBottom && std::abs(old.x[k]) - old.radius[k] < half_d - kCut) continue;
+    kept.add(old.x[k], old.y[k], old.radius[k], g);
+  }
+  system_.walls = std::move(kept);
   system_.list.invalidate();
-  system_.refresh_forces();  // the plug's forces are gone from the next kick on
+  system_.refresh_forces();  // the removed grains' forces are gone from the next kick on
   phase_ = Phase::kDischarge;
   open_step_ = steps_;
   just_opened_ = true;
@@ -88,6 +107,7 @@ void SiloSimulation::handle_exits() {
       continue;
     }
     exit_times_.push_back(t_now);
+    exit_ids_.push_back(p.id[i]);
     if (!config_.protocol.reinsert) {
       p.swap_remove(i);  // the grain now in slot i is examined next
       continue;
@@ -115,6 +135,7 @@ SiloSimulation::State SiloSimulation::state() const {
   s.particles = system_.particles;
   s.walls = system_.walls;
   s.exit_times = exit_times_;
+  s.exit_ids = exit_ids_;
   return s;
 }
 
@@ -129,6 +150,8 @@ void SiloSimulation::restore(const State& s) {
   system_.particles = s.particles;  // forces and torques included: the next kick needs them
   system_.walls = s.walls;
   exit_times_ = s.exit_times;
+  exit_ids_ = s.exit_ids;
+  ready_to_open_ = false;
   system_.list.invalidate();
 }
 

@@ -4,7 +4,9 @@
 //   2. settling: once every grain is below the hopper outlet, wait until the kinetic energy per
 //      grain is below settle_ke_per_grain (checked every 0.1 tau), or until
 //      max_preparation_time has passed (then settled() is false);
-//   3. opening: the plug and the hopper (and the lid) are removed; time since opening starts;
+//   3. opening: the hopper, the lid and the floor grains of the orifice are removed; time since
+//      opening starts. Steps 1-2 do not depend on the orifice (the closed floor is the same
+//      for every orifice), so one prepared pile (dem/pile.hpp) serves every orifice;
 //   4. discharge: a grain below y = -exit_depth has left; with reinsert it re-enters at rest at
 //      a random x just above the highest grain, with a new track id (else it is removed).
 #pragma once
@@ -45,8 +47,17 @@ class SiloSimulation {
   // The step at which the settling criterion was met (valid when settled()).
   [[nodiscard]] long settle_step() const noexcept { return settle_step_; }
   [[nodiscard]] double ke_at_opening() const noexcept { return ke_at_opening_; }
-  // Time since opening of each exit, in order.
+  // Time since opening of each exit, in order, and the track id of the grain that left.
   [[nodiscard]] const std::vector<double>& exit_times() const noexcept { return exit_times_; }
+  [[nodiscard]] const std::vector<std::int64_t>& exit_ids() const noexcept { return exit_ids_; }
+  // With hold set, the preparation stops where the outlet would open (settled, or at the cap):
+  // ready_to_open() becomes true and step() must not be called until open_outlet().
+  void hold_before_opening(bool hold) noexcept { hold_ = hold; }
+  [[nodiscard]] bool ready_to_open() const noexcept { return ready_to_open_; }
+  // Removes the hopper, the lid and the floor grains of the orifice (those whose extent reaches
+  // into |x| < D/2); time since opening starts now. The same call whether the preparation just
+  // ended in this run or was restored from a prepared pile: the two are bit-identical.
+  void open_outlet();
   // True when the discharge phase has run for config().protocol.discharge_time.
   [[nodiscard]] bool finished() const noexcept;
   // True on the step on which the outlet opened (observers start there).
@@ -63,13 +74,14 @@ class SiloSimulation {
     Particles particles;
     WallGrains walls;
     std::vector<double> exit_times;
+    std::vector<std::int64_t> exit_ids;
   };
   [[nodiscard]] State state() const;
   void restore(const State& s);
 
  private:
   void check_settled();
-  void open_outlet();
+  void end_preparation();
   void handle_exits();
 
   SiloConfig config_;
@@ -79,10 +91,11 @@ class SiloSimulation {
   Phase phase_ = Phase::kPreparation;
   long steps_ = 0, open_step_ = 0, settle_step_ = 0;
   long settle_check_steps_ = 1, discharge_steps_total_ = 0;
-  bool settled_ = false, just_opened_ = false;
+  bool settled_ = false, just_opened_ = false, hold_ = false, ready_to_open_ = false;
   double ke_at_opening_ = 0.0;
   std::int64_t next_id_ = 0;
   std::vector<double> exit_times_;
+  std::vector<std::int64_t> exit_ids_;
 };
 
 }  // namespace anomdiff::dem

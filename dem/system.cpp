@@ -4,12 +4,12 @@ namespace anomdiff::dem {
 
 void System::refresh_forces() {
   if (list.needs_rebuild(particles)) list.build(particles, walls);
-  compute_forces(contact, particles, walls, list);
+  compute_forces(contact, particles, walls, list, pair_forces);
 }
 
 void System::kick() {
-  refresh_forces();
-  half_kick(particles, dt, gravity);
+  if (list.needs_rebuild(particles)) list.build(particles, walls);
+  compute_forces_and_half_kick(contact, particles, walls, list, pair_forces, dt, gravity);
 }
 
 double System::kinetic_energy() const {

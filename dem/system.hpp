@@ -19,6 +19,7 @@ struct System {
   Particles particles;
   WallGrains walls;
   NeighborList list{0.25};
+  PairForces pair_forces;  // scratch of the force loop (no state: not checkpointed)
 
   // Forces for the current state (before the first step, or after a change of the walls).
   void refresh_forces();

@@ -13,6 +13,7 @@ readonly PACKAGES=(
   python3 python3-numpy python3-scipy
   libfftw3-dev python3-mdanalysis clang-14 libclang-rt-14-dev libomp-14-dev
   lammps
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

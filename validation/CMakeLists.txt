@@ -9,9 +9,27 @@ anomdiff_module(validation
     cases/nlde_printed_solution_case.cpp
     cases/nlde_claims_cases.cpp
     cases/nlde_verification.cpp
+    campaign/campaign_spec.cpp
+    campaign/campaign_mpi.cpp
+    campaign/campaign_merge.cpp
+    campaign/campaign_runner.cpp
+    cases/silo_run_data.cpp
+    cases/silo_tracks.cpp
+    cases/silo_estimate.cpp
+    cases/silo_velocity_profile.cpp
+    cases/silo_evidence.cpp
+    cases/silo_claims.cpp
+    figures/gnuplot_figure.cpp
+    figures/silo_figures.cpp
     cases/stats_verification.cpp
     cases/dem_verification.cpp
     reference/two_disk_collision.cpp
     reference/random_packing.cpp
   DEPENDS anomdiff::nlde anomdiff::stats anomdiff::dem GSL::gsl Boost::headers
     nlohmann_json::nlohmann_json)
+# The campaign's MPI path (validation/campaign/campaign_mpi.cpp), when the build found MPI.
+if(ANOMDIFF_HAVE_MPI)
+  set_source_files_properties(campaign/campaign_mpi.cpp PROPERTIES
+    COMPILE_DEFINITIONS ANOMDIFF_HAVE_MPI)
+  target_link_libraries(anomdiff_validation PRIVATE MPI::MPI_CXX)
+endif()

@@ -1,5 +1,6 @@
 #include "validation/report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -56,9 +57,30 @@ std::string to_markdown(const Report& report) {
     md << "| " << c.id << " | " << cell(c.claim) << " | " << cell(c.result) << " | **"
        << to_string(c.verdict) << "** | " << cell(c.reason) << " |\n";
   }
+  // The figures, each shown once, under the first claim that rests on it; the later claims
+  // that use it are named in its caption.
+  std::vector<std::string> shown;
+  bool heading = false;
   for (const Claim& c : report.claims) {
+    std::vector<std::string> fresh;
     for (const std::string& figure : c.figures) {
-      md << "\n![claim " << c.id << "](" << figure << ")\n";
+      if (std::find(shown.begin(), shown.end(), figure) == shown.end()) fresh.push_back(figure);
+    }
+    if (fresh.empty()) continue;
+    if (!heading) {
+      md << "\n### Figures\n";
+      heading = true;
+    }
+    md << "\n**Claim " << c.id << "** (" << to_string(c.verdict) << ")\n";
+    for (const std::string& figure : fresh) {
+      std::string users;
+      for (const Claim& other : report.claims) {
+        if (std::find(other.figures.begin(), other.figures.end(), figure) != other.figures.end()) {
+          users += (users.empty() ? "" : ", ") + std::to_string(other.id);
+        }
+      }
+      md << "\n![claims " << users << ": " << figure << "](" << figure << ")\n";
+      shown.push_back(figure);
     }
   }
   return md.str();

@@ -7,6 +7,9 @@ anomdiff_test_suite(dem
     collision_test.cpp
     tangential_test.cpp
     silo_test.cpp
+    pair_kernel_test.cpp
+    flow_intermittency_test.cpp
+    pile_test.cpp
   DEPENDS anomdiff::dem anomdiff::validation OpenMP::OpenMP_CXX)
 
 # Checkpoint/restart through the CLI, with kill -9 of a real process (bash + coreutils).

@@ -10,35 +10,14 @@
 #include <vector>
 
 #include "dem/forces.hpp"
+#include "validation/reference/random_packing.hpp"
 
 namespace anomdiff::dem {
 namespace {
 
-Particles random_packing(int n, double box, double polydispersity, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Particles p;
-  for (int k = 0; k < n; ++k) {
-    const double r = 0.5 * (1.0 + polydispersity * (2 * u(rng) - 1));
-    p.add(box * u(rng), box * u(rng), r, 1.0, k);
-    p.vx.back() = u(rng) - 0.5;
-    p.vy.back() = u(rng) - 0.5;
-    p.omega.back() = u(rng) - 0.5;
-  }
-  return p;
-}
-
-std::vector<std::pair<int, int>> brute_pairs(const Particles& p, double extra) {
-  std::vector<std::pair<int, int>> pairs;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::size_t j = i + 1; j < p.size(); ++j) {
-      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-      const double cut = p.radius[i] + p.radius[j] + extra;
-      if (dx * dx + dy * dy < cut * cut) pairs.emplace_back(static_cast<int>(i), j);
-    }
-  }
-  return pairs;
-}
+// The references shared with the V&V report (validation/reference/random_packing.hpp).
+using validation::brute_force_pairs;
+using validation::random_packing;
 
 class CellListPairs : public ::testing::TestWithParam<double> {};
 
@@ -53,9 +32,9 @@ TEST_P(CellListPairs, EqualBruteForcePairs) {
     for (double extra : {0.0, 0.15, 0.3}) {
       auto got = list.mobile_pairs(p, extra);
       std::sort(got.begin(), got.end());
-      EXPECT_EQ(got, brute_pairs(p, extra)) << "seed " << seed << " extra " << extra;
+      EXPECT_EQ(got, brute_force_pairs(p, extra)) << "seed " << seed << " extra " << extra;
     }
-    EXPECT_GT(brute_pairs(p, 0.0).size(), 100u);  // the packing really has contacts
+    EXPECT_GT(brute_force_pairs(p, 0.0).size(), 100u);  // the packing really has contacts
   }
 }
 
@@ -78,7 +57,7 @@ TEST(CellList, StaysCompleteAfterMovesBelowHalfTheSkin) {
   ASSERT_FALSE(list.needs_rebuild(p));
   auto got = list.mobile_pairs(p, 0.0);
   std::sort(got.begin(), got.end());
-  EXPECT_EQ(got, brute_pairs(p, 0.0));
+  EXPECT_EQ(got, brute_force_pairs(p, 0.0));
   // The forces through the list are those of the O(N^2) sweep, bit for bit (same order).
   const ContactParams c;
   Particles q = p;

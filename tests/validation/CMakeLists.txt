@@ -7,4 +7,34 @@ anomdiff_test_suite(validation
     nlde_verification_test.cpp
     stats_verification_test.cpp
     dem_verification_test.cpp
+    silo_estimate_test.cpp
+    silo_tracks_test.cpp
+    silo_velocity_profile_test.cpp
+    silo_claims_test.cpp
   DEPENDS anomdiff::validation nlohmann_json::nlohmann_json)
+
+# The silo campaign (validation/campaign/): spec, run list, merge, refusals (fast, synthetic).
+anomdiff_test_suite(campaign
+  SOURCES
+    campaign_spec_test.cpp
+    campaign_merge_test.cpp
+    campaign_runner_test.cpp
+  DEPENDS anomdiff::validation anomdiff::dem nlohmann_json::nlohmann_json)
+
+# The campaign through the CLI on a tiny spec: --jobs 2 vs 1, no recompute, refusal, resume.
+add_test(NAME campaign.jobs_merge_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_jobs_test.sh $<TARGET_FILE:anomdiff>)
+set_tests_properties(campaign.jobs_merge_resume PROPERTIES LABELS unit TIMEOUT 300)
+
+# The MPI path: mpirun -np 2 vs -np 1, merged outputs byte for byte. Registered only when the
+# build found MPI (the top CMakeLists.txt says so at configure time otherwise): never a silent
+# pass. OpenMPI's own allocations (MPI_Init's, never freed by design) are reported as leaks by
+# LeakSanitizer in the asan-ubsan build, so leak detection is off for this test only; ASan's
+# memory-error checks and UBSan stay on.
+if(ANOMDIFF_HAVE_MPI)
+  add_test(NAME campaign.mpi_merge
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi_test.sh $<TARGET_FILE:anomdiff>
+      ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(campaign.mpi_merge PROPERTIES LABELS unit TIMEOUT 300
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()

@@ -52,6 +52,19 @@ TEST(Report, MarkdownEscapesTableCellsAndListsEverything) {
   EXPECT_NE(md.find("**inconclusive**"), std::string::npos);
 }
 
+TEST(Report, EmbedsEachFigureOnceWithTheClaimsUsingIt) {
+  Report report = sample_report();
+  report.claims[0].figures = {"figures/a.png"};
+  Claim other = report.claims[0];
+  other.id = 9;
+  other.figures = {"figures/a.png", "figures/b.png"};
+  report.claims.push_back(other);
+  const std::string md = to_markdown(report);
+  EXPECT_NE(md.find("![claims 7, 9: figures/a.png](figures/a.png)"), std::string::npos);
+  EXPECT_NE(md.find("![claims 9: figures/b.png](figures/b.png)"), std::string::npos);
+  EXPECT_EQ(md.find("(figures/a.png)"), md.rfind("(figures/a.png)"));  // shown once
+}
+
 TEST(Report, WritesAllFilesAndNoTemporaries) {
   const auto dir = std::filesystem::temp_directory_path() / "anomdiff_report_test";
   std::filesystem::remove_all(dir);

@@ -4,16 +4,17 @@
 
 namespace anomdiff::validation {
 
-dem::Particles random_packing(int n, double box, double polydispersity, unsigned seed) {
+dem::Particles random_packing(
+    int n, double box, double polydispersity, unsigned seed, double speed, double spin) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   dem::Particles p;
   for (int k = 0; k < n; ++k) {
     const double r = 0.5 * (1.0 + polydispersity * (2 * u(rng) - 1));
     p.add(box * u(rng), box * u(rng), r, 1.0, k);
-    p.vx.back() = u(rng) - 0.5;
-    p.vy.back() = u(rng) - 0.5;
-    p.omega.back() = u(rng) - 0.5;
+    p.vx.back() = speed * (u(rng) - 0.5);
+    p.vy.back() = speed * (u(rng) - 0.5);
+    p.omega.back() = spin * (u(rng) - 0.5);
   }
   return p;
 }

@@ -1,0 +1,144 @@
+// Quick, anomdiff-only timing of the discharge steps (the inner loop of bench/dem_silo_bench),
+// started from the LAMMPS data file that dem_silo_bench writes (WORKDIR/silo.data: the prepared
+// silo, outlet open, every number printed with 17 digits, so the state is read back exactly),
+// with a hash of the final state so that a change of the force loop can be checked to leave the
+// trajectory bit-identical. Grains below y = -2 d are removed (dem_silo_bench: no reinsertion).
+//   dem_step_bench SILO_DATA [STEPS] [THREADS...]
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dem/system.hpp"
+
+namespace {
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec +
+         1e-6 * u.ru_stime.tv_usec;
+}
+
+// FNV-1a over the bytes of every state array: equal hashes mean bit-identical states.
+struct Hash {
+  std::uint64_t h = 1469598103934665603ULL;
+  template <class T>
+  void add(const std::vector<T>& v) {
+    const auto* b = reinterpret_cast<const unsigned char*>(v.data());
+    for (std::size_t k = 0; k < v.size() * sizeof(T); ++k) {
+      h ^= b[k];
+      h *= 1099511628211ULL;
+    }
+  }
+};
+
+// Atoms (id type diameter density x y z) and Velocities (id vx vy vz wx wy wz) of the data
+// file: type 1 = mobile grain, type 2 = wall grain.
+bool read_data(const char* path, anomdiff::dem::System& s) {
+  std::ifstream in(path);
+  std::string line;
+  int section = 0;
+  std::vector<int> mobile_of_atom;
+  while (std::getline(in, line)) {
+    if (line.rfind("Atoms", 0) == 0) {
+      section = 1;
+      continue;
+    }
+    if (line.rfind("Velocities", 0) == 0) {
+      section = 2;
+      continue;
+    }
+    std::istringstream row(line);
+    if (section == 1) {
+      long id;
+      int type;
+      double d, rho, x, y, z;
+      if (!(row >> id >> type >> d >> rho >> x >> y >> z)) continue;
+      if (static_cast<long>(mobile_of_atom.size()) < id) mobile_of_atom.resize(id, -1);
+      if (type == 1) {
+        mobile_of_atom[id - 1] = static_cast<int>(s.particles.size());
+        s.particles.add(x, y, 0.5 * d, 1.0, id);
+      } else {
+        s.walls.add(x, y, 0.5 * d, anomdiff::dem::WallGroup::kBottom);
+      }
+    } else if (section == 2) {
+      long id;
+      double vx, vy, vz, wx, wy, wz;
+      if (!(row >> id >> vx >> vy >> vz >> wx >> wy >> wz)) continue;
+      const int i = id <= static_cast<long>(mobile_of_atom.size()) ? mobile_of_atom[id - 1] : -1;
+      if (i < 0) continue;
+      s.particles.vx[i] = vx;
+      s.particles.vy[i] = vy;
+      s.particles.omega[i] = wz;
+    }
+  }
+  return s.particles.size() > 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SILO_DATA [STEPS] [THREADS...]\n", argv[0]);
+    return 2;
+  }
+  const long steps = argc > 2 ? std::atol(argv[2]) : 4000;
+  std::vector<int> threads;
+  for (int k = 3; k < argc; ++k) threads.push_back(std::atoi(argv[k]));
+  if (threads.empty()) threads = {1, 2};
+  constexpr double kExitY = -2.0;  // [d] dem_silo_bench: the box face of the LAMMPS deck
+  for (int t : threads) {
+    omp_set_num_threads(t);
+    anomdiff::dem::System sys;
+    if (!read_data(argv[1], sys)) {
+      std::fprintf(stderr, "%s: no grains read\n", argv[1]);
+      return 2;
+    }
+    sys.refresh_forces();
+    auto& p = sys.particles;
+    double grain_steps = 0.0;
+    const long builds0 = sys.list.builds();
+    const double c0 = cpu_seconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long s = 0; s < steps; ++s) {
+      grain_steps += static_cast<double>(p.size());
+      sys.drift();
+      for (std::size_t i = 0; i < p.size();) {
+        if (p.y[i] < kExitY) {
+          p.swap_remove(i);
+        } else {
+          ++i;
+        }
+      }
+      sys.kick();
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = cpu_seconds() - c0;
+    Hash h;
+    h.add(p.x);
+    h.add(p.y);
+    h.add(p.vx);
+    h.add(p.vy);
+    h.add(p.omega);
+    h.add(p.fx);
+    h.add(p.fy);
+    h.add(p.torque);
+    h.add(p.id);
+    std::printf(
+        "threads %d: %ld steps, %zu grains left, %.4g particle-steps/s wall, %.4g per CPU-s, "
+        "%ld list builds, %zu pairs in the list of which %zu in contact, state hash %016llx\n",
+        t, steps, p.size(), grain_steps / wall, grain_steps / cpu, sys.list.builds() - builds0,
+        sys.list.pair_count(), sys.list.mobile_pairs(p, 0.0).size(),
+        static_cast<unsigned long long>(h.h));
+  }
+  return 0;
+}

@@ -1,0 +1,112 @@
+#include "dem/pile.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "dem/atomic_file.hpp"
+#include "dem/config_json.hpp"
+#include "dem/run_silo.hpp"
+#include "dem/silo_outputs.hpp"
+#include "dem/simulation.hpp"
+
+namespace anomdiff::dem {
+
+nlohmann::json preparation_settings(const SiloConfig& config) {
+  nlohmann::json j = to_json(config);
+  j["silo"].erase("orifice");
+  j["protocol"].erase("discharge_time");
+  j["protocol"].erase("reinsert");
+  j["protocol"].erase("exit_depth");
+  j["output"] = {{"energy_dt", config.output.energy_dt}};
+  j.erase("units");
+  return j;
+}
+
+Checkpoint read_pile(const std::filesystem::path& pile, const SiloConfig& config) {
+  std::optional<Checkpoint> ck = read_checkpoint_file(pile);
+  if (!ck) {
+    throw std::invalid_argument("--from-pile " + pile.string() +
+                                ": missing, truncated, corrupted or of another version");
+  }
+  if (ck->simulation.phase != static_cast<int>(Phase::kPreparation)) {
+    throw std::invalid_argument("--from-pile " + pile.string() +
+                                ": a run checkpoint, not a prepared pile (--prepare-pile)");
+  }
+  nlohmann::json theirs;
+  try {
+    theirs = preparation_settings(config_from_json(nlohmann::json::parse(ck->config_json)));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("--from-pile " + pile.string() +
+                                ": bad configuration: " + e.what());
+  }
+  const nlohmann::json ours = preparation_settings(config);
+  std::string diffs;
+  for (auto sec = ours.begin(); sec != ours.end(); ++sec) {
+    for (auto key = sec->begin(); key != sec->end(); ++key) {
+      const nlohmann::json& other = theirs[sec.key()][key.key()];
+      if (other != key.value()) {
+        diffs += " " + sec.key() + "." + key.key() + " (pile: " + other.dump() +
+                 ", run: " + key.value().dump() + ")";
+      }
+    }
+  }
+  if (!diffs.empty()) {
+    throw std::invalid_argument("--from-pile " + pile.string() +
+                                ": prepared with other settings:" + diffs);
+  }
+  return *std::move(ck);
+}
+
+nlohmann::json prepare_pile(const SiloConfig& config, const std::filesystem::path& pile) {
+  validate(config);
+  if (!config.protocol.open_outlet) {
+    throw std::invalid_argument(
+        "ProtocolParams.open_outlet = false: a pile is the state at the opening");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  omp_set_num_threads(config.output.threads);
+  SiloSimulation sim(config);
+  sim.hold_before_opening(true);
+  const long energy_steps =
+      std::max(1L, std::lround(config.output.energy_dt / config.integrator.dt));
+  // The rows run_silo writes before the opening step: t = 0 and every energy_dt.
+  Checkpoint ck;
+  ck.energy_rows = SiloOutputs::energy_row(sim, energy_steps);
+  auto last = start;
+  while (true) {
+    sim.step();
+    if (sim.ready_to_open()) break;  // the opening step's row is written after the opening
+    ck.energy_rows += SiloOutputs::energy_row(sim, energy_steps);
+    if (!config.output.quiet && sim.steps() % 1000 == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last).count() >= 2.0) {
+        last = now;
+        std::fprintf(
+            stderr, "silo: preparing pile, t = %.2f tau, KE/N = %.3g m g d\n", sim.time(),
+            sim.system().kinetic_energy() / static_cast<double>(sim.system().particles.size()));
+      }
+    }
+  }
+  ck.config_json = to_json(config).dump(2) + "\n";
+  ck.simulation = sim.state();
+  write_file_atomically(pile, serialize(ck));
+  const double n = static_cast<double>(sim.system().particles.size());
+  nlohmann::json r;
+  r["preparation_time"] = sim.time();
+  r["settled"] = sim.settled();
+  r["ke_per_grain_at_opening"] = sim.system().kinetic_energy() / n;
+  r["grains"] = config.silo.grains;
+  r["seed"] = config.protocol.seed;
+  r["width"] = config.silo.width;
+  r["steps"] = sim.steps();
+  r["wall_seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace anomdiff::dem

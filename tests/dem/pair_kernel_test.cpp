@@ -1,0 +1,158 @@
+// The half-list force pass (dem/pair_kernel.hpp, dem/forces.cpp) against the reference: the
+// half list indexes the full list consistently, the SSE2 two-pair kernel equals the scalar one
+// bit for bit, and the forces through the list equal the O(N^2) sweep bit for bit for every
+// lever-arm choice, with and without attraction, and for any number of threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "dem/forces.hpp"
+#include "dem/integrator.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/pair_kernel.hpp"
+#include "validation/reference/random_packing.hpp"
+
+namespace anomdiff::dem {
+namespace {
+
+// Random packings (validation/reference/random_packing.hpp) with speeds and spins large
+// enough for both tangential regimes.
+Particles random_packing(int n, double box, double polydispersity, unsigned seed) {
+  return validation::random_packing(n, box, polydispersity, seed, 4.0, 20.0);
+}
+
+WallGrains floor_of_grains(double box) {
+  WallGrains w;
+  for (int k = 0; 0.8 * k < box; ++k) w.add(0.8 * k, 0.3, 0.5, WallGroup::kBottom);
+  return w;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+std::vector<ContactParams> every_variant() {
+  std::vector<ContactParams> out;
+  for (LeverArm arm : {LeverArm::kRadius, LeverArm::kContactPoint, LeverArm::kLammps}) {
+    for (bool attractive : {false, true}) {
+      ContactParams c;
+      c.lever_arm = arm;
+      c.allow_attractive = attractive;
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+TEST(HalfList, IndexesEveryFullListEntryOnce) {
+  const Particles p = random_packing(600, 22.0, 0.3, 5);
+  NeighborList list(0.3);
+  list.build(p, WallGrains{});
+  std::vector<int> uses(list.pair_count(), 0);
+  std::size_t full_entries = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto nb = list.mobile_neighbors(i);
+    const auto index = list.mobile_pair_index(i);
+    ASSERT_EQ(nb.size(), index.size());
+    full_entries += nb.size();
+    for (std::size_t m = 0; m < nb.size(); ++m) {
+      const int k = index[m];
+      ASSERT_GE(k, 0);
+      ASSERT_LT(static_cast<std::size_t>(k), list.pair_count());
+      const int lo = std::min(static_cast<int>(i), nb[m]),
+                hi = std::max(static_cast<int>(i), nb[m]);
+      EXPECT_EQ(list.pair_first()[k], lo);
+      EXPECT_EQ(list.pair_second()[k], hi);
+      EXPECT_EQ(static_cast<int>(m) < list.lower_count(i), nb[m] < static_cast<int>(i));
+      ++uses[k];
+    }
+  }
+  EXPECT_EQ(full_entries, 2 * list.pair_count());  // each pair seen from both grains
+  for (int u : uses) EXPECT_EQ(u, 2);
+  EXPECT_GT(list.pair_count(), 500u);  // the packing is dense enough to matter
+}
+
+#if defined(__SSE2__)
+TEST(PairKernel, TwoLanesEqualTheScalarKernelBitForBit) {
+  const Particles p = random_packing(500, 18.0, 0.3, 9);
+  NeighborList list(0.3);
+  list.build(p, WallGrains{});
+  const PairInputs in{p.x.data(),  p.y.data(),     p.vx.data(),
+                      p.vy.data(), p.omega.data(), p.radius.data()};
+  const auto first = list.pair_first(), second = list.pair_second();
+  for (const ContactParams& c : every_variant()) {
+    int contacts = 0;
+    for (std::size_t k = 0; k + 1 < list.pair_count(); k += 2) {
+      PairForce two[2];
+      half_pair_force_x2(c, in, first[k], second[k], first[k + 1], second[k + 1], two);
+      for (std::size_t l = 0; l < 2; ++l) {
+        const PairForce one = half_pair_force(c, in, first[k + l], second[k + l]);
+        EXPECT_TRUE(same_bits(one.fx, two[l].fx)) << "pair " << k + l;
+        EXPECT_TRUE(same_bits(one.fy, two[l].fy)) << "pair " << k + l;
+        EXPECT_TRUE(same_bits(one.torque_first, two[l].torque_first)) << "pair " << k + l;
+        EXPECT_TRUE(same_bits(one.torque_second, two[l].torque_second)) << "pair " << k + l;
+        contacts += one.fx != 0.0 || one.fy != 0.0;
+      }
+    }
+    EXPECT_GT(contacts, 100);  // both contacts and misses were exercised
+    EXPECT_LT(contacts, static_cast<int>(list.pair_count()));
+  }
+}
+#endif
+
+TEST(PairKernel, ForcesEqualTheBruteForceSweepForEveryVariant) {
+  for (const ContactParams& c : every_variant()) {
+    for (unsigned seed : {1u, 2u}) {
+      Particles p = random_packing(500, 18.0, 0.3, seed);
+      const WallGrains w = floor_of_grains(18.0);
+      NeighborList list(0.3);
+      list.build(p, w);
+      Particles q = p;
+      compute_forces(c, p, w, list);
+      compute_forces_brute_force(c, q, w);
+      EXPECT_EQ(p.fx, q.fx) << "seed " << seed;
+      EXPECT_EQ(p.fy, q.fy) << "seed " << seed;
+      EXPECT_EQ(p.torque, q.torque) << "seed " << seed;
+    }
+  }
+}
+
+TEST(PairKernel, FusedKickEqualsForcesThenHalfKick) {
+  const ContactParams c;
+  Particles p = random_packing(400, 16.0, 0.2, 4);
+  const WallGrains w = floor_of_grains(16.0);
+  NeighborList list(0.3);
+  list.build(p, w);
+  Particles q = p;
+  PairForces scratch;
+  constexpr double kDt = 1.25e-4, kGravity = 1.0;
+  compute_forces_and_half_kick(c, p, w, list, scratch, kDt, kGravity);
+  compute_forces(c, q, w, list);
+  half_kick(q, kDt, kGravity);
+  EXPECT_EQ(p.fx, q.fx);
+  EXPECT_EQ(p.vx, q.vx);
+  EXPECT_EQ(p.vy, q.vy);
+  EXPECT_EQ(p.omega, q.omega);
+}
+
+TEST(PairKernel, ForcesDoNotDependOnTheThreadCount) {
+  const ContactParams c;
+  Particles p = random_packing(700, 21.0, 0.3, 6);
+  const WallGrains w = floor_of_grains(21.0);
+  NeighborList list(0.3);
+  list.build(p, w);
+  Particles q = p;
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  compute_forces(c, p, w, list);
+  omp_set_num_threads(3);  // an odd count: uneven static chunks of pairs and of grains
+  compute_forces(c, q, w, list);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(p.fx, q.fx);
+  EXPECT_EQ(p.fy, q.fy);
+  EXPECT_EQ(p.torque, q.torque);
+}
+
+}  // namespace
+}  // namespace anomdiff::dem

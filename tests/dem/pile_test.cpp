@@ -1,0 +1,180 @@
+// Prepared piles (dem/run_silo.hpp prepare_pile, RunSiloOptions::from_pile): the preparation
+// does not depend on the orifice, so a run from one pile gives files byte-identical to a
+// direct run with the same seed, for two orifices; a pile prepared with other settings is
+// refused naming the setting, and nothing is written. Also: exits.csv agrees with the summary,
+// and the summary's mean sample displacement agrees with one recomputed from
+// trajectories.csv.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dem/flow_intermittency.hpp"
+#include "dem/run_silo.hpp"
+
+namespace anomdiff::dem {
+namespace {
+
+namespace fs = std::filesystem;
+
+SiloConfig small_silo(double orifice) {
+  SiloConfig c;
+  c.silo.grains = 100;
+  c.silo.width = 10.0;
+  c.silo.orifice = orifice;
+  c.protocol.seed = 7;
+  c.protocol.settle_ke_per_grain = 1e-3;  // settles within the cap: the settled path runs
+  c.protocol.max_preparation_time = 40.0;
+  c.protocol.discharge_time = 3.0;
+  c.output.sample_dt = 0.02;
+  c.output.png = false;
+  c.output.quiet = true;
+  return c;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class PileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("anomdiff_pile_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+const char* const kFiles[] = {
+    "trajectories.csv", "trajectories.lammpstrj", "exits.csv",    "velocity_field.csv",
+    "flow_rate.csv",    "kinetic_energy.csv",     "summary.json", "config.json"};
+
+TEST_F(PileTest, RunsFromOnePileEqualDirectRunsForTwoOrifices) {
+  const fs::path pile = dir_ / "seed7.pile";
+  const nlohmann::json info = prepare_pile(small_silo(3.0), pile);  // prepared "for" D = 3
+  std::printf("pile: %s\n", info.dump().c_str());
+  ASSERT_TRUE(info.at("settled").get<bool>()) << "the settled path should be exercised";
+  for (double orifice : {3.0, 4.0}) {
+    const SiloConfig c = small_silo(orifice);
+    const fs::path direct = dir_ / ("direct_" + std::to_string(orifice));
+    const fs::path from = dir_ / ("pile_" + std::to_string(orifice));
+    const RunSiloResult a = run_silo(c, {direct, false, {}});
+    const RunSiloResult b = run_silo(c, {from, false, pile});
+    ASSERT_TRUE(a.completed && b.completed);
+    EXPECT_GT(a.summary.at("discharged").get<long>(), 0) << "D = " << orifice;
+    for (const char* f : kFiles) {
+      EXPECT_EQ(slurp(direct / f), slurp(from / f)) << f << " differs, D = " << orifice;
+    }
+    EXPECT_EQ(a.summary.at("preparation_time"), info.at("preparation_time"));
+
+    // exits.csv: one row per discharged grain, in order, the first at first_exit.
+    const std::vector<double> exits = read_exit_times(direct / "exits.csv");
+    EXPECT_EQ(static_cast<long>(exits.size()), a.summary.at("discharged").get<long>());
+    ASSERT_FALSE(exits.empty());
+    constexpr double kPrinted = 1e-9;  // exits.csv holds %.10g of t < 10
+    EXPECT_NEAR(exits.front(), a.summary.at("first_exit").get<double>(), kPrinted);
+
+    // The mean displacement between consecutive samples, recomputed from trajectories.csv.
+    std::ifstream in(direct / "trajectories.csv");
+    std::string line;
+    std::getline(in, line);
+    std::map<double, std::map<long, std::pair<double, double>>> frames;
+    while (std::getline(in, line)) {
+      long id;
+      double t, x, y;
+      ASSERT_EQ(std::sscanf(line.c_str(), "%ld,%lf,%lf,%lf", &id, &t, &x, &y), 4);
+      frames[t][id] = {x, y};
+    }
+    const double T = c.protocol.discharge_time, t_stat = 0.25 * T;
+    double sum = 0.0;
+    long pairs = 0;
+    for (auto it = std::next(frames.begin()); it != frames.end(); ++it) {
+      if (it->first < t_stat - 1e-9) continue;
+      const auto& prev = std::prev(it)->second;
+      for (const auto& [id, r] : it->second) {
+        const auto p = prev.find(id);
+        if (p == prev.end()) continue;
+        sum += std::hypot(r.first - p->second.first, r.second - p->second.second);
+        ++pairs;
+      }
+    }
+    const nlohmann::json& d = a.summary.at("sample_displacement");
+    EXPECT_EQ(d.at("pairs_stationary").get<long>(), pairs);
+    ASSERT_GT(pairs, 0);
+    // Positions printed with 10 digits (|x| < 20: 1e-8 d each): the mean of |dr| ~ 1e-2 d
+    // agrees to ~2e-8 / 1e-2.
+    constexpr double kPrintedRelative = 1e-5;
+    EXPECT_NEAR(d.at("mean_stationary").get<double>() / (sum / pairs), 1.0, kPrintedRelative);
+  }
+}
+
+TEST_F(PileTest, APileWithOtherSettingsIsRefusedNamingTheSetting) {
+  const fs::path pile = dir_ / "p.pile";
+  SiloConfig base = small_silo(3.0);
+  base.protocol.max_preparation_time = 1.0;  // only the settings matter here
+  (void)prepare_pile(base, pile);
+  auto refusal = [&](const SiloConfig& c) {
+    const fs::path out = dir_ / "refused";
+    std::string what;
+    try {
+      (void)run_silo(c, {out, false, pile});
+    } catch (const std::invalid_argument& e) {
+      what = e.what();
+    }
+    EXPECT_FALSE(fs::exists(out)) << "a refused run must write nothing";
+    return what;
+  };
+  auto other_orifice = [&] {
+    SiloConfig c = base;
+    c.silo.orifice = 4.0;
+    c.protocol.discharge_time = 0.1;
+    return c;
+  };
+  SiloConfig c = other_orifice();
+  c.silo.grains = 140;
+  EXPECT_NE(refusal(c).find("silo.grains (pile: 100, run: 140)"), std::string::npos) << refusal(c);
+  c = other_orifice();
+  c.silo.width = 12.0;
+  EXPECT_NE(refusal(c).find("silo.width"), std::string::npos);
+  c = other_orifice();
+  c.protocol.seed = 8;
+  EXPECT_NE(refusal(c).find("protocol.seed"), std::string::npos);
+  c = other_orifice();
+  c.contact.mu = 0.4;
+  EXPECT_NE(refusal(c).find("contact.mu"), std::string::npos);
+  c = other_orifice();
+  c.integrator.dt = 1e-4;
+  EXPECT_NE(refusal(c).find("integrator.dt"), std::string::npos);
+  c = other_orifice();
+  c.protocol.max_preparation_time = 2.0;
+  EXPECT_NE(refusal(c).find("protocol.max_preparation_time"), std::string::npos);
+  // Another orifice and discharge time (and outputs) are what a pile is for.
+  EXPECT_NO_THROW((void)run_silo(other_orifice(), {dir_ / "accepted", false, pile}));
+}
+
+TEST_F(PileTest, AMissingOrForeignPileIsRefused) {
+  const fs::path junk = dir_ / "junk.pile";
+  std::ofstream(junk) << "not a pile";
+  EXPECT_THROW((void)run_silo(small_silo(3.0), {dir_ / "a", false, junk}), std::invalid_argument);
+  EXPECT_THROW((void)run_silo(small_silo(3.0), {dir_ / "b", false, dir_ / "none"}),
+               std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir_ / "a"));
+}
+
+}  // namespace
+}  // namespace anomdiff::dem

@@ -1,0 +1,530 @@
+#include "validation/campaign/campaign_runner.hpp"
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <ios>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dem/atomic_file.hpp"
+#include "dem/run_silo.hpp"
+#include "nlde/errors.hpp"
+#include "validation/campaign/campaign_merge.hpp"
+#include "validation/campaign/campaign_mpi.hpp"
+
+extern char** environ;
+
+namespace anomdiff::validation {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kInterruptedExit = 130;  // 128 + SIGINT: what `anomdiff campaign` exits with
+constexpr int kUsageExit = 2, kNumericalExit = 3, kIoExit = 4;  // docs/cli.md
+constexpr auto kPollInterval = std::chrono::milliseconds(200);  // jobs parent: child status
+
+volatile std::sig_atomic_t g_campaign_signal = 0;
+extern "C" void on_campaign_signal(int sig) { g_campaign_signal = sig; }
+
+// SIGINT/SIGTERM between runs (and in the jobs parent) set a flag instead of killing the
+// process; run_silo installs its own handlers for the length of each run and restores these.
+class CampaignSignals {
+ public:
+  CampaignSignals() {
+    g_campaign_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_campaign_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~CampaignSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  CampaignSignals(const CampaignSignals&) = delete;
+  CampaignSignals& operator=(const CampaignSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+long count_finished(const std::vector<CampaignRun>& runs) {
+  long n = 0;
+  for (const CampaignRun& r : runs) n += std::filesystem::exists(r.dir / "summary.json") ? 1 : 0;
+  return n;
+}
+
+// "campaign: 4/6 runs done, ETA 1m10s" from the runs finished during this invocation.
+class Progress {
+ public:
+  Progress(const std::vector<CampaignRun>& runs, bool quiet, std::string who)
+      : runs_(runs), quiet_(quiet), who_(std::move(who)), at_start_(count_finished(runs)) {}
+
+  long report(const std::string& event) const {
+    const long done = count_finished(runs_);
+    if (quiet_) return done;
+    const long total = static_cast<long>(runs_.size()), now_done = done - at_start_;
+    std::string eta = "ETA unknown";
+    if (now_done > 0 && done < total) {
+      const double left = seconds_since(start_) / now_done * (total - done);
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "ETA %ldm%02lds", static_cast<long>(left) / 60,
+                    static_cast<long>(left) % 60);
+      eta = buf;
+    } else if (done == total) {
+      eta = "all done";
+    }
+    std::fprintf(stderr, "campaign%s: %s%s%ld/%ld runs done, %s\n", who_.c_str(), event.c_str(),
+                 event.empty() ? "" : "; ", done, total, eta.c_str());
+    return done;
+  }
+  [[nodiscard]] long finished_at_start() const { return at_start_; }
+
+ private:
+  const std::vector<CampaignRun>& runs_;
+  bool quiet_;
+  std::string who_;
+  long at_start_;
+  Clock::time_point start_ = Clock::now();
+};
+
+// Rethrows the exception in flight with the run named, keeping its kind (and so its exit code).
+[[noreturn]] void rethrow_named(const CampaignRun& run) {
+  const std::string p = "campaign run " + run_name(run) + " (" + run.dir.string() + "): ";
+  try {
+    throw;
+  } catch (const CampaignInterrupted&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(p + e.what());
+  } catch (const std::domain_error& e) {
+    throw std::domain_error(p + e.what());
+  } catch (const NumericalFailure& e) {
+    throw NumericalFailure(p + e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    throw std::ios_base::failure(p + e.what());
+  } catch (const std::ios_base::failure& e) {
+    throw std::ios_base::failure(p + e.what());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(p + e.what());
+  }
+}
+
+// SIGINT/SIGTERM at their default action (terminate) while a pile is prepared: prepare_pile
+// writes no checkpoint and handles no signal, and its file appears whole or not at all, so
+// stopping at once loses at most the preparation and leaves nothing half-written.
+class DefaultSignals {
+ public:
+  DefaultSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = SIG_DFL;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~DefaultSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  DefaultSignals(const DefaultSignals&) = delete;
+  DefaultSignals& operator=(const DefaultSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
+
+// The prepared pile of one seed, shared by every orifice of it (dem::prepare_pile: the
+// preparation does not depend on the orifice, and a run from the pile is byte-identical to
+// one that prepared itself): DIR/piles/seed0001.pile, with its preparation figures (wall clock
+// included, hence outside merged/) in seed0001.json.
+std::filesystem::path pile_path(const std::filesystem::path& dir, const CampaignRun& run) {
+  char name[40];
+  std::snprintf(name, sizeof name, "seed%04llu.pile", static_cast<unsigned long long>(run.seed));
+  return dir / "piles" / name;
+}
+
+void ensure_pile(const CampaignSpec& spec,
+                 const CampaignRun& run,
+                 const std::filesystem::path& pile,
+                 const CampaignExecution& exec,
+                 bool show_progress) {
+  if (std::filesystem::exists(pile)) return;
+  dem::SiloConfig config = run_config(spec, run);
+  config.output.threads = exec.threads_per_run;
+  config.output.quiet = !show_progress;
+  std::filesystem::create_directories(pile.parent_path());
+  nlohmann::json info;
+  {
+    const DefaultSignals stop_at_once;
+    info = dem::prepare_pile(config, pile);
+  }
+  std::filesystem::path record = pile;
+  record.replace_extension(".json");
+  dem::write_file_atomically(record, info.dump(2) + "\n");
+}
+
+// Runs, resumes or skips one run. Returns false when a signal interrupted it (checkpointed).
+bool run_one(const CampaignSpec& spec,
+             const CampaignRun& run,
+             const std::filesystem::path& pile,
+             const CampaignExecution& exec,
+             bool show_run_progress) {
+  try {
+    const RunState state = inspect_run(spec, run);
+    if (state == RunState::kFinished) return true;
+    dem::SiloConfig config = run_config(spec, run);
+    config.output.threads = exec.threads_per_run;
+    config.output.quiet = !show_run_progress;
+    dem::RunSiloOptions options;
+    options.out_dir = run.dir;
+    options.resume = state == RunState::kInterrupted;
+    // Killed before its first checkpoint: nothing of it can be kept; start it again.
+    if (state == RunState::kStarted) std::filesystem::remove_all(run.dir);
+    if (!options.resume) {
+      ensure_pile(spec, run, pile, exec, show_run_progress);
+      options.from_pile = pile;
+    }
+    return dem::run_silo(config, options).completed;
+  } catch (...) {
+    rethrow_named(run);
+  }
+}
+
+struct ShareOutcome {
+  bool interrupted = false;
+  std::exception_ptr failure;  // the first failed run's exception (named), if any
+};
+
+// The unit of work is a seed (all orifices of it: one pile serves them); seed u goes to
+// process u mod n. Stops at the first failure or signal.
+ShareOutcome run_share(const CampaignSpec& spec,
+                       const std::filesystem::path& dir,
+                       const std::vector<CampaignRun>& runs,
+                       const CampaignExecution& exec,
+                       int k,
+                       int n,
+                       const Progress& progress,
+                       bool show_run_progress) {
+  ShareOutcome out;
+  CampaignSignals signals;
+  for (const CampaignRun& run : runs) {
+    if (run.run % n != k) continue;
+    if (inspect_run(spec, run) == RunState::kFinished) continue;
+    const auto t0 = Clock::now();
+    try {
+      if (!run_one(spec, run, pile_path(dir, run), exec, show_run_progress)) {
+        out.interrupted = true;
+        break;
+      }
+    } catch (...) {
+      out.failure = std::current_exception();
+      break;
+    }
+    char event[160];
+    std::snprintf(event, sizeof event, "%s done in %.0f s", run_name(run).c_str(),
+                  seconds_since(t0));
+    progress.report(event);
+    if (g_campaign_signal != 0) {  // arrived between two runs
+      out.interrupted = true;
+      break;
+    }
+  }
+  return out;
+}
+
+void write_spec(const CampaignSpec& spec, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  dem::write_file_atomically(dir / "campaign_spec.json", to_json(spec).dump(2) + "\n");
+}
+
+// Wall-clock figures, kept out of merged/ (which must not depend on how the runs were made).
+void write_timing(const std::vector<CampaignRun>& runs,
+                  const std::filesystem::path& dir,
+                  const std::string& mode,
+                  int processes,
+                  const CampaignExecution& exec,
+                  long computed,
+                  double wall) {
+  nlohmann::json t;
+  t["wall_seconds"] = wall;
+  t["mode"] = mode;
+  t["processes"] = processes;
+  t["threads_per_run"] = exec.threads_per_run;
+  t["runs_computed_now"] = computed;
+  t["runs"] = nlohmann::json::array();
+  double total = 0.0;
+  for (const CampaignRun& run : runs) {
+    std::ifstream in(run.dir / "timing.json");
+    if (!in) continue;
+    nlohmann::json rt = nlohmann::json::parse(in, nullptr, false);
+    if (rt.is_discarded()) continue;
+    nlohmann::json e;
+    e["name"] = run_name(run);
+    e["wall_seconds"] = rt.value("wall_seconds", 0.0);
+    e["discharge_wall_seconds"] = rt.value("discharge_wall_seconds", 0.0);
+    e["particle_steps_per_second"] = rt.value("particle_steps_per_second", 0.0);
+    e["threads"] = rt.value("threads", 0);
+    total += e["wall_seconds"].get<double>();
+    t["runs"].push_back(e);
+  }
+  t["run_wall_seconds_total"] = total;
+  t["piles"] = nlohmann::json::array();
+  double piles = 0.0;
+  for (const CampaignRun& run : runs) {
+    if (run.orifice != runs.front().orifice) continue;  // one pile per seed
+    std::filesystem::path record = pile_path(dir, run);
+    record.replace_extension(".json");
+    std::ifstream in(record);
+    if (!in) continue;
+    nlohmann::json p = nlohmann::json::parse(in, nullptr, false);
+    if (p.is_discarded()) continue;
+    piles += p.value("wall_seconds", 0.0);
+    t["piles"].push_back({{"seed", run.seed},
+                          {"wall_seconds", p.value("wall_seconds", 0.0)},
+                          {"preparation_time", p.value("preparation_time", 0.0)},
+                          {"settled", p.value("settled", false)}});
+  }
+  t["pile_wall_seconds_total"] = piles;
+  dem::write_file_atomically(dir / "campaign_timing.json", t.dump(2) + "\n");
+}
+
+void check_execution(const CampaignExecution& exec) {
+  if (exec.jobs < 1) {
+    throw std::invalid_argument("CampaignExecution.jobs = " + std::to_string(exec.jobs) +
+                                ": must be >= 1");
+  }
+  if (exec.threads_per_run < 1) {
+    throw std::invalid_argument("CampaignExecution.threads_per_run = " +
+                                std::to_string(exec.threads_per_run) + ": must be >= 1");
+  }
+}
+
+std::filesystem::path worker_binary(const CampaignExecution& exec) {
+  if (!exec.worker_executable.empty()) return exec.worker_executable;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+  // Started with `campaign --worker ...`, any other program (a test executable, say) would do
+  // something else entirely, e.g. run itself again K times.
+  if (self.filename() != "anomdiff") {
+    throw std::invalid_argument("campaign: --jobs " + std::to_string(exec.jobs) + " from " +
+                                self.string() +
+                                ", which is not anomdiff: set "
+                                "CampaignExecution.worker_executable to an anomdiff binary");
+  }
+  return self;
+}
+
+// The names of the unfinished runs of worker k of n, for its failure message.
+std::string unfinished_of(const std::vector<CampaignRun>& runs, int k, int n) {
+  std::string names;
+  for (const CampaignRun& run : runs) {
+    if (run.run % n == k && !std::filesystem::exists(run.dir / "summary.json")) {
+      names += (names.empty() ? "" : ", ") + run_name(run);
+    }
+  }
+  return names.empty() ? "none" : names;
+}
+
+// `jobs` local worker processes, each `EXE campaign --worker k/K`; waits for all of them.
+void run_jobs(const std::vector<CampaignRun>& runs,
+              const std::filesystem::path& dir,
+              const CampaignExecution& exec,
+              const Progress& progress) {
+  const std::string exe = worker_binary(exec).string();
+  const int n = exec.jobs;
+  CampaignSignals signals;
+  std::vector<pid_t> pids(static_cast<std::size_t>(n), -1);
+  std::vector<int> codes(static_cast<std::size_t>(n), 0);
+  for (int k = 0; k < n; ++k) {
+    std::vector<std::string> args = {
+        "anomdiff", "campaign",   "--worker",          std::to_string(k) + "/" + std::to_string(n),
+        "--out",    dir.string(), "--threads-per-run", std::to_string(exec.threads_per_run),
+        "--quiet"};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = -1;
+    const int rc = posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ);
+    if (rc != 0) {
+      for (int j = 0; j < k; ++j) ::kill(pids[static_cast<std::size_t>(j)], SIGTERM);
+      for (int j = 0; j < k; ++j) ::waitpid(pids[static_cast<std::size_t>(j)], nullptr, 0);
+      throw std::runtime_error("campaign: cannot start worker " + exe + ": " + std::strerror(rc));
+    }
+    pids[static_cast<std::size_t>(k)] = pid;
+  }
+  int running = n;
+  long last_done = progress.finished_at_start();
+  bool forwarded = false;
+  while (running > 0) {
+    for (int k = 0; k < n; ++k) {
+      pid_t& pid = pids[static_cast<std::size_t>(k)];
+      if (pid < 0) continue;
+      int status = 0;
+      const pid_t r = ::waitpid(pid, &status, WNOHANG);
+      if (r == pid) {
+        codes[static_cast<std::size_t>(k)] =
+            WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        pid = -1;
+        --running;
+      } else if (r < 0 && errno != EINTR) {
+        throw std::runtime_error(std::string("campaign: waitpid: ") + std::strerror(errno));
+      }
+    }
+    if (g_campaign_signal != 0 && !forwarded) {
+      // A terminal's Ctrl-C reached the workers already; a kill of this process alone did not.
+      for (pid_t pid : pids) {
+        if (pid > 0) ::kill(pid, SIGTERM);
+      }
+      forwarded = true;
+    }
+    if (running > 0) std::this_thread::sleep_for(kPollInterval);
+    if (const long done = count_finished(runs); done != last_done) {
+      last_done = progress.report("");
+    }
+  }
+  bool interrupted = forwarded;
+  for (int k = 0; k < n; ++k) {
+    const int code = codes[static_cast<std::size_t>(k)];
+    if (code == 0) continue;
+    if (code == kInterruptedExit || code == 128 + SIGTERM) {
+      interrupted = true;
+      continue;
+    }
+    const std::string msg =
+        "campaign: worker " + std::to_string(k) + "/" + std::to_string(n) +
+        " failed with exit code " + std::to_string(code) +
+        " (its message is above); its unfinished runs: " + unfinished_of(runs, k, n) +
+        "; finished runs are kept, run the same command again to continue";
+    if (code == kUsageExit) throw std::invalid_argument(msg);
+    if (code == kNumericalExit) throw NumericalFailure(msg);
+    if (code == kIoExit) throw std::ios_base::failure(msg);
+    throw std::runtime_error(msg);
+  }
+  if (interrupted) {
+    throw CampaignInterrupted(
+        "campaign interrupted: the running runs wrote checkpoints; run the same command again "
+        "to resume");
+  }
+}
+
+// Checks every run directory against the spec before anything runs (exit 2 on a mismatch).
+void inspect_all(const CampaignSpec& spec, const std::vector<CampaignRun>& runs) {
+  for (const CampaignRun& run : runs) static_cast<void>(inspect_run(spec, run));
+}
+
+}  // namespace
+
+void run_campaign(const CampaignSpec& spec,
+                  const std::filesystem::path& dir,
+                  const CampaignExecution& execution) {
+  const auto t0 = Clock::now();
+  validate(spec);
+  check_execution(execution);
+  const MpiWorld world = mpi_world();
+  const std::vector<CampaignRun> runs = campaign_runs(spec, dir);
+  inspect_all(spec, runs);
+  if (!world.active && execution.jobs > 1) static_cast<void>(worker_binary(execution));
+
+  if (world.active) {
+    const std::string who =
+        "[rank " + std::to_string(world.rank) + "/" + std::to_string(world.size) + "]";
+    if (world.rank == 0) write_spec(spec, dir);
+    const Progress progress(runs, execution.quiet, who);
+    if (world.rank == 0 && !execution.quiet) {
+      progress.report("starting on " + std::to_string(world.size) + " MPI ranks");
+    }
+    const ShareOutcome mine =
+        run_share(spec, dir, runs, execution, world.rank, world.size, progress, false);
+    // The barrier before the merge, and the vote: every rank learns whether any run failed or
+    // was interrupted, so that all ranks end the same way (none waits for a dead partner).
+    const long failed = mpi_sum(mine.failure ? 1 : 0);
+    const long interrupted = mpi_sum(mine.interrupted ? 1 : 0);
+    if (mine.failure) std::rethrow_exception(mine.failure);
+    if (failed > 0) {
+      throw std::runtime_error("campaign: " + std::to_string(failed) +
+                               " rank(s) had a failed run (their messages are on stderr)");
+    }
+    if (interrupted > 0) {
+      throw CampaignInterrupted(
+          "campaign interrupted: the running runs wrote checkpoints; run the same command again "
+          "to resume");
+    }
+    if (world.rank == 0) {
+      merge_campaign(spec, dir);
+      write_timing(runs, dir, "mpi", world.size, execution,
+                   static_cast<long>(runs.size()) - progress.finished_at_start(),
+                   seconds_since(t0));
+      if (!execution.quiet) progress.report("merged into " + (dir / "merged").string());
+    }
+    return;
+  }
+
+  write_spec(spec, dir);
+  const Progress progress(runs, execution.quiet, "");
+  if (execution.jobs > 1) {
+    if (!execution.quiet) {
+      progress.report("starting " + std::to_string(execution.jobs) + " worker processes");
+    }
+    run_jobs(runs, dir, execution, progress);
+  } else {
+    const ShareOutcome all =
+        run_share(spec, dir, runs, execution, 0, 1, progress, !execution.quiet);
+    if (all.failure) std::rethrow_exception(all.failure);
+    if (all.interrupted) {
+      throw CampaignInterrupted(
+          "campaign interrupted: the running run wrote a checkpoint; run the same command again "
+          "to resume");
+    }
+  }
+  merge_campaign(spec, dir);
+  write_timing(runs, dir, execution.jobs > 1 ? "jobs" : "serial", execution.jobs, execution,
+               static_cast<long>(runs.size()) - progress.finished_at_start(), seconds_since(t0));
+  if (!execution.quiet) progress.report("merged into " + (dir / "merged").string());
+}
+
+void run_campaign_worker(const std::filesystem::path& dir,
+                         int worker,
+                         int workers,
+                         const CampaignExecution& execution) {
+  check_execution(execution);
+  if (workers < 1 || worker < 0 || worker >= workers) {
+    throw std::invalid_argument("--worker " + std::to_string(worker) + "/" +
+                                std::to_string(workers) + ": expects k/K with 0 <= k < K");
+  }
+  const std::filesystem::path spec_file = dir / "campaign_spec.json";
+  std::ifstream in(spec_file);
+  if (!in) throw std::invalid_argument("campaign worker: no " + spec_file.string());
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("campaign worker: " + spec_file.string() + ": " + e.what());
+  }
+  const CampaignSpec spec = campaign_spec_from_json(j);
+  validate(spec);
+  const std::vector<CampaignRun> runs = campaign_runs(spec, dir);
+  const Progress progress(runs, true, "");
+  const ShareOutcome mine = run_share(spec, dir, runs, execution, worker, workers, progress, false);
+  if (mine.failure) std::rethrow_exception(mine.failure);
+  if (mine.interrupted) throw CampaignInterrupted("campaign worker interrupted");
+}
+
+}  // namespace anomdiff::validation

@@ -1,0 +1,97 @@
+#include "validation/cases/silo_run_data.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "dem/flow_intermittency.hpp"
+#include "stats/trajectory_reader.hpp"
+
+namespace anomdiff::validation {
+
+namespace {
+
+std::ifstream open(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path.string() + ": cannot be opened");
+  return in;
+}
+
+[[noreturn]] void bad_line(const std::filesystem::path& path, long line, const char* what) {
+  throw std::invalid_argument(path.string() + ":" + std::to_string(line) + ": " + what);
+}
+
+}  // namespace
+
+std::vector<FieldCell> read_velocity_field(const std::filesystem::path& csv) {
+  std::ifstream in = open(csv);
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("window,t_start,t_end,x,y,vy,samples", 0) != 0) {
+    bad_line(csv, 1, "expected the header window,t_start,t_end,x,y,vy,samples");
+  }
+  std::vector<FieldCell> cells;
+  long number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    FieldCell c;
+    if (std::sscanf(line.c_str(), "%ld,%lf,%lf,%lf,%lf,%lf,%ld", &c.window, &c.t_start, &c.t_end,
+                    &c.x, &c.y, &c.vy, &c.samples) != 7 ||
+        c.samples < 0) {
+      bad_line(csv, number, "expected 7 numbers window,t_start,t_end,x,y,vy,samples");
+    }
+    cells.push_back(c);
+  }
+  return cells;
+}
+
+std::vector<FlowBin> read_flow_rate(const std::filesystem::path& csv) {
+  std::ifstream in = open(csv);
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("t_start,t_end,discharged", 0) != 0) {
+    bad_line(csv, 1, "expected the header t_start,t_end,discharged,flow_rate");
+  }
+  std::vector<FlowBin> bins;
+  long number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    FlowBin b;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%ld", &b.t_start, &b.t_end, &b.discharged) != 3 ||
+        b.t_end <= b.t_start || b.discharged < 0) {
+      bad_line(csv, number, "expected t_start < t_end and a count discharged >= 0");
+    }
+    bins.push_back(b);
+  }
+  return bins;
+}
+
+RunData read_run(const std::filesystem::path& dir) {
+  RunData run;
+  run.dir = dir;
+  {
+    std::ifstream in = open(dir / "summary.json");
+    nlohmann::json summary;
+    try {
+      summary = nlohmann::json::parse(in);
+      run.duration = summary.at("simulated_time").get<double>();
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument((dir / "summary.json").string() + ": no number simulated_time (" +
+                                  e.what() + ")");
+    }
+  }
+  run.tracks = stats::read_trajectories(dir / "trajectories.csv", stats::ReadOptions{});
+  run.field = read_velocity_field(dir / "velocity_field.csv");
+  run.flow = read_flow_rate(dir / "flow_rate.csv");
+  if (std::filesystem::exists(dir / "exits.csv")) {
+    run.has_exit_times = true;
+    run.exit_times = dem::read_exit_times(dir / "exits.csv");
+  }
+  return run;
+}
+
+}  // namespace anomdiff::validation
