@@ -19,30 +19,31 @@ using testing::relative_error;
 // The bar for the FFT algorithm against the direct O(N^2) sum, on the lags the
 // analyses use (automatic_lags stops at a quarter of a track). At the longest lags S(m) has
 // few terms and may be tiny, so there the a priori absolute bound of stats/msd.hpp is asserted
-// instead (with seed 1000 the relative error reaches 9e-8 at the longest lags).
+// instead (with seed 1000 the relative error reaches 9e-8 at the longest lags: printed below).
 constexpr double kFftVsDirect = 1e-10;
 
 TEST(SquaredDisplacementSums, FftEqualsTheDirectSumOnLongOffsetRandomWalks) {
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+  for (std::uint64_t seed : {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 1000}) {
     const TrackSet s = brownian_tracks(1, 4096, 1.0, 1.0, seed);  // offset start in [0, 100)
     const std::vector<double>& x = s.tracks[0].x;
     const long max_lag = 4095;
     const std::vector<double> fft = squared_displacement_sums_fft(x, max_lag);
     const std::vector<double> direct = squared_displacement_sums_direct(x, max_lag);
     const double bound = squared_displacement_sums_error_bound(x);
-    double worst_quarter = 0.0, worst_in_bounds = 0.0;
+    double worst_quarter = 0.0, worst_relative = 0.0, worst_in_bounds = 0.0;
     for (long m = 1; m <= max_lag; ++m) {
       const auto k = static_cast<std::size_t>(m);
-      if (m <= max_lag / 4)
-        worst_quarter = std::max(worst_quarter, relative_error(fft[k], direct[k]));
+      const double relative = relative_error(fft[k], direct[k]);
+      worst_relative = std::max(worst_relative, relative);  // printed, not asserted (see above)
+      if (m <= max_lag / 4) worst_quarter = std::max(worst_quarter, relative);
       worst_in_bounds = std::max(worst_in_bounds, std::abs(fft[k] - direct[k]) / bound);
     }
     EXPECT_LE(worst_quarter, kFftVsDirect) << "seed " << seed;
     EXPECT_LE(worst_in_bounds, 1.0) << "seed " << seed;
     std::printf(
-        "FFT vs direct, seed %llu: worst relative error %.3g (lags <= N/4), worst "
-        "absolute error %.3g of the a priori bound (all lags)\n",
-        static_cast<unsigned long long>(seed), worst_quarter, worst_in_bounds);
+        "FFT vs direct, seed %llu: worst relative error %.3g (lags <= N/4), %.3g (all lags); "
+        "worst absolute error %.3g of the a priori bound (all lags)\n",
+        static_cast<unsigned long long>(seed), worst_quarter, worst_relative, worst_in_bounds);
   }
 }
 

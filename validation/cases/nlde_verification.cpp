@@ -34,6 +34,25 @@ nlde::NldeResult solve_half_line(double nu, int cells) {
   return nlde::solve(p, o);
 }
 
+// The 2 +- 0.1 on an observed order (NaN when a solve failed: the check fails).
+Check second_order_check(const std::string& section,
+                         std::string name,
+                         std::string reference,
+                         double order) {
+  Check c;
+  c.section = section;
+  c.name = std::move(name);
+  c.reference = std::move(reference);
+  c.measured = order;
+  c.tolerance = 0.1;
+  c.basis = "the issue's 2 +- 0.1; measured |order - 2| decides";
+  c.digits =
+      std::isfinite(order) ? std::clamp(-std::log10(std::abs(order - 2.0) / 2.0), 0.0, 15.9) : 0.0;
+  c.verdict =
+      std::isfinite(order) && std::abs(order - 2.0) <= 0.1 ? Verdict::kHolds : Verdict::kFails;
+  return c;
+}
+
 }  // namespace
 
 std::vector<Check> nlde_verification() {
@@ -51,19 +70,9 @@ std::vector<Check> nlde_verification() {
     }
     const double order =
         ok ? nlde::observed_order(meshes, errors) : std::numeric_limits<double>::quiet_NaN();
-    Check c;
-    c.section = section;
-    c.name = nu_label("observed L1 order, 50..400 cells", nu);
-    c.reference = "2 (second-order finite volumes), exact cell averages";
-    c.measured = order;
-    c.tolerance = 0.1;
-    c.basis = "the issue's 2 +- 0.1; measured |order - 2| decides";
-    c.digits = std::isfinite(order)
-                   ? std::clamp(-std::log10(std::abs(order - 2.0) / 2.0), 0.0, 15.9)
-                   : 0.0;
-    c.verdict =
-        std::isfinite(order) && std::abs(order - 2.0) <= 0.1 ? Verdict::kHolds : Verdict::kFails;
-    checks.push_back(c);
+    checks.push_back(second_order_check(section, nu_label("observed L1 order, 50..400 cells", nu),
+                                        "2 (second-order finite volumes), exact cell averages",
+                                        order));
   }
   // The manufactured solution (tests/nlde/nlde_convergence_test.cpp): order 2 with a source,
   // porous-medium exponents included, without the exact solution's front.
@@ -79,20 +88,11 @@ std::vector<Check> nlde_verification() {
     } catch (const std::exception&) {
       // a failed solve leaves the order NaN: the check fails below
     }
-    Check c;
-    c.section = section;
-    c.name = nu_label("observed L1 order, manufactured solution, 25..200 cells", nu) + ", " +
-             nlde::to_string(mesh) + " mesh";
-    c.reference = "2, exact cell averages of p = 1 + e^-t cos(pi x)/2 with its source";
-    c.measured = order;
-    c.tolerance = 0.1;
-    c.basis = "the issue's 2 +- 0.1; measured |order - 2| decides";
-    c.digits = std::isfinite(order)
-                   ? std::clamp(-std::log10(std::abs(order - 2.0) / 2.0), 0.0, 15.9)
-                   : 0.0;
-    c.verdict =
-        std::isfinite(order) && std::abs(order - 2.0) <= 0.1 ? Verdict::kHolds : Verdict::kFails;
-    checks.push_back(c);
+    checks.push_back(second_order_check(
+        section,
+        nu_label("observed L1 order, manufactured solution, 25..200 cells", nu) + ", " +
+            nlde::to_string(mesh) + " mesh",
+        "2, exact cell averages of p = 1 + e^-t cos(pi x)/2 with its source", order));
   }
   for (double nu : {0.5, 1.0, 2.0}) {
     const nlde::NldeResult r = solve_half_line(nu, 400);
