@@ -5,6 +5,11 @@ target_link_libraries(dem_two_disk_lammps PRIVATE anomdiff_build_flags anomdiff:
 add_executable(dem_silo_bench dem_silo_bench.cpp)
 target_link_libraries(dem_silo_bench PRIVATE anomdiff_build_flags anomdiff::dem)
 
+# Whole-run verification against LAMMPS on the same protocol (docs/dem_lammps.md):
+# dem_silo_compare bench/peers WORKDIR [GRAINS] [TIME] [SEEDS] [ORIFICES].
+add_executable(dem_silo_compare dem_silo_compare.cpp)
+target_link_libraries(dem_silo_compare PRIVATE anomdiff_build_flags anomdiff::dem)
+
 add_executable(stats_bench stats_bench.cpp)
 target_link_libraries(stats_bench PRIVATE anomdiff_build_flags anomdiff::stats)
 

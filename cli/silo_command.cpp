@@ -27,7 +27,7 @@ constexpr int kInterrupted = 130;
 struct SiloArgs {
   dem::SiloConfig config;
   std::vector<double> window;  // W H [centre_y]
-  std::string out, resume, json, lever_arm = "radius", prepare_pile, from_pile;
+  std::string out, resume, json, lever_arm = "radius", floor = "rough", prepare_pile, from_pile;
   bool no_reinsert = false, no_png = false, no_dump = false;
 };
 
@@ -43,6 +43,8 @@ void apply(SiloArgs& a, const CLI::App& cmd) {
     if (a.window.size() == 3) c.output.window_centre_y = a.window[2];
   }
   if (given("--lever-arm")) c.contact.lever_arm = dem::lever_arm_from_string(a.lever_arm);
+  if (given("--floor")) c.silo.floor = dem::floor_layout_from_string(a.floor);
+  if (given("--floor-spacing") && !given("--floor")) c.silo.floor = dem::FloorLayout::kUniform;
   if (given("--no-reinsert")) c.protocol.reinsert = false;
   if (given("--no-lammps-dump")) c.output.lammps_dump = false;
   if (a.no_png) c.output.png = false;
@@ -118,7 +120,9 @@ void run(SiloArgs& a, const CLI::App& cmd) {
     set("--dt", again.config.integrator.dt, a.config.integrator.dt);
     set("--force-dt", again.config.integrator.force_dt, a.config.integrator.force_dt);
     set("--polydispersity", again.config.silo.polydispersity, a.config.silo.polydispersity);
-    set("--attractive", again.config.contact.allow_attractive, a.config.contact.allow_attractive);
+    set("--clamp-normal-force", again.config.contact.clamp_normal_force,
+        a.config.contact.clamp_normal_force);
+    set("--reinsert-gap", again.config.protocol.reinsert_gap, a.config.protocol.reinsert_gap);
     set("--max-prep-time", again.config.protocol.max_preparation_time,
         a.config.protocol.max_preparation_time);
     set("--settle-ke", again.config.protocol.settle_ke_per_grain,
@@ -143,12 +147,24 @@ void run(SiloArgs& a, const CLI::App& cmd) {
     out.commit();
   }
   if (!a.config.output.quiet) {
+    char rate[96] = "undefined (no grain left in the flow-rate window)";
+    if (all["flow_rate"].is_number()) {
+      std::snprintf(rate, sizeof rate, "%.4f +- %.4f grains/tau", all["flow_rate"].get<double>(),
+                    all["flow_rate_err"].get<double>());
+    }
+    const nlohmann::json& pile = all["pile"];
     std::printf(
-        "silo: orifice %.4g d, %d grains, %.4g tau: discharged %s, flow rate %.4f +- %.4f "
-        "grains/tau, %.3g particle-steps/s\n",
+        "silo: orifice %.4g d, %d grains, %.4g tau: discharged %s, flow rate %s, fill height "
+        "%.2f d (max change %.1f %%), airborne <= %ld, %.3g particle-steps/s\n",
         a.config.silo.orifice, a.config.silo.grains, a.config.protocol.discharge_time,
-        all["discharged"].dump().c_str(), all["flow_rate"].get<double>(),
-        all["flow_rate_err"].get<double>(), all["particle_steps_per_second"].get<double>());
+        all["discharged"].dump().c_str(), rate, pile["fill_height_at_opening"].get<double>(),
+        100.0 * pile["fill_height_max_relative_change"].get<double>(),
+        pile["airborne_max"].get<long>(), all["particle_steps_per_second"].get<double>());
+    if (!all["flow_rate"].is_number()) {
+      std::fprintf(stderr, "silo: warning: no grain left in [%g, %g] tau: flow rate undefined\n",
+                   all["flow_rate_window"][0].get<double>(),
+                   all["flow_rate_window"][1].get<double>());
+    }
   }
 }
 
@@ -184,7 +200,8 @@ void add_silo_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--lever-arm", args->lever_arm,
                   "radius | contact_point | lammps (docs/interpretations.md)");
-  cmd->add_flag("--attractive", c.contact.allow_attractive, "let F_n turn attractive (no clamp)");
+  cmd->add_flag("--clamp-normal-force", c.contact.clamp_normal_force,
+                "clamp F_n at 0 (LAMMPS limit_damping); default: Eq. 1 as printed");
   cmd->add_option("--max-prep-time", c.protocol.max_preparation_time,
                   "cap on filling + settling [tau]; the outlet opens then, settled or not")
       ->capture_default_str();
@@ -192,10 +209,16 @@ void add_silo_command(CLI::App& app) {
                   "settled when the kinetic energy per grain is below this [m g d]")
       ->capture_default_str();
   cmd->add_flag("--no-reinsert", args->no_reinsert, "remove grains that leave instead");
+  cmd->add_option("--reinsert-gap", c.protocol.reinsert_gap,
+                  "a reinserted grain starts this far above its landing point [d]")
+      ->capture_default_str();
   cmd->add_flag("--no-lammps-dump", args->no_dump, "skip trajectories.lammpstrj");
   cmd->add_flag("--no-png", args->no_png, "skip the gnuplot heat map");
+  cmd->add_option("--floor", args->floor,
+                  "rough (default: spacings 0.8-1 d, exact 3.8, 11, 16 d and any orifice) | "
+                  "uniform (grains every --floor-spacing)");
   cmd->add_option("--floor-spacing", c.silo.floor_spacing,
-                  "floor grains every this many d; (D + 1)/2 must be a multiple of it")
+                  "uniform floor: grains every this many d; (D + 1)/2 must be a multiple of it")
       ->capture_default_str();
   cmd->add_option("--prepare-pile", args->prepare_pile,
                   "only fill and settle (outlet closed) and write the pile to this file");

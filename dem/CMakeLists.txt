@@ -8,7 +8,10 @@ anomdiff_module(dem
     forces.cpp
     integrator.cpp
     system.cpp
+    floor.cpp
     silo.cpp
+    free_surface.cpp
+    reinsertion.cpp
     simulation.cpp
     config_json.cpp
     atomic_file.cpp

@@ -15,7 +15,9 @@ namespace anomdiff::dem {
 namespace {
 
 constexpr char kMagic[8] = {'A', 'N', 'D', 'M', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 2;  // 2: exit ids, exits.csv, sample displacements, pile rows
+// 2: exit ids, exits.csv, sample displacements, pile rows; 3: reinsertion on the free surface
+// (fill height at opening, grains in flight, landing speed), surface.csv and its extremes.
+constexpr std::uint32_t kVersion = 3;
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -98,6 +100,11 @@ std::string serialize(const Checkpoint& c) {
   w.put(s.phase);
   w.put(static_cast<std::uint8_t>(s.settled));
   w.put(s.ke_at_opening);
+  w.put(s.fill_at_opening);
+  w.put(s.max_landing_speed);
+  w.put_vector(s.in_flight);
+  w.put_vector(s.in_flight_since);
+  w.put(s.max_flight_steps);
   w.put(s.next_id);
   w.put(s.rng);
   for_each_array(s.particles, [&](const auto& v) {
@@ -127,6 +134,7 @@ std::string serialize(const Checkpoint& c) {
   w.put(o.disp_sum_stationary);
   w.put(o.disp_pairs_all);
   w.put(o.disp_pairs_stationary);
+  w.put(o.surface);
   w.put_string(c.energy_rows);
   w.put(c.wall_seconds);
   w.put(c.discharge_wall_steps);
@@ -154,8 +162,9 @@ std::optional<Checkpoint> deserialize(const std::string& bytes) {
   const bool ok =
       r.get(version) && version == kVersion && r.get_string(c.config_json) && r.get(s.steps) &&
       r.get(s.open_step) && r.get(s.phase) && r.get(settled) && r.get(s.ke_at_opening) &&
-      r.get(s.next_id) && r.get(s.rng) &&
-      for_each_array(s.particles, [&](auto& v) { return r.get_vector(v); }) &&
+      r.get(s.fill_at_opening) && r.get(s.max_landing_speed) && r.get_vector(s.in_flight) &&
+      r.get_vector(s.in_flight_since) && r.get(s.max_flight_steps) && r.get(s.next_id) &&
+      r.get(s.rng) && for_each_array(s.particles, [&](auto& v) { return r.get_vector(v); }) &&
       r.get_vector(s.walls.x) && r.get_vector(s.walls.y) && r.get_vector(s.walls.radius) &&
       r.get_vector(s.walls.group) && r.get_vector(s.exit_times) && r.get_vector(s.exit_ids) &&
       r.get(o.window_x0) && r.get(o.window_y0) && r.get(o.field_nx) && r.get(o.field_ny) &&
@@ -163,8 +172,8 @@ std::optional<Checkpoint> deserialize(const std::string& bytes) {
       r.get_vector(o.file_sizes) && r.get(o.exits_written) && r.get_vector(o.prev_x) &&
       r.get_vector(o.prev_y) && r.get_vector(o.prev_id) && r.get(o.disp_sum_all) &&
       r.get(o.disp_sum_stationary) && r.get(o.disp_pairs_all) && r.get(o.disp_pairs_stationary) &&
-      r.get_string(c.energy_rows) && r.get(c.wall_seconds) && r.get(c.discharge_wall_steps) &&
-      r.get(c.discharge_wall_seconds);
+      r.get(o.surface) && r.get_string(c.energy_rows) && r.get(c.wall_seconds) &&
+      r.get(c.discharge_wall_steps) && r.get(c.discharge_wall_seconds);
   if (!ok) return std::nullopt;
   s.settled = settled != 0;
   return c;

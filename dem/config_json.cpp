@@ -11,7 +11,7 @@ nlohmann::json to_json(const SiloConfig& c) {
                   {"gamma_n", c.contact.gamma_n},
                   {"gamma_s", c.contact.gamma_s},
                   {"mu", c.contact.mu},
-                  {"allow_attractive", c.contact.allow_attractive},
+                  {"clamp_normal_force", c.contact.clamp_normal_force},
                   {"lever_arm", to_string(c.contact.lever_arm)}};
   j["integrator"] = {{"dt", c.integrator.dt},
                      {"skin", c.integrator.skin},
@@ -22,6 +22,7 @@ nlohmann::json to_json(const SiloConfig& c) {
                {"width", c.silo.width},
                {"orifice", c.silo.orifice},
                {"wall_grain_diameter", c.silo.wall_grain_diameter},
+               {"floor", to_string(c.silo.floor)},
                {"floor_spacing", c.silo.floor_spacing},
                {"polydispersity", c.silo.polydispersity},
                {"density", c.silo.density}};
@@ -33,6 +34,7 @@ nlohmann::json to_json(const SiloConfig& c) {
                    {"max_preparation_time", c.protocol.max_preparation_time},
                    {"discharge_time", c.protocol.discharge_time},
                    {"reinsert", c.protocol.reinsert},
+                   {"reinsert_gap", c.protocol.reinsert_gap},
                    {"open_outlet", c.protocol.open_outlet},
                    {"exit_depth", c.protocol.exit_depth}};
   // threads, quiet and png do not change any result file: they are not part of the physics and
@@ -69,7 +71,7 @@ SiloConfig config_from_json(const nlohmann::json& j) {
   c.contact.gamma_n = get<double>(j, "contact", "gamma_n");
   c.contact.gamma_s = get<double>(j, "contact", "gamma_s");
   c.contact.mu = get<double>(j, "contact", "mu");
-  c.contact.allow_attractive = get<bool>(j, "contact", "allow_attractive");
+  c.contact.clamp_normal_force = get<bool>(j, "contact", "clamp_normal_force");
   c.contact.lever_arm = lever_arm_from_string(get<std::string>(j, "contact", "lever_arm"));
   c.integrator.dt = get<double>(j, "integrator", "dt");
   c.integrator.skin = get<double>(j, "integrator", "skin");
@@ -80,6 +82,7 @@ SiloConfig config_from_json(const nlohmann::json& j) {
   c.silo.width = get<double>(j, "silo", "width");
   c.silo.orifice = get<double>(j, "silo", "orifice");
   c.silo.wall_grain_diameter = get<double>(j, "silo", "wall_grain_diameter");
+  c.silo.floor = floor_layout_from_string(get<std::string>(j, "silo", "floor"));
   c.silo.floor_spacing = get<double>(j, "silo", "floor_spacing");
   c.silo.polydispersity = get<double>(j, "silo", "polydispersity");
   c.silo.density = get<double>(j, "silo", "density");
@@ -91,6 +94,7 @@ SiloConfig config_from_json(const nlohmann::json& j) {
   c.protocol.max_preparation_time = get<double>(j, "protocol", "max_preparation_time");
   c.protocol.discharge_time = get<double>(j, "protocol", "discharge_time");
   c.protocol.reinsert = get<bool>(j, "protocol", "reinsert");
+  c.protocol.reinsert_gap = get<double>(j, "protocol", "reinsert_gap");
   c.protocol.open_outlet = get<bool>(j, "protocol", "open_outlet");
   c.protocol.exit_depth = get<double>(j, "protocol", "exit_depth");
   c.output.window_width = get<double>(j, "output", "window_width");

@@ -24,14 +24,14 @@ struct ContactForce {
   double tangential;  // along s, on grain i [m g]
 };
 
-// F_n is clamped at 0 (no attraction at the end of a contact) unless p.allow_attractive:
-// docs/interpretations.md "DEM: attractive normal force".
+// Eq. (1) as printed; with p.clamp_normal_force F_n is clamped at 0 (no attraction at the end
+// of a contact): docs/interpretations.md "DEM: attractive normal force".
 [[nodiscard]] inline ContactForce contact_force(const ContactParams& p,
                                                 double xi,
                                                 double vn,
                                                 double vs) noexcept {
   double fn = p.kn * xi * std::sqrt(xi) - p.gamma_n * vn;
-  if (!p.allow_attractive) fn = std::max(fn, 0.0);
+  if (p.clamp_normal_force) fn = std::max(fn, 0.0);
   const double magnitude = std::min(p.mu * std::fabs(fn), p.gamma_s * std::fabs(vs));
   // -magnitude sign(vs) without a branch. vs = +-0 gives magnitude = +0, so F_t = -+0: no
   // tangential force (sign(0) = 0), as in LAMMPS's vrel == 0 branch. (The sign of a zero never

@@ -98,7 +98,7 @@ inline void half_pair_force_x2(const ContactParams& c,
   // fn = k_n xi sqrt(xi) - gamma_n v_n; std::max(fn, 0) = (fn < 0) ? 0 : fn = maxpd(0, fn).
   __m128d fn = _mm_sub_pd(_mm_mul_pd(_mm_mul_pd(_mm_set1_pd(c.kn), xi), _mm_sqrt_pd(xi)),
                           _mm_mul_pd(_mm_set1_pd(c.gamma_n), vn));
-  if (!c.allow_attractive) fn = _mm_max_pd(zero, fn);
+  if (c.clamp_normal_force) fn = _mm_max_pd(zero, fn);
   // std::min(a, b) = (b < a) ? b : a = minpd(b, a), a = mu |fn|, b = gamma_s |vs|.
   const __m128d a = _mm_mul_pd(_mm_set1_pd(c.mu), _mm_andnot_pd(sign, fn));
   const __m128d b = _mm_mul_pd(_mm_set1_pd(c.gamma_s), _mm_andnot_pd(sign, vs));

@@ -52,6 +52,7 @@ void validate(const SiloParams& p) {
     fail("SiloParams", "orifice", p.orifice, "must leave >= 1 d of bottom on each side");
   }
   positive("SiloParams", "floor_spacing", p.floor_spacing);
+  if (p.floor == FloorLayout::kRough) return;  // any orifice: its edges are laid first
   if (!(p.floor_spacing <= p.wall_grain_diameter)) {
     fail("SiloParams", "floor_spacing", p.floor_spacing,
          "must be <= wall_grain_diameter (no grain may fall through the floor)");
@@ -80,6 +81,7 @@ void validate(const ProtocolParams& p) {
   positive("ProtocolParams", "max_preparation_time", p.max_preparation_time);
   non_negative("ProtocolParams", "discharge_time", p.discharge_time);
   positive("ProtocolParams", "exit_depth", p.exit_depth);
+  non_negative("ProtocolParams", "reinsert_gap", p.reinsert_gap);
 }
 
 void validate(const OutputParams& p) {
@@ -115,6 +117,17 @@ std::string to_string(LeverArm arm) {
       return "lammps";
   }
   return "radius";
+}
+
+std::string to_string(FloorLayout floor) {
+  return floor == FloorLayout::kUniform ? "uniform" : "rough";
+}
+
+FloorLayout floor_layout_from_string(const std::string& name) {
+  if (name == "rough") return FloorLayout::kRough;
+  if (name == "uniform") return FloorLayout::kUniform;
+  throw std::invalid_argument("SiloParams.floor = \"" + name +
+                              "\": must be \"rough\" or \"uniform\"");
 }
 
 LeverArm lever_arm_from_string(const std::string& name) {

@@ -19,11 +19,13 @@ enum class LeverArm {
 // Paper Eqs. (1)-(3): F_n = k_n xi^{3/2} - gamma_n v_n,
 // F_t = -min(mu |F_n|, gamma_s |v_s|) sign(v_s), v_s = rdot_ij . s + R_i omega_i + R_j omega_j.
 struct ContactParams {
-  double kn = 1.0e5;              // Hertz stiffness [m g / d^{1/2}] (paper: k_n = 1e5 m g/d)
-  double gamma_n = 100.0;         // normal damping [m sqrt(g/d)]
-  double gamma_s = 300.0;         // tangential damping [m sqrt(g/d)]
-  double mu = 0.5;                // Coulomb friction coefficient [-]
-  bool allow_attractive = false;  // false: F_n clamped at 0 (docs/interpretations.md)
+  double kn = 1.0e5;       // Hertz stiffness [m g / d^{1/2}] (paper: k_n = 1e5 m g/d)
+  double gamma_n = 100.0;  // normal damping [m sqrt(g/d)]
+  double gamma_s = 300.0;  // tangential damping [m sqrt(g/d)]
+  double mu = 0.5;         // Coulomb friction coefficient [-]
+  // false (the default): Eq. (1) as printed, F_n may turn attractive at the end of a contact;
+  // true: F_n clamped at 0, as LAMMPS's limit_damping (docs/interpretations.md).
+  bool clamp_normal_force = false;
   LeverArm lever_arm = LeverArm::kRadius;
 };
 
@@ -36,13 +38,20 @@ struct IntegratorParams {
   bool force_dt = false;
 };
 
+// The floor of fixed grains (dem/floor.hpp, docs/interpretations.md "DEM: the floor").
+enum class FloorLayout {
+  kRough,    // grains 0.8-1.0 d apart with an edge grain at each shared orifice (the default)
+  kUniform,  // grains every floor_spacing (0.1 d: a practically flat floor)
+};
+
 struct SiloParams {
   int grains = 5000;                 // mobile grains [-]
   double width = 50.0;               // inner width of the flat bottom [d]
   double orifice = 11.0;             // outlet width at the bottom centre [d]
   double wall_grain_diameter = 1.0;  // fixed wall grains, side walls spaced by it [d]
-  // Floor grains at x = k * floor_spacing [d]: the orifice D must make (D + d_w)/2 a multiple
-  // of it (0.1 d: 3.8, 11 and 16 d are exact). docs/interpretations.md "DEM: the orifice".
+  FloorLayout floor = FloorLayout::kRough;
+  // kUniform only: floor grains at x = k * floor_spacing [d]; the orifice D must make
+  // (D + d_w)/2 a multiple of it (0.1 d: 3.8, 11 and 16 d are exact).
   double floor_spacing = 0.1;
   double polydispersity = 0.0;  // diameters uniform in [1 - p, 1 + p] d; 0 = monodisperse
   double density = 1.0;         // areal mass density relative to m / (pi d^2 / 4) [-]
@@ -56,9 +65,12 @@ struct ProtocolParams {
   double settle_ke_per_grain = 1.0e-5;  // "most of the kinetic energy dissipated" [m g d]
   double max_preparation_time = 400.0;  // cap on filling + settling [tau]
   double discharge_time = 10.0;         // simulated time after the outlet opens [tau]
-  bool reinsert = true;                 // grains leaving through the outlet re-enter at the top
-  bool open_outlet = true;              // false: stay closed once settled (static-pile tests)
-  double exit_depth = 2.0;              // a grain below y = -exit_depth has left [d]
+  bool reinsert = true;  // grains leaving through the outlet are put back on the free surface
+  // A reinserted grain starts at rest this far above the point where, falling straight down,
+  // it would first touch a grain of the pile (dem/reinsertion.hpp) [d].
+  double reinsert_gap = 0.05;
+  bool open_outlet = true;  // false: stay closed once settled (static-pile tests)
+  double exit_depth = 2.0;  // a grain below y = -exit_depth has left [d]
 };
 
 struct OutputParams {
@@ -95,5 +107,7 @@ void validate(const SiloConfig& c);
 
 [[nodiscard]] std::string to_string(LeverArm arm);
 [[nodiscard]] LeverArm lever_arm_from_string(const std::string& name);
+[[nodiscard]] std::string to_string(FloorLayout floor);
+[[nodiscard]] FloorLayout floor_layout_from_string(const std::string& name);
 
 }  // namespace anomdiff::dem

@@ -10,6 +10,7 @@
 
 #include "dem/atomic_file.hpp"
 #include "dem/config_json.hpp"
+#include "dem/floor.hpp"
 #include "dem/run_silo.hpp"
 #include "dem/silo_outputs.hpp"
 #include "dem/simulation.hpp"
@@ -19,8 +20,12 @@ namespace anomdiff::dem {
 nlohmann::json preparation_settings(const SiloConfig& config) {
   nlohmann::json j = to_json(config);
   j["silo"].erase("orifice");
+  // The closed floor is the same for every shared orifice; any other orifice has its own
+  // (dem/floor.hpp), and a pile prepared on it belongs to that orifice only.
+  j["silo"]["closed_floor"] = floor_owner(config.silo);
   j["protocol"].erase("discharge_time");
   j["protocol"].erase("reinsert");
+  j["protocol"].erase("reinsert_gap");
   j["protocol"].erase("exit_depth");
   j["output"] = {{"energy_dt", config.output.energy_dt}};
   j.erase("units");

@@ -338,8 +338,13 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
   s["settled"] = sim.settled();
   s["ke_per_grain_at_opening"] = sim.ke_at_opening() / static_cast<double>(grains);
   s["discharged"] = sim.exit_times().size();
-  s["flow_rate"] = fr.rate;
-  s["flow_rate_err"] = fr.error;
+  // A rate from no exits is undefined, not zero (a clogged or too short run): null, and why.
+  s["flow_rate_defined"] = fr.count > 0;
+  s["flow_rate"] = fr.count > 0 ? nlohmann::json(fr.rate) : nlohmann::json();
+  s["flow_rate_err"] = fr.count > 0 ? nlohmann::json(fr.error) : nlohmann::json();
+  if (fr.count == 0) {
+    s["flow_rate_note"] = "no grain left in the flow-rate window: the flow rate is undefined";
+  }
   s["flow_rate_window"] = {kFlowSkipFraction * T, T};
   s["first_exit"] = sim.exit_times().empty() ? T : sim.exit_times().front();
   s["longest_gap_between_exits"] = max_gap(sim.exit_times(), T);
@@ -387,6 +392,29 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
     d["sample_dt_for_target"] =
         mean_st > 0.0 ? sample_dt * kTargetSampleDisplacement / mean_st : 0.0;
     s["sample_displacement"] = d;
+  }
+  {  // Whole-run checks of the pile (dem/free_surface.hpp, docs/dem_output_format.md).
+    const SurfaceExtremes& e = outputs.state().surface;
+    const double f0 = sim.fill_height_at_opening();
+    const double change = std::max(std::abs(e.fill_min - f0), std::abs(e.fill_max - f0));
+    nlohmann::json pj;
+    pj["samples"] = e.samples;
+    pj["packing_fraction_at_opening"] = e.packing_at_opening;
+    pj["packing_fraction_min"] = e.packing_min;
+    pj["area_balance_max_deviation"] = e.mass_balance_max_deviation;
+    pj["fill_height_at_opening"] = f0;
+    pj["fill_height_min"] = e.fill_min;
+    pj["fill_height_max"] = e.fill_max;
+    pj["fill_height_max_relative_change"] = f0 > 0 ? change / f0 : 0.0;
+    pj["airborne_max"] = e.airborne_max;
+    pj["airborne_max_fraction"] = e.airborne_max / static_cast<double>(grains);
+    pj["airborne_max_t"] = e.airborne_max_t;
+    pj["in_flight_max"] = e.in_flight_max;
+    pj["largest_landing_speed"] = sim.max_landing_speed();
+    pj["longest_flight_time"] = sim.max_flight_time();
+    pj["largest_grain_speed_sampled"] = e.speed_max;
+    pj["reference_impact_speed"] = config.integrator.reference_impact_speed;
+    s["pile"] = pj;
   }
   s["contact_time"] = ts.contact_time;
   s["steps_per_contact"] = ts.steps_per_contact;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem/floor.hpp"
+
 namespace anomdiff::dem {
 
 namespace {
@@ -22,15 +24,9 @@ SiloGeometry build_silo(const SiloParams& silo, const ProtocolParams& protocol) 
       0.25 * std::numbers::pi * (1.0 + silo.polydispersity * silo.polydispersity / 3.0);
   g.fill_height = silo.grains * grain_area / (kRandomPackingFraction * silo.width);
 
-  // Floor: wall grains at x = k * floor_spacing (k integer) strictly inside the side-wall
-  // columns, the same for every orifice so that the preparation does not depend on it. The
-  // orifice is cut out at opening (SiloSimulation::open_outlet); validate() requires
-  // (D + d_w) / 2 to be a multiple of the spacing, which makes the gap exactly D.
-  const double s_floor = silo.floor_spacing;
-  const long k_max = static_cast<long>(std::ceil((half_w + rw) / s_floor - 1e-9)) - 1;
-  for (long k = -k_max; k <= k_max; ++k) {
-    g.walls.add(static_cast<double>(k) * s_floor, -rw, rw, WallGroup::kBottom);
-  }
+  // Floor (dem/floor.hpp): the same for every shared orifice, so that the preparation does not
+  // depend on it; the orifice is cut out at opening (SiloSimulation::open_outlet).
+  for (double x : floor_centres(silo)) g.walls.add(x, -rw, rw, WallGroup::kBottom);
 
   // Hopper: 45-degree walls from the outlet half-width a up to the side walls.
   const double a = protocol.hopper_outlet_fraction * half_w;

@@ -8,12 +8,10 @@
 //   |           flat-bottomed silo, width W            |
 //   |_________ floor (orifice of width D cut at opening) ______|  y = 0: bottom surface
 //
-// The floor is a row of wall grains with centres at y = -r_w and x = k * floor_spacing
-// (default 0.1 d: a flat floor), the side walls at x = +-(W/2 + r_w). Nothing here depends on
-// the orifice: at opening the floor grains reaching into |x| < D/2 are removed, and the
-// orifice of width D is the gap between the innermost remaining floor grains, exact when
-// (D + d_w)/2 is a multiple of floor_spacing (validate() requires it).
-// docs/interpretations.md "DEM: the orifice".
+// The floor (dem/floor.hpp) is a row of wall grains with centres at y = -r_w, the side walls
+// at x = +-(W/2 + r_w). At opening the floor grains reaching into |x| < D/2 are removed; the
+// orifice of width D is the gap between the innermost remaining floor grains.
+// docs/interpretations.md "DEM: the floor".
 #pragma once
 
 #include <vector>

@@ -2,19 +2,32 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <ios>
 #include <system_error>
 
+#include "dem/free_surface.hpp"
+
 namespace anomdiff::dem {
 
 namespace {
 
-enum Stream { kCsv = 0, kDump = 1, kEnergy = 2, kField = 3, kExits = 4, kStreams = 5 };
-const char* const kNames[kStreams] = {"trajectories.csv", "trajectories.lammpstrj",
-                                      "kinetic_energy.csv", "velocity_field.csv", "exits.csv"};
+enum Stream {
+  kCsv = 0,
+  kDump = 1,
+  kEnergy = 2,
+  kField = 3,
+  kExits = 4,
+  kSurface = 5,
+  kStreams = 6
+};
+const char* const kNames[kStreams] = {"trajectories.csv",   "trajectories.lammpstrj",
+                                      "kinetic_energy.csv", "velocity_field.csv",
+                                      "exits.csv",          "surface.csv"};
+constexpr double kPackingMargin = 5.0;  // [d] the bulk is this far from walls, floor and surface
 
 [[noreturn]] void io_fail(const std::filesystem::path& p, const char* what) {
   throw std::ios_base::failure(std::string(what) + " '" + p.string() + "': " + std::strerror(errno),
@@ -55,6 +68,7 @@ void SiloOutputs::start() {
   std::fputs("t,phase,ke_per_grain\n", files_[kEnergy]);
   std::fputs("window,t_start,t_end,x,y,vy,samples\n", files_[kField]);
   std::fputs("t,id\n", files_[kExits]);
+  std::fputs("t,fill_height,airborne,in_flight,max_speed,packing\n", files_[kSurface]);
 }
 
 void SiloOutputs::append_energy_rows(const std::string& rows) {
@@ -106,6 +120,7 @@ void SiloOutputs::observe(const SiloSimulation& sim) {
   if (sim.just_opened()) setup_window(sim);
   write_exits(sim);
   const long k = sim.discharge_steps();
+  if (k % energy_steps_ == 0) sample_surface(sim);
   if (k % sample_steps_ == 0) {
     sample_trajectories(sim);
     measure_displacements(sim);
@@ -153,6 +168,44 @@ void SiloOutputs::write_exits(const SiloSimulation& sim) {
     std::fprintf(files_[kExits], "%.10g,%lld\n", t[k], static_cast<long long>(id[k]));
   }
   state_.exits_written = static_cast<long>(t.size());
+}
+
+void SiloOutputs::sample_surface(const SiloSimulation& sim) {
+  const System& sys = sim.system();
+  const Particles& p = sys.particles;
+  // A reinserted grain in flight touches only the support it was put on: it is airborne.
+  const std::vector<int> pile = pile_grains(p, sys.walls, sys.list, sim.in_flight());
+  const FreeSurface fs = free_surface(p, pile, config_.silo.width, kSurfaceColumn);
+  double speed = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.y[i] > 0.0) speed = std::max(speed, std::hypot(p.vx[i], p.vy[i]));
+  }
+  const auto in_flight = static_cast<long>(sim.grains_in_flight());
+  const double packing =
+      bulk_packing_fraction(p, config_.silo.width, fs.fill_height, kPackingMargin);
+  std::fprintf(files_[kSurface], "%.10g,%.10g,%ld,%ld,%.10g,%.10g\n", sim.discharge_time(),
+               fs.fill_height, fs.airborne, in_flight, speed, packing);
+  SurfaceExtremes& e = state_.surface;
+  if (e.samples == 0) {  // the opening
+    e.fill_min = e.fill_max = e.fill_at_opening = fs.fill_height;
+    e.packing_at_opening = e.packing_min = packing;
+  } else {
+    e.fill_min = std::min(e.fill_min, fs.fill_height);
+    e.fill_max = std::max(e.fill_max, fs.fill_height);
+  }
+  if (e.samples == 0 || fs.airborne > e.airborne_max) {
+    e.airborne_max = fs.airborne;
+    e.airborne_max_t = sim.discharge_time();
+  }
+  e.in_flight_max = std::max(e.in_flight_max, in_flight);
+  e.packing_min = std::min(e.packing_min, packing);
+  // Grain area is conserved: h(t) phi(t) = h(0) phi(0) up to the wall and surface layers.
+  if (packing > 0.0 && e.packing_at_opening > 0.0 && e.fill_at_opening > 0.0) {
+    const double balance = (fs.fill_height * packing) / (e.fill_at_opening * e.packing_at_opening);
+    e.mass_balance_max_deviation = std::max(e.mass_balance_max_deviation, std::abs(balance - 1.0));
+  }
+  e.speed_max = std::max(e.speed_max, speed);
+  ++e.samples;
 }
 
 // Uses in_window_ of the sample just written. A grain counts when the same track was in the

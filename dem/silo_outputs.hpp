@@ -8,6 +8,9 @@
 //   kinetic_energy.csv     t,phase,ke_per_grain every energy_dt, both phases
 //   velocity_field.csv     coarse-grained v_y on a grid, one block per time window
 //   exits.csv              t,id of every grain that left through the outlet, in exit order
+//   surface.csv            t,fill_height,airborne,in_flight,max_speed,packing every energy_dt of
+//   the
+//                          discharge: the whole-run checks (dem/free_surface.hpp)
 // It also measures the mean displacement of the window's grains between consecutive samples
 // (docs/dem_output_format.md "summary.json").
 #pragma once
@@ -25,6 +28,21 @@ namespace anomdiff::dem {
 // The stationary part of a discharge of length T is [kStationaryFraction T, T]: the first
 // quarter is the start-up transient (flow rate, sample displacement, intermittency).
 inline constexpr double kStationaryFraction = 0.25;
+
+// Extremes of surface.csv over the discharge (summary.json "pile").
+struct SurfaceExtremes {
+  long samples = 0;
+  double fill_min = 0, fill_max = 0;  // mean free-surface height [d]
+  long airborne_max = 0;              // grains above the free surface with no contact
+  double airborne_max_t = 0;          // when [tau since opening]
+  long in_flight_max = 0;             // reinserted grains not landed yet
+  double speed_max = 0;               // largest speed of a grain inside the silo (y > 0) [d/tau]
+  double packing_at_opening = 0;      // bulk packing fraction (dem/free_surface.hpp)
+  double packing_min = 0;
+  double fill_at_opening = 0;
+  // max |h(t) phi(t) / (h(0) phi(0)) - 1|: the pile's grain area, conserved by the reinsertion
+  double mass_balance_max_deviation = 0;
+};
 
 class SiloOutputs {
  public:
@@ -44,6 +62,7 @@ class SiloOutputs {
     std::vector<std::int64_t> prev_id;
     double disp_sum_all = 0, disp_sum_stationary = 0;
     long disp_pairs_all = 0, disp_pairs_stationary = 0;
+    SurfaceExtremes surface;
   };
 
   SiloOutputs(const std::filesystem::path& dir, const SiloConfig& config);
@@ -73,6 +92,7 @@ class SiloOutputs {
   void sample_trajectories(const SiloSimulation& sim);
   void measure_displacements(const SiloSimulation& sim);
   void write_exits(const SiloSimulation& sim);
+  void sample_surface(const SiloSimulation& sim);
   void accumulate_field(const SiloSimulation& sim);
   void write_field_window(long window, double t0, double t1);
   void setup_window(const SiloSimulation& sim);

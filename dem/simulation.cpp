@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
+#include "dem/free_surface.hpp"
+#include "dem/reinsertion.hpp"
 #include "dem/time_step.hpp"
 
 namespace anomdiff::dem {
@@ -45,6 +49,7 @@ void SiloSimulation::step() {
   system_.drift();
   if (phase_ == Phase::kDischarge) handle_exits();
   system_.kick();
+  if (!in_flight_.empty()) follow_landings();
   ++steps_;
   if (phase_ == Phase::kPreparation && !settled_ && steps_ % settle_check_steps_ == 0) {
     check_settled();
@@ -91,6 +96,10 @@ void SiloSimulation::open_outlet() {
   system_.walls = std::move(kept);
   system_.list.invalidate();
   system_.refresh_forces();  // the removed grains' forces are gone from the next kick on
+  const Particles& p = system_.particles;
+  fill_at_opening_ = free_surface(p, pile_grains(p, system_.walls, system_.list, in_flight_),
+                                  config_.silo.width, kSurfaceColumn)
+                         .fill_height;
   phase_ = Phase::kDischarge;
   open_step_ = steps_;
   just_opened_ = true;
@@ -99,8 +108,8 @@ void SiloSimulation::open_outlet() {
 void SiloSimulation::handle_exits() {
   Particles& p = system_.particles;
   const double exit_y = -config_.protocol.exit_depth;
-  const double half_w = 0.5 * config_.silo.width;
   const double t_now = (steps_ + 1 - open_step_) * system_.dt;  // the step being completed
+  std::vector<int> contacts;  // the pile, found once per step at the first exit
   for (std::size_t i = 0; i < p.size();) {
     if (p.y[i] >= exit_y) {
       ++i;
@@ -112,15 +121,58 @@ void SiloSimulation::handle_exits() {
       p.swap_remove(i);  // the grain now in slot i is examined next
       continue;
     }
-    const double r = p.radius[i];
-    const double top = *std::max_element(p.y.begin(), p.y.end());
-    p.x[i] = -half_w + r + rng_.uniform() * (2.0 * (half_w - r));
-    // Clear of every grain: centre distance >= r_i + r_j, both <= r_max = (1 + p)/2.
-    p.y[i] = top + 1.0 + config_.silo.polydispersity + 0.01;
-    p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
+    // Supports: grains of the pile, never one in flight (counted before any insertion).
+    if (contacts.empty()) contacts = pile_grains(p, system_.walls, system_.list, in_flight_);
+    contacts[i] = 0;  // the leaving grain supports nothing
+    const std::optional<Placement> at = place_on_surface(
+        i, config_.silo.width, config_.protocol.reinsert_gap, p, contacts, system_.walls, rng_);
+    if (!at) {
+      throw std::runtime_error("reinsertion at t = " + std::to_string(t_now) +
+                               " tau: no free place on the free surface after 1000 draws");
+    }
+    p.x[i] = at->x;
+    p.y[i] = at->y;
+    p.vx[i] = at->vx;
+    p.vy[i] = at->vy;
+    p.omega[i] = 0.0;
     p.id[i] = next_id_++;
+    in_flight_.push_back(static_cast<std::int32_t>(i));
+    in_flight_since_.push_back(steps_ + 1);
     ++i;
   }
+}
+
+// A reinserted grain has landed at its first overlap with any grain; its impact speed is the
+// largest approach speed -v_n = -(v_i - v_j) . n over its contacts then.
+void SiloSimulation::follow_landings() {
+  const Particles& p = system_.particles;
+  const WallGrains& w = system_.walls;
+  std::size_t kept = 0;
+  for (std::size_t m = 0; m < in_flight_.size(); ++m) {
+    const std::int32_t i = in_flight_[m];
+    double approach = -1.0;  // < 0: no contact yet
+    auto check = [&](double xj, double yj, double rj, double vxj, double vyj) {
+      const double dx = p.x[i] - xj, dy = p.y[i] - yj, reach = p.radius[i] + rj;
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= reach * reach) return;
+      const double dist = std::sqrt(r2);
+      const double vn = ((p.vx[i] - vxj) * dx + (p.vy[i] - vyj) * dy) / dist;
+      approach = std::max(approach, std::max(0.0, -vn));
+    };
+    for (int j : system_.list.mobile_neighbors(i))
+      check(p.x[j], p.y[j], p.radius[j], p.vx[j], p.vy[j]);
+    for (int k : system_.list.wall_neighbors(i)) check(w.x[k], w.y[k], w.radius[k], 0.0, 0.0);
+    if (approach >= 0.0) {
+      max_landing_speed_ = std::max(max_landing_speed_, approach);
+      max_flight_steps_ = std::max(max_flight_steps_, steps_ + 1 - in_flight_since_[m]);
+    } else if (p.y[i] >= -config_.protocol.exit_depth) {
+      in_flight_[kept] = i;  // still falling (a grain that left again is no longer followed)
+      in_flight_since_[kept] = in_flight_since_[m];
+      ++kept;
+    }
+  }
+  in_flight_.resize(kept);
+  in_flight_since_.resize(kept);
 }
 
 SiloSimulation::State SiloSimulation::state() const {
@@ -130,6 +182,11 @@ SiloSimulation::State SiloSimulation::state() const {
   s.phase = static_cast<int>(phase_);
   s.settled = settled_;
   s.ke_at_opening = ke_at_opening_;
+  s.fill_at_opening = fill_at_opening_;
+  s.max_landing_speed = max_landing_speed_;
+  s.in_flight = in_flight_;
+  s.in_flight_since = in_flight_since_;
+  s.max_flight_steps = max_flight_steps_;
   s.next_id = next_id_;
   s.rng = rng_.state();
   s.particles = system_.particles;
@@ -145,6 +202,11 @@ void SiloSimulation::restore(const State& s) {
   phase_ = static_cast<Phase>(s.phase);
   settled_ = s.settled;
   ke_at_opening_ = s.ke_at_opening;
+  fill_at_opening_ = s.fill_at_opening;
+  max_landing_speed_ = s.max_landing_speed;
+  in_flight_ = s.in_flight;
+  in_flight_since_ = s.in_flight_since;
+  max_flight_steps_ = s.max_flight_steps;
   next_id_ = s.next_id;
   rng_.set_state(s.rng);
   system_.particles = s.particles;  // forces and torques included: the next kick needs them

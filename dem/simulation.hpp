@@ -7,8 +7,10 @@
 //   3. opening: the hopper, the lid and the floor grains of the orifice are removed; time since
 //      opening starts. Steps 1-2 do not depend on the orifice (the closed floor is the same
 //      for every orifice), so one prepared pile (dem/pile.hpp) serves every orifice;
-//   4. discharge: a grain below y = -exit_depth has left; with reinsert it re-enters at rest at
-//      a random x just above the highest grain, with a new track id (else it is removed).
+//   4. discharge: a grain below y = -exit_depth has left; with reinsert it re-enters at rest on
+//      the free surface of the pile (dem/reinsertion.hpp) with a new track id, else it is
+//      removed. Each reinserted grain is followed until it lands: the largest relative normal
+//      speed at a landing is the run's largest impact speed of reinserted grains.
 #pragma once
 
 #include <array>
@@ -47,6 +49,14 @@ class SiloSimulation {
   // The step at which the settling criterion was met (valid when settled()).
   [[nodiscard]] long settle_step() const noexcept { return settle_step_; }
   [[nodiscard]] double ke_at_opening() const noexcept { return ke_at_opening_; }
+  // The free surface's mean height at opening (dem/free_surface.hpp) [d].
+  [[nodiscard]] double fill_height_at_opening() const noexcept { return fill_at_opening_; }
+  // Reinserted grains not landed yet, and the largest impact speed of those that did [d/tau].
+  [[nodiscard]] std::size_t grains_in_flight() const noexcept { return in_flight_.size(); }
+  [[nodiscard]] const std::vector<std::int32_t>& in_flight() const noexcept { return in_flight_; }
+  [[nodiscard]] double max_landing_speed() const noexcept { return max_landing_speed_; }
+  // The longest time from reinsertion to landing [tau].
+  [[nodiscard]] double max_flight_time() const noexcept { return max_flight_steps_ * system_.dt; }
   // Time since opening of each exit, in order, and the track id of the grain that left.
   [[nodiscard]] const std::vector<double>& exit_times() const noexcept { return exit_times_; }
   [[nodiscard]] const std::vector<std::int64_t>& exit_ids() const noexcept { return exit_ids_; }
@@ -68,7 +78,10 @@ class SiloSimulation {
     long steps = 0, open_step = 0;
     int phase = 0;
     bool settled = false;
-    double ke_at_opening = 0.0;
+    double ke_at_opening = 0.0, fill_at_opening = 0.0, max_landing_speed = 0.0;
+    std::vector<std::int32_t> in_flight;
+    std::vector<std::int64_t> in_flight_since;
+    std::int64_t max_flight_steps = 0;
     std::int64_t next_id = 0;
     std::array<std::uint64_t, 4> rng{};
     Particles particles;
@@ -83,6 +96,7 @@ class SiloSimulation {
   void check_settled();
   void end_preparation();
   void handle_exits();
+  void follow_landings();
 
   SiloConfig config_;
   SiloGeometry geometry_;
@@ -92,7 +106,10 @@ class SiloSimulation {
   long steps_ = 0, open_step_ = 0, settle_step_ = 0;
   long settle_check_steps_ = 1, discharge_steps_total_ = 0;
   bool settled_ = false, just_opened_ = false, hold_ = false, ready_to_open_ = false;
-  double ke_at_opening_ = 0.0;
+  double ke_at_opening_ = 0.0, fill_at_opening_ = 0.0, max_landing_speed_ = 0.0;
+  std::vector<std::int32_t> in_flight_;        // slots of reinserted grains that have not landed
+  std::vector<std::int64_t> in_flight_since_;  // the step each was reinserted on
+  std::int64_t max_flight_steps_ = 0;
   std::int64_t next_id_ = 0;
   std::vector<double> exit_times_;
   std::vector<std::int64_t> exit_ids_;

@@ -7,6 +7,8 @@ anomdiff_test_suite(dem
     collision_test.cpp
     tangential_test.cpp
     silo_test.cpp
+    floor_test.cpp
+    whole_run_test.cpp
     pair_kernel_test.cpp
     flow_intermittency_test.cpp
     pile_test.cpp
@@ -19,6 +21,6 @@ set_tests_properties(dem.restart_after_kill9 PROPERTIES LABELS unit TIMEOUT 300)
 
 # Real silo runs (minutes): excluded from the default test preset.
 anomdiff_test_suite(dem_long
-  SOURCES flow_rate_test.cpp
-  DEPENDS anomdiff::dem OpenMP::OpenMP_CXX
+  SOURCES flow_rate_test.cpp whole_run_long_test.cpp
+  DEPENDS anomdiff::dem OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
   LABELS long)

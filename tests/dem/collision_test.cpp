@@ -23,8 +23,12 @@ constexpr double kPaperDt = 1.25e-4;
 // relative error at the paper's dt by one step's relative damping increment
 // h = gamma_n dt / m* = 0.025, and checks that the Richardson extrapolation 2 X(dt/2) - X(dt)
 // leaves only the second-order residual, relative size h^2.
+//
+// The clamped law (F_n >= 0) is used here because its collisions end at every speed; the
+// printed law's sticking is checked below.
 TEST(TwoDiskCollision, MatchesTheContactOdeWithDamping) {
-  const ContactParams c;  // paper values
+  ContactParams c;  // paper values
+  c.clamp_normal_force = true;
   const double h = c.gamma_n * kPaperDt / 0.5;
   const double kFirstOrderBound = h;       // relative error at the paper's dt
   const double kSecondOrderBound = h * h;  // relative residual after Richardson extrapolation
@@ -51,6 +55,30 @@ TEST(TwoDiskCollision, MatchesTheContactOdeWithDamping) {
     EXPECT_NEAR(std::log2(ta / tb), 1.0, kOrderTolerance);
     EXPECT_LE(std::fabs(e_rich - ref.restitution), kSecondOrderBound * ref.restitution);
     EXPECT_LE(std::fabs(t_rich - ref.contact_time), kSecondOrderBound * ref.contact_time);
+  }
+}
+
+// Eq. (1) as printed (the default): the attractive tail holds slow disks together (both codes
+// find no separation within kMaxContactTime below ~5 d/tau); faster collisions end, and agree
+// to first order: the half-step damping error is O(h) relative to the velocity scale v0, so
+// the restitution e = v_out / v0 differs by O(h) in absolute terms (e itself is small here).
+TEST(TwoDiskCollision, ThePrintedLawSticksSlowContactsAndMatchesTheOdeAboveThat) {
+  const ContactParams c;
+  const double h = c.gamma_n * kPaperDt / 0.5;
+  for (double v0 : {0.5, 2.0, 4.0}) {
+    const CollisionOutcome ref = contact_ode_collision(c, v0);
+    const CollisionOutcome a = simulated_collision(c, v0, kPaperDt);
+    EXPECT_FALSE(ref.separated) << "v0 = " << v0;
+    EXPECT_FALSE(a.separated) << "v0 = " << v0;
+  }
+  for (double v0 : {8.0, 12.0, 16.0}) {
+    const CollisionOutcome ref = contact_ode_collision(c, v0);
+    const CollisionOutcome a = simulated_collision(c, v0, kPaperDt);
+    std::printf("printed law v0 %.0f: ref e = %.6f t_c = %.6f | dt: e = %.6f t_c = %.6f\n", v0,
+                ref.restitution, ref.contact_time, a.restitution, a.contact_time);
+    ASSERT_TRUE(ref.separated && a.separated) << "v0 = " << v0;
+    EXPECT_LE(std::fabs(a.restitution - ref.restitution), h) << "v0 = " << v0;
+    EXPECT_LE(std::fabs(a.contact_time - ref.contact_time), h * ref.contact_time) << "v0 = " << v0;
   }
 }
 

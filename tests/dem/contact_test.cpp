@@ -26,13 +26,13 @@ TEST(ContactForce, NormalIsHertzMinusDamping) {
   EXPECT_EQ(f.tangential, 0.0);  // v_s = 0 -> sign(0) = 0
 }
 
-TEST(ContactForce, ClampsAttractionUnlessAllowed) {
+TEST(ContactForce, IsEquationOneAsPrintedUnlessClamped) {
   ContactParams p;
   const double xi = 1e-4, vn = 1.0;  // separating fast: damping outweighs the Hertz term
-  EXPECT_EQ(contact_force(p, xi, vn, 0.0).normal, 0.0);
-  p.allow_attractive = true;
-  const double expected = 1e5 * std::pow(xi, 1.5) - 100.0;
+  const double expected = 1e5 * std::pow(xi, 1.5) - 100.0;  // < 0: attractive
   EXPECT_LE(relative_error(contact_force(p, xi, vn, 0.0).normal, expected), kRounding);
+  p.clamp_normal_force = true;
+  EXPECT_EQ(contact_force(p, xi, vn, 0.0).normal, 0.0);
 }
 
 TEST(ContactForce, TangentialIsViscousBelowTheCoulombCap) {
@@ -55,8 +55,7 @@ TEST(ContactForce, TangentialIsCappedAtMuFnAboveTheCrossover) {
 }
 
 TEST(ContactForce, CapUsesTheAbsoluteNormalForceWhenAttractive) {
-  ContactParams p;
-  p.allow_attractive = true;
+  const ContactParams p;  // the default: no clamp
   const double xi = 1e-4, vn = 1.0;
   const double fn = 1e5 * std::pow(xi, 1.5) - 100.0;  // < 0
   const ContactForce f = contact_force(p, xi, vn, 10.0);

@@ -35,10 +35,10 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 std::vector<ContactParams> every_variant() {
   std::vector<ContactParams> out;
   for (LeverArm arm : {LeverArm::kRadius, LeverArm::kContactPoint, LeverArm::kLammps}) {
-    for (bool attractive : {false, true}) {
+    for (bool clamp : {false, true}) {
       ContactParams c;
       c.lever_arm = arm;
-      c.allow_attractive = attractive;
+      c.clamp_normal_force = clamp;
       out.push_back(c);
     }
   }

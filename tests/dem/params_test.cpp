@@ -50,15 +50,26 @@ TEST(Params, ErrorsNameTheFieldAndTheValue) {
 // Reference: t_c = (4/5) B(2/5, 1/2) (5 m*/(4 k))^{2/5} v^{-1/5}, B(2/5,1/2) = 3.6790 (from
 // Gamma(0.4) = 2.21816, Gamma(0.5) = 1.77245, Gamma(0.9) = 1.06863, 6 digits) -> the
 // collision test's GSL value t_c = 0.0212313 tau at v = 2, m* = 1/2, damping off.
-TEST(Params, TheOrificeMustBeCutOutOfTheFloorLattice) {
-  SiloParams s;  // floor grains every 0.1 d: D = 0.2 k - 1
+TEST(Params, TheRoughFloorTakesAnyOrificeThatFits) {
+  SiloParams s;  // the default floor lays the orifice's edges first
+  for (double d : {3.0, 3.8, 3.85, 5.0, 6.0, 11.0, 16.0, 20.0, 48.0}) {
+    s.orifice = d;
+    EXPECT_NO_THROW(validate(s)) << d;
+  }
+  s.orifice = 48.5;
+  EXPECT_NE(message_of([&] { validate(s); }).find("SiloParams.orifice = 48.5"), std::string::npos);
+}
+
+TEST(Params, TheOrificeMustBeCutOutOfTheUniformFloorLattice) {
+  SiloParams s;
+  s.floor = FloorLayout::kUniform;  // floor grains every 0.1 d: D = 0.2 k - 1
   for (double d : {3.0, 3.8, 4.0, 11.0, 16.0}) {
     s.orifice = d;
     EXPECT_NO_THROW(validate(s)) << d;
   }
   s.orifice = 3.85;
   EXPECT_NE(message_of([&] { validate(s); }).find("SiloParams.orifice = 3.85"), std::string::npos);
-  s.floor_spacing = 1.0;  // a rough floor: odd integers only
+  s.floor_spacing = 1.0;  // grains every d: odd integers only
   s.orifice = 11.0;
   EXPECT_NO_THROW(validate(s));
   s.orifice = 16.0;
@@ -89,7 +100,9 @@ TEST(TimeStep, RefusesTooLargeADtUnlessForced) {
 TEST(ConfigJson, RoundTripsEveryField) {
   SiloConfig c;
   c.contact.lever_arm = LeverArm::kContactPoint;
-  c.contact.allow_attractive = true;
+  c.contact.clamp_normal_force = true;
+  c.silo.floor = FloorLayout::kUniform;
+  c.protocol.reinsert_gap = 0.1;
   c.silo.orifice = 3.8;
   c.protocol.seed = 123456789012345ULL;
   c.protocol.reinsert = false;

@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 SiloConfig small_silo(double orifice) {
   SiloConfig c;
   c.silo.grains = 100;
-  c.silo.width = 10.0;
+  c.silo.width = 20.0;  // room for the shared orifices 3.8 and 11 d (dem/floor.hpp)
   c.silo.orifice = orifice;
   c.protocol.seed = 7;
   c.protocol.settle_ke_per_grain = 1e-3;  // settles within the cap: the settled path runs
@@ -62,14 +62,15 @@ class PileTest : public ::testing::Test {
 
 const char* const kFiles[] = {
     "trajectories.csv", "trajectories.lammpstrj", "exits.csv",    "velocity_field.csv",
-    "flow_rate.csv",    "kinetic_energy.csv",     "summary.json", "config.json"};
+    "flow_rate.csv",    "kinetic_energy.csv",     "summary.json", "config.json",
+    "surface.csv"};
 
 TEST_F(PileTest, RunsFromOnePileEqualDirectRunsForTwoOrifices) {
   const fs::path pile = dir_ / "seed7.pile";
-  const nlohmann::json info = prepare_pile(small_silo(3.0), pile);  // prepared "for" D = 3
+  const nlohmann::json info = prepare_pile(small_silo(3.8), pile);  // prepared "for" D = 3.8
   std::printf("pile: %s\n", info.dump().c_str());
   ASSERT_TRUE(info.at("settled").get<bool>()) << "the settled path should be exercised";
-  for (double orifice : {3.0, 4.0}) {
+  for (double orifice : {3.8, 11.0}) {
     const SiloConfig c = small_silo(orifice);
     const fs::path direct = dir_ / ("direct_" + std::to_string(orifice));
     const fs::path from = dir_ / ("pile_" + std::to_string(orifice));
@@ -125,7 +126,7 @@ TEST_F(PileTest, RunsFromOnePileEqualDirectRunsForTwoOrifices) {
 
 TEST_F(PileTest, APileWithOtherSettingsIsRefusedNamingTheSetting) {
   const fs::path pile = dir_ / "p.pile";
-  SiloConfig base = small_silo(3.0);
+  SiloConfig base = small_silo(3.8);
   base.protocol.max_preparation_time = 1.0;  // only the settings matter here
   (void)prepare_pile(base, pile);
   auto refusal = [&](const SiloConfig& c) {
@@ -141,7 +142,7 @@ TEST_F(PileTest, APileWithOtherSettingsIsRefusedNamingTheSetting) {
   };
   auto other_orifice = [&] {
     SiloConfig c = base;
-    c.silo.orifice = 4.0;
+    c.silo.orifice = 11.0;  // shares the closed floor with 3.8
     c.protocol.discharge_time = 0.1;
     return c;
   };
@@ -149,7 +150,7 @@ TEST_F(PileTest, APileWithOtherSettingsIsRefusedNamingTheSetting) {
   c.silo.grains = 140;
   EXPECT_NE(refusal(c).find("silo.grains (pile: 100, run: 140)"), std::string::npos) << refusal(c);
   c = other_orifice();
-  c.silo.width = 12.0;
+  c.silo.width = 22.0;
   EXPECT_NE(refusal(c).find("silo.width"), std::string::npos);
   c = other_orifice();
   c.protocol.seed = 8;
@@ -163,8 +164,34 @@ TEST_F(PileTest, APileWithOtherSettingsIsRefusedNamingTheSetting) {
   c = other_orifice();
   c.protocol.max_preparation_time = 2.0;
   EXPECT_NE(refusal(c).find("protocol.max_preparation_time"), std::string::npos);
-  // Another orifice and discharge time (and outputs) are what a pile is for.
+  c = other_orifice();
+  c.silo.orifice = 6.0;  // not shared: its floor is laid from its own edges
+  EXPECT_NE(refusal(c).find("silo.closed_floor (pile: \"shared\", run: \"orifice 6\")"),
+            std::string::npos)
+      << refusal(c);
+  // Another shared orifice and discharge time (and outputs) are what a pile is for.
   EXPECT_NO_THROW((void)run_silo(other_orifice(), {dir_ / "accepted", false, pile}));
+}
+
+TEST_F(PileTest, APileForAnOrificeOfItsOwnServesOnlyThatOrifice) {
+  const fs::path pile = dir_ / "d6.pile";
+  SiloConfig c = small_silo(6.0);
+  c.protocol.max_preparation_time = 1.0;
+  c.protocol.discharge_time = 0.1;
+  (void)prepare_pile(c, pile);
+  EXPECT_NO_THROW((void)run_silo(c, {dir_ / "same", false, pile}));
+  SiloConfig other = c;
+  other.silo.orifice = 3.8;
+  try {
+    (void)run_silo(other, {dir_ / "other", false, pile});
+    ADD_FAILURE() << "a pile for D = 6 must be refused for D = 3.8";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("silo.closed_floor (pile: \"orifice 6\", run: \"shared\")"),
+        std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "other"));
 }
 
 TEST_F(PileTest, AMissingOrForeignPileIsRefused) {

@@ -27,10 +27,6 @@ TEST(SettledPile, IsStaticAndTheWallsCarryItsWeight) {
   SiloConfig c = small_silo();
   c.protocol.open_outlet = false;
   c.protocol.settle_ke_per_grain = 1e-6;  // stricter than the default: a pile at rest
-  // A rough floor (grains every d; D = 3 is on its lattice): the default flat floor lets the
-  // bottom grains slide, and the same pile needs 88.9 tau instead of ~30 to reach 1e-6 (too
-  // slow for the default suite under sanitizers). The static-pile physics is the same.
-  c.silo.floor_spacing = 1.0;
   omp_set_num_threads(1);
   SiloSimulation sim(c);
   const long cap = std::lround(c.protocol.max_preparation_time / c.integrator.dt);
@@ -78,36 +74,6 @@ TEST(SettledPile, IsStaticAndTheWallsCarryItsWeight) {
       ke_peak / n);
   EXPECT_NEAR(fy_mean, mass, kMomentumBound);
   EXPECT_LT(drift, kDriftBound);
-}
-
-// The closed floor is the same for every orifice; opening cuts a gap of exactly D into it.
-TEST(Floor, IsTheSameForEveryOrificeAndOpeningCutsAGapOfExactlyD) {
-  SiloConfig c = small_silo();
-  c.silo.width = 20.0;
-  std::vector<SiloSimulation::State> closed;
-  for (double d : {3.8, 11.0, 16.0}) {
-    c.silo.orifice = d;
-    SiloSimulation sim(c);
-    closed.push_back(sim.state());
-    sim.open_outlet();
-    const WallGrains& w = sim.system().walls;
-    double inner_left = -1e9, inner_right = 1e9;  // edges of the floor next to the orifice
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      if (w.group[k] != WallGroup::kBottom) continue;
-      EXPECT_GE(std::abs(w.x[k]) - w.radius[k], 0.5 * d - 1e-9) << "a floor grain in the gap";
-      if (w.x[k] < 0) inner_left = std::max(inner_left, w.x[k] + w.radius[k]);
-      if (w.x[k] > 0) inner_right = std::min(inner_right, w.x[k] - w.radius[k]);
-    }
-    constexpr double kPosition = 1e-12;  // k * 0.1 in floating point
-    EXPECT_NEAR(inner_right - inner_left, d, kPosition) << "D = " << d;
-    for (std::size_t k = 0; k < w.size(); ++k) EXPECT_NE(w.group[k], WallGroup::kHopper);
-  }
-  for (std::size_t k = 1; k < closed.size(); ++k) {
-    EXPECT_EQ(closed[k].walls.x, closed[0].walls.x);
-    EXPECT_EQ(closed[k].walls.y, closed[0].walls.y);
-    EXPECT_EQ(closed[k].particles.x, closed[0].particles.x);
-    EXPECT_EQ(closed[k].particles.vx, closed[0].particles.vx);
-  }
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {

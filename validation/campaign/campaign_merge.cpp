@@ -46,8 +46,11 @@ nlohmann::json run_entry(const CampaignRun& run,
   e["seed"] = run.seed;
   e["dir"] = std::filesystem::relative(run.dir, dir).generic_string();
   e["discharged"] = field<long>(s, "discharged", from);
-  e["flow_rate"] = field<double>(s, "flow_rate", from);
-  e["flow_rate_err"] = field<double>(s, "flow_rate_err", from);
+  // null where no grain left in the window (the rate is undefined; dem/run_silo.cpp).
+  const bool defined = s.at("flow_rate").is_number();
+  e["flow_rate"] = defined ? nlohmann::json(field<double>(s, "flow_rate", from)) : nlohmann::json();
+  e["flow_rate_err"] =
+      defined ? nlohmann::json(field<double>(s, "flow_rate_err", from)) : nlohmann::json();
   e["flow_rate_window"] = s.at("flow_rate_window");
   e["simulated_time"] = field<double>(s, "simulated_time", from);
   e["preparation_time"] = field<double>(s, "preparation_time", from);
@@ -102,11 +105,15 @@ nlohmann::json merge_campaign(const CampaignSpec& spec, const std::filesystem::p
                                   ": seed or orifice differs from the run's");
     }
     const nlohmann::json e = run_entry(run, dir, s, from);
-    char line[256];
-    std::snprintf(line, sizeof line, "%g,%d,%llu,%.10g,%.10g,%ld,%.10g,%d\n", run.orifice, run.run,
-                  static_cast<unsigned long long>(run.seed), e["flow_rate"].get<double>(),
-                  e["flow_rate_err"].get<double>(), e["discharged"].get<long>(),
-                  e["preparation_time"].get<double>(), e["settled"].get<bool>() ? 1 : 0);
+    char line[256], rate[64] = "", rate_err[64] = "";  // empty fields: undefined rate
+    if (e["flow_rate"].is_number()) {
+      std::snprintf(rate, sizeof rate, "%.10g", e["flow_rate"].get<double>());
+      std::snprintf(rate_err, sizeof rate_err, "%.10g", e["flow_rate_err"].get<double>());
+    }
+    std::snprintf(line, sizeof line, "%g,%d,%llu,%s,%s,%ld,%.10g,%d\n", run.orifice, run.run,
+                  static_cast<unsigned long long>(run.seed), rate, rate_err,
+                  e["discharged"].get<long>(), e["preparation_time"].get<double>(),
+                  e["settled"].get<bool>() ? 1 : 0);
     flow_csv += line;
     campaign["runs"].push_back(e);
   }
@@ -121,7 +128,7 @@ nlohmann::json merge_campaign(const CampaignSpec& spec, const std::filesystem::p
     for (std::size_t k = 0; k < runs.size(); ++k) {
       if (runs[k].orifice != orifice) continue;
       const nlohmann::json& e = campaign["runs"][k];
-      rates.push_back(e["flow_rate"].get<double>());
+      if (e["flow_rate"].is_number()) rates.push_back(e["flow_rate"].get<double>());
       prep.push_back(e["preparation_time"].get<double>());
       settled += e["settled"].get<bool>() ? 1 : 0;
       longest_gap = std::max(longest_gap, e["longest_gap_between_exits"].get<double>());

@@ -13,11 +13,13 @@
 #include <exception>
 #include <fstream>
 #include <ios>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "dem/atomic_file.hpp"
+#include "dem/floor.hpp"
 #include "dem/run_silo.hpp"
 #include "nlde/errors.hpp"
 #include "validation/campaign/campaign_merge.hpp"
@@ -152,13 +154,21 @@ class DefaultSignals {
   }, old_term_{};
 };
 
-// The prepared pile of one seed, shared by every orifice of it (dem::prepare_pile: the
-// preparation does not depend on the orifice, and a run from the pile is byte-identical to
-// one that prepared itself): DIR/piles/seed0001.pile, with its preparation figures (wall clock
-// included, hence outside merged/) in seed0001.json.
-std::filesystem::path pile_path(const std::filesystem::path& dir, const CampaignRun& run) {
-  char name[40];
-  std::snprintf(name, sizeof name, "seed%04llu.pile", static_cast<unsigned long long>(run.seed));
+// The prepared pile of one seed, shared by every orifice of it whose closed floor is the
+// shared one (dem/floor.hpp: 3.8, 11, 16 d; a run from the pile is byte-identical to one that
+// prepared itself): DIR/piles/seed0001.pile, with its preparation figures (wall clock
+// included, hence outside merged/) in seed0001.json. An orifice with a floor of its own has
+// its own pile, DIR/piles/seed0001_D4.pile.
+std::filesystem::path pile_path(const CampaignSpec& spec,
+                                const std::filesystem::path& dir,
+                                const CampaignRun& run) {
+  char name[64];
+  const auto seed = static_cast<unsigned long long>(run.seed);
+  if (dem::floor_is_shared(run_config(spec, run).silo)) {
+    std::snprintf(name, sizeof name, "seed%04llu.pile", seed);
+  } else {
+    std::snprintf(name, sizeof name, "seed%04llu_%s.pile", seed, orifice_name(run.orifice).c_str());
+  }
   return dir / "piles" / name;
 }
 
@@ -231,7 +241,7 @@ ShareOutcome run_share(const CampaignSpec& spec,
     if (inspect_run(spec, run) == RunState::kFinished) continue;
     const auto t0 = Clock::now();
     try {
-      if (!run_one(spec, run, pile_path(dir, run), exec, show_run_progress)) {
+      if (!run_one(spec, run, pile_path(spec, dir, run), exec, show_run_progress)) {
         out.interrupted = true;
         break;
       }
@@ -257,7 +267,8 @@ void write_spec(const CampaignSpec& spec, const std::filesystem::path& dir) {
 }
 
 // Wall-clock figures, kept out of merged/ (which must not depend on how the runs were made).
-void write_timing(const std::vector<CampaignRun>& runs,
+void write_timing(const CampaignSpec& spec,
+                  const std::vector<CampaignRun>& runs,
                   const std::filesystem::path& dir,
                   const std::string& mode,
                   int processes,
@@ -289,9 +300,10 @@ void write_timing(const std::vector<CampaignRun>& runs,
   t["run_wall_seconds_total"] = total;
   t["piles"] = nlohmann::json::array();
   double piles = 0.0;
+  std::set<std::filesystem::path> seen;  // one shared pile per seed, one per own-floor orifice
   for (const CampaignRun& run : runs) {
-    if (run.orifice != runs.front().orifice) continue;  // one pile per seed
-    std::filesystem::path record = pile_path(dir, run);
+    std::filesystem::path record = pile_path(spec, dir, run);
+    if (!seen.insert(record).second) continue;
     record.replace_extension(".json");
     std::ifstream in(record);
     if (!in) continue;
@@ -469,7 +481,7 @@ void run_campaign(const CampaignSpec& spec,
     }
     if (world.rank == 0) {
       merge_campaign(spec, dir);
-      write_timing(runs, dir, "mpi", world.size, execution,
+      write_timing(spec, runs, dir, "mpi", world.size, execution,
                    static_cast<long>(runs.size()) - progress.finished_at_start(),
                    seconds_since(t0));
       if (!execution.quiet) progress.report("merged into " + (dir / "merged").string());
@@ -495,7 +507,7 @@ void run_campaign(const CampaignSpec& spec,
     }
   }
   merge_campaign(spec, dir);
-  write_timing(runs, dir, execution.jobs > 1 ? "jobs" : "serial", execution.jobs, execution,
+  write_timing(spec, runs, dir, execution.jobs > 1 ? "jobs" : "serial", execution.jobs, execution,
                static_cast<long>(runs.size()) - progress.finished_at_start(), seconds_since(t0));
   if (!execution.quiet) progress.report("merged into " + (dir / "merged").string());
 }

@@ -40,8 +40,11 @@ Check order_check(std::string name,
 // Damped collision at v0 = 0.5, 2, 8 (tests/dem/collision_test.cpp): the damping force is
 // evaluated at the half-step velocity, a first-order error bounded by one step's relative
 // damping increment h = gamma_n dt / m*; Richardson 2 X(dt/2) - X(dt) leaves O(h^2).
+// The clamped law, whose collisions end at every speed; printed_law_check below covers the
+// default (Eq. 1 as printed), under which slow contacts stick.
 void collision_checks(std::vector<Check>& checks) {
-  const dem::ContactParams c;  // the paper's values
+  dem::ContactParams c;  // the paper's values
+  c.clamp_normal_force = true;
   const double h = c.gamma_n * kPaperDt / 0.5;
   double e_err = 0, t_err = 0, e_rich = 0, t_rich = 0, order_dev = 0;
   for (double v0 : {0.5, 2.0, 8.0}) {
@@ -61,7 +64,7 @@ void collision_checks(std::vector<Check>& checks) {
     order_dev = std::max(
         {order_dev, std::abs(std::log2(ea / eb) - 1.0), std::abs(std::log2(ta / tb) - 1.0)});
   }
-  const std::string ref = "GSL rk8pd of the contact ODE (rtol 1e-12), v0 = 0.5, 2, 8";
+  const std::string ref = "GSL rk8pd of the contact ODE (rtol 1e-12), clamped F_n, v0 = 0.5, 2, 8";
   checks.push_back(relative_error_check(kSection, "two-disk restitution, paper dt (worst over v0)",
                                         ref, e_err, h, "first order: h = gamma_n dt / m* = 0.025"));
   checks.push_back(relative_error_check(kSection, "two-disk contact time, paper dt (worst over v0)",
@@ -75,6 +78,30 @@ void collision_checks(std::vector<Check>& checks) {
   checks.push_back(order_check("observed order in dt of e and t_c, |order - 1| (worst)", ref,
                                order_dev, 1.0,
                                "damping at the half-step velocity: order 1; O(h) shifts it"));
+}
+
+// Eq. (1) as printed: slow contacts stick in both codes (no separation within
+// kMaxContactTime at v0 = 0.5, 2, 4); above, the restitution agrees to O(h) absolute.
+void printed_law_check(std::vector<Check>& checks) {
+  const dem::ContactParams c;
+  const double h = c.gamma_n * kPaperDt / 0.5;
+  double worst = 0.0;
+  long disagree = 0;
+  for (double v0 : {0.5, 2.0, 4.0}) {
+    disagree +=
+        contact_ode_collision(c, v0).separated || simulated_collision(c, v0, kPaperDt).separated;
+  }
+  for (double v0 : {8.0, 12.0, 16.0}) {
+    const CollisionOutcome ref = contact_ode_collision(c, v0);
+    const CollisionOutcome a = simulated_collision(c, v0, kPaperDt);
+    if (!ref.separated || !a.separated) ++disagree;
+    worst = std::max(worst, std::abs(a.restitution - ref.restitution));
+  }
+  const double measured = disagree > 0 ? std::numeric_limits<double>::infinity() : worst;
+  checks.push_back(relative_error_check(
+      kSection, "printed Eq. 1: restitution, absolute error (worst over v0 = 8, 12, 16)",
+      "GSL rk8pd of the contact ODE; both stick (no separation in 1 tau) at v0 = 0.5, 2, 4",
+      measured, h, "first order in h = gamma_n dt / m* relative to v0"));
 }
 
 // Damping off: velocity Verlet's energy error during the contact is O(dt^2).
@@ -146,6 +173,7 @@ void neighbor_list_checks(std::vector<Check>& checks) {
 std::vector<Check> dem_verification() {
   std::vector<Check> checks;
   collision_checks(checks);
+  printed_law_check(checks);
   energy_check(checks);
   neighbor_list_checks(checks);
   return checks;

@@ -64,8 +64,8 @@ void figure1(std::span<const OrificeEvidence> evidence,
      << "set palette defined (0 'blue', 1 'white', 2 'red')\nset size ratio -1\n"
      << "set xlabel 'x [d]'\nset ylabel 'y [d]'\nset xtics 10\n";
   for (const OrificeEvidence* e : rows) {
-    // The colour range of the pile below the top of the tracking window: the grains that are
-    // reinserted above the pile fall much faster and would wash out the profile.
+    // The colour range of the pile below the top of the tracking window: the sparse cells at
+    // the free surface (reinserted grains settling, surface avalanches) would wash it out.
     const double top = e->profile.rows.empty() ? 30.0 : e->profile.rows.back().y;
     double lowest = -0.1;
     for (const AveragedCell& c : e->stationary_field) {

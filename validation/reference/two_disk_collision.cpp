@@ -25,7 +25,7 @@ int rhs(double /*t*/, const double y[], double dydt[], void* params) {
   double f = 0.0;
   if (xi > 0.0) {
     f = p->c.kn * xi * std::sqrt(xi) + p->c.gamma_n * xidot;
-    if (!p->c.allow_attractive) f = std::max(f, 0.0);
+    if (p->c.clamp_normal_force) f = std::max(f, 0.0);
   }
   dydt[0] = xidot;
   dydt[1] = -f / p->m_eff;
@@ -48,13 +48,27 @@ CollisionOutcome contact_ode_collision(const dem::ContactParams& c, double v0) {
     gsl_odeiv2_driver_free(d);
     if (status != GSL_SUCCESS) throw std::runtime_error("contact_ode_collision: GSL ODE failed");
   };
-  // March until xi < 0, then bisect on the end time.
-  double y[2];
+  // March in steps of 1e-3 tau (one continued integration) until xi < 0, then bisect on the
+  // end time, each bisection point integrated afresh from t = 0.
+  double y[2] = {0.0, v0};
   double lo = 1e-6, hi = lo;
-  for (;; hi += 1e-3) {
-    integrate(hi, y);
-    if (y[0] < 0.0) break;
-    lo = hi;
+  {
+    gsl_odeiv2_driver* d =
+        gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-7, 1e-12, 1e-12);
+    double t = 0.0;
+    for (;; hi += 1e-3) {
+      if (hi > kMaxContactTime) {
+        gsl_odeiv2_driver_free(d);
+        return {kMaxContactTime, 0.0, 0.0, false};
+      }
+      if (gsl_odeiv2_driver_apply(d, &t, hi, y) != GSL_SUCCESS) {
+        gsl_odeiv2_driver_free(d);
+        throw std::runtime_error("contact_ode_collision: GSL ODE failed");
+      }
+      if (y[0] < 0.0) break;
+      lo = hi;
+    }
+    gsl_odeiv2_driver_free(d);
   }
   for (int k = 0; k < 60; ++k) {
     const double mid = 0.5 * (lo + hi);
@@ -77,7 +91,8 @@ CollisionOutcome simulated_collision(const dem::ContactParams& c, double v0, dou
   const double e0 = s.kinetic_energy();
   double max_err = 0.0;
   double t = 0.0, xi_prev = 0.0;
-  for (long step = 0; step < 10'000'000; ++step) {
+  const long max_steps = std::lround(kMaxContactTime / dt);
+  for (long step = 0; step < max_steps; ++step) {
     s.step();
     t += dt;
     const double xi = 1.0 - (s.particles.x[1] - s.particles.x[0]);
@@ -90,7 +105,7 @@ CollisionOutcome simulated_collision(const dem::ContactParams& c, double v0, dou
     }
     xi_prev = xi;
   }
-  throw std::runtime_error("simulated_collision: the collision did not end");
+  return {kMaxContactTime, 0.0, max_err, false};
 }
 
 }  // namespace anomdiff::validation
