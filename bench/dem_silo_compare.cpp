@@ -530,7 +530,9 @@ struct Row {
   std::vector<Measures> ours, theirs;
 };
 
-void flow_table(std::ostream& out, const std::vector<Row>& rows) {
+// Returns the number of orifices whose flow rates disagree (z > 3) or could not be compared.
+int flow_table(std::ostream& out, const std::vector<Row>& rows) {
+  int disagreements = 0;
   out << "### Flow rate W over [T/4, T] [grains/tau]\n\n"
       << "| D [d] | anomdiff W ± σ | LAMMPS W ± σ | W_a − W_L | z | verdict | per seed: "
          "W_a ± σ, W_L ± σ, z |\n|---|---|---|---|---|---|---|\n";
@@ -553,6 +555,7 @@ void flow_table(std::ostream& out, const std::vector<Row>& rows) {
                     l.rate, l.error, s > 0 ? std::abs(a.rate - l.rate) / s : 0.0);
       seeds += b;
     }
+    if (!both || z > 3.0) ++disagreements;
     std::snprintf(b, sizeof b, "| %g | %.2f ± %.2f | %.2f ± %.2f | %+.2f | %.2f | %s | %s |\n",
                   r.orifice, wa, ea, wl, el, wa - wl, z,
                   !both      ? "n/a (run failed)"
@@ -563,6 +566,7 @@ void flow_table(std::ostream& out, const std::vector<Row>& rows) {
   }
   out << "\nσ of a code: batch-means standard error (8 blocks) of each seed, combined over the "
          "seeds as sqrt(Σσ²)/n; z = |W_a − W_L| / sqrt(σ_a² + σ_L²), agree when z ≤ 3.\n\n";
+  return disagreements;
 }
 
 void pile_table(std::ostream& out, const std::vector<Row>& rows) {
@@ -693,7 +697,8 @@ void preparation_table(std::ostream& out, const Options& o) {
   out << "\n";
 }
 
-void write_table(const Options& o) {
+// Returns flow_table's count of disagreements.
+int write_table(const Options& o) {
   std::vector<Row> rows;
   for (double d : o.orifices) {
     Row r{d, {}, {}};
@@ -707,12 +712,13 @@ void write_table(const Options& o) {
   out << "## anomdiff vs LAMMPS, the same protocol: " << o.grains << " grains, width " << o.width
       << " d, " << o.time << " tau of discharge, " << o.seeds << " seed(s)\n\n";
   preparation_table(out, o);
-  flow_table(out, rows);
+  const int disagreements = flow_table(out, rows);
   pile_table(out, rows);
   exit_table(out, rows);
   failure_list(out, rows);
   std::ofstream(o.work / "compare.md") << out.str();
   std::fputs(out.str().c_str(), stdout);
+  return disagreements;
 }
 
 // ---------------------------------------------------------------- main
@@ -776,7 +782,8 @@ int main(int argc, char** argv) {
     for (int seed = o.lammps_own_seeds + 1; o.only == "lammps-piles" && seed <= o.seeds; ++seed) {
       if (fs::exists(pile_path(o, seed))) ensure_lammps_pile(o, seed);
     }
-    if (o.only.empty() || o.only == "table") write_table(o);
+    // Exit 3: a flow rate disagrees (the long-labelled test dem.lammps_whole_run relies on it).
+    if ((o.only.empty() || o.only == "table") && write_table(o) > 0) return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dem_silo_compare: %s\n", e.what());
     return 1;

@@ -24,3 +24,13 @@ anomdiff_test_suite(dem_long
   SOURCES flow_rate_test.cpp whole_run_long_test.cpp
   DEPENDS anomdiff::dem OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
   LABELS long)
+
+# The 5000-grain whole run against LAMMPS on the same protocol (bench/dem_silo_compare, ~40 min
+# on 2 cores: 1 seed, LAMMPS from anomdiff's pile): exit 3 if a flow rate disagrees beyond 3
+# combined standard errors. The full table (2 seeds, LAMMPS's own preparation) is in
+# docs/dem_lammps.md.
+add_test(NAME dem.lammps_whole_run
+  COMMAND bash -c "work=$(mktemp -d) && trap 'rm -rf $work' EXIT && \
+$<TARGET_FILE:dem_silo_compare> ${PROJECT_SOURCE_DIR}/bench/peers $work 5000 40 1 3.8,11,16 \
+--lammps-from-pile")
+set_tests_properties(dem.lammps_whole_run PROPERTIES LABELS long TIMEOUT 5400)

@@ -35,7 +35,7 @@ kill_when_discharging() {  # $1: out dir, $2: signal
 kill_when_discharging "$work/killed" KILL
 "$bin" silo --resume "$work/killed" --threads 2 --quiet --no-png
 for f in trajectories.csv trajectories.lammpstrj kinetic_energy.csv velocity_field.csv \
-         flow_rate.csv exits.csv summary.json; do
+         flow_rate.csv exits.csv surface.csv summary.json; do
   cmp "$work/ref/$f" "$work/killed/$f"
 done
 echo "kill -9 + resume: byte-identical"
