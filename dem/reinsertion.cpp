@@ -18,7 +18,8 @@ std::optional<Landing> landing_height(double x,
                                       std::size_t self,
                                       const Particles& p,
                                       const std::vector<int>& contacts,
-                                      const WallGrains& w) {
+                                      const WallGrains& w,
+                                      bool in_flight_too) {
   std::optional<Landing> best;
   auto consider = [&](double xs, double ys, double rs, long support) {
     const double reach = r + rs, dx = x - xs;
@@ -27,7 +28,9 @@ std::optional<Landing> landing_height(double x,
     if (!best || y > best->y) best = Landing{y, support};
   };
   for (std::size_t j = 0; j < p.size(); ++j) {
-    if (j != self && contacts[j] > 0) consider(p.x[j], p.y[j], p.radius[j], static_cast<long>(j));
+    const bool support =
+        contacts[j] == kPileGrain || (in_flight_too && contacts[j] == kGrainInFlight);
+    if (j != self && support) consider(p.x[j], p.y[j], p.radius[j], static_cast<long>(j));
   }
   for (std::size_t k = 0; k < w.size(); ++k) {
     if (w.group[k] == WallGroup::kBottom) {
@@ -63,7 +66,8 @@ std::optional<Placement> place_on_surface(std::size_t self,
   const double r = p.radius[self], half_w = 0.5 * width;
   for (int attempt = 0; attempt < max_tries; ++attempt) {
     const double x = -half_w + r + rng.uniform() * (2.0 * (half_w - r));
-    const std::optional<Landing> land = landing_height(x, r, self, p, contacts, w);
+    const bool in_flight_too = attempt >= kPileOnlyDraws;
+    const std::optional<Landing> land = landing_height(x, r, self, p, contacts, w, in_flight_too);
     if (!land) continue;  // only over the orifice, with no grain above it: draw again
     const double y = land->y + gap;
     if (overlaps_any(x, y, r, self, p, w)) continue;

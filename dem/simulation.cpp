@@ -121,8 +121,12 @@ void SiloSimulation::handle_exits() {
       p.swap_remove(i);  // the grain now in slot i is examined next
       continue;
     }
-    // Supports: grains of the pile, never one in flight (counted before any insertion).
-    if (contacts.empty()) contacts = pile_grains(p, system_.walls, system_.list, in_flight_);
+    // Supports: grains of the pile, found before any insertion; grains in flight only when the
+    // pile is covered (dem/reinsertion.hpp).
+    if (contacts.empty()) {
+      contacts = pile_grains(p, system_.walls, system_.list, in_flight_);
+      for (const std::int32_t k : in_flight_) contacts[k] = kGrainInFlight;
+    }
     contacts[i] = 0;  // the leaving grain supports nothing
     const std::optional<Placement> at = place_on_surface(
         i, config_.silo.width, config_.protocol.reinsert_gap, p, contacts, system_.walls, rng_);
@@ -138,6 +142,7 @@ void SiloSimulation::handle_exits() {
     p.id[i] = next_id_++;
     in_flight_.push_back(static_cast<std::int32_t>(i));
     in_flight_since_.push_back(steps_ + 1);
+    contacts[i] = kGrainInFlight;
     ++i;
   }
 }
