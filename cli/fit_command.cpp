@@ -152,8 +152,11 @@ nlohmann::json to_json(const FitArgs& args, const stats::FitAnalysis& a) {
         {"dof", r.histogram_fit.dof},     {"converged", r.histogram_fit.converged}};
     x["gamma_predicted"] = r.link.gamma_predicted;
     x["gamma_predicted_err"] = r.link.gamma_predicted_err;
-    x["z_score"] = number(r.link.z_score);
-    x["consistent"] = r.link.consistent;
+    const bool undetermined = r.link.verdict == stats::LinkVerdict::kUndetermined;
+    x["verdict"] = stats::link_verdict_name(r.link.verdict);
+    x["z_score"] = undetermined ? nlohmann::json(nullptr) : number(r.link.z_score);
+    x["consistent"] = undetermined ? nlohmann::json(nullptr) : nlohmann::json(r.link.consistent);
+    if (undetermined) x["undetermined_reason"] = r.link.undetermined_reason;
     x["critical_z"] = r.link.critical_z;
     x["basis"] = r.link.basis;
     if (!r.link.note.empty()) x["note"] = r.link.note;
@@ -199,11 +202,14 @@ void print_table(const FitArgs& args, const stats::FitAnalysis& a) {
               (std::to_string(static_cast<int>(std::lround(args.level * 100))) + "% CI").c_str(),
               "q", "err", "2/(3-q)", "err", "z", "gamma = 2/(3-q)");
   for (const stats::AxisAnalysis& r : a.axes) {
-    std::printf("%-4s %8.4f %7.4f [%8.4f, %8.4f] %8.4f %7.4f %8.4f %7.4f %7.2f  %s\n",
+    char z[16] = "      -";  // no z without a verdict
+    if (r.link.verdict != stats::LinkVerdict::kUndetermined) {
+      std::snprintf(z, sizeof z, "%7.2f", r.link.z_score);
+    }
+    std::printf("%-4s %8.4f %7.4f [%8.4f, %8.4f] %8.4f %7.4f %8.4f %7.4f %s  %s\n",
                 stats::axis_name(r.axis), r.exponent.gamma, r.exponent.gamma_err, r.exponent.ci_low,
                 r.exponent.ci_high, r.q_fit.q, r.link.q_err, r.link.gamma_predicted,
-                r.link.gamma_predicted_err, r.link.z_score,
-                r.link.consistent ? "consistent" : "rejected");
+                r.link.gamma_predicted_err, z, stats::link_verdict_name(r.link.verdict));
   }
   for (const stats::AxisAnalysis& r : a.axes) {
     std::printf("  %s: KS p = %.3g, AD p = %.3g, LR vs Gaussian p = %.3g, histogram LSQ q = %.4f",
@@ -216,6 +222,10 @@ void print_table(const FitArgs& args, const stats::FitAnalysis& a) {
     std::printf("\n");
     if (!r.link.note.empty())
       std::printf("  %s: note: %s\n", stats::axis_name(r.axis), r.link.note.c_str());
+    if (r.link.verdict == stats::LinkVerdict::kUndetermined) {
+      std::printf("  %s: no verdict: %s\n", stats::axis_name(r.axis),
+                  r.link.undetermined_reason.c_str());
+    }
   }
 }
 

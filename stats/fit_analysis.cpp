@@ -155,6 +155,9 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
     r.histogram_fit = fit_qgaussian_histogram(r.linear_pdf);
     const double q_err = r.q_fit.q_err_bootstrap > 0.0 ? r.q_fit.q_err_bootstrap : r.q_fit.q_err;
     r.link = test_q_gamma_link(r.exponent.gamma, r.exponent.gamma_err, r.q_fit.q, q_err, s.level);
+    if (r.q_fit.status != FitStatus::kConverged) {
+      mark_undetermined(r.link, "q fit " + r.q_fit.message);
+    }
     r.link.basis =
         std::string(msd_kind_name(s.kind)) + " MSD" +
         (s.kind == MsdKind::kAging ? " from t_ref = " + format_double(a.t_ref) : std::string()) +

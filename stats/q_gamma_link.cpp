@@ -8,6 +8,24 @@
 
 namespace anomdiff::stats {
 
+const char* link_verdict_name(LinkVerdict v) noexcept {
+  switch (v) {
+    case LinkVerdict::kConsistent:
+      return "consistent";
+    case LinkVerdict::kRejected:
+      return "rejected";
+    case LinkVerdict::kUndetermined:
+      return "undetermined";
+  }
+  return "undetermined";
+}
+
+void mark_undetermined(LinkTest& t, const std::string& reason) {
+  t.undetermined_reason += (t.undetermined_reason.empty() ? "" : "; ") + reason;
+  t.verdict = LinkVerdict::kUndetermined;
+  t.consistent = false;
+}
+
 LinkTest test_q_gamma_link(double gamma, double gamma_err, double q, double q_err, double level) {
   require_finite("test_q_gamma_link", "gamma", gamma);
   if (!(gamma_err >= 0.0))
@@ -30,6 +48,11 @@ LinkTest test_q_gamma_link(double gamma, double gamma_err, double q, double q_er
           : (gamma == t.gamma_predicted ? 0.0 : std::copysign(INFINITY, gamma - t.gamma_predicted));
   t.critical_z = boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * level);
   t.consistent = std::abs(t.z_score) <= t.critical_z;
+  t.verdict = t.consistent ? LinkVerdict::kConsistent : LinkVerdict::kRejected;
+  // An error of 0 or infinity (no estimate) would make z = +-inf or 0: no test was possible.
+  const auto usable = [](double e) { return std::isfinite(e) && e > 0.0; };
+  if (!usable(gamma_err)) mark_undetermined(t, "gamma has no finite, positive standard error");
+  if (!usable(q_err)) mark_undetermined(t, "q has no finite, positive standard error");
   if (q >= 5.0 / 3.0) {
     t.note =
         "q >= 5/3: the fitted law has infinite variance, while gamma = 2/(3-q) is derived for the "

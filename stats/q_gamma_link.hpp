@@ -7,11 +7,17 @@
 // gamma and q are treated as independent estimates (they come from different statistics of
 // the same tracks; their correlation is not estimated). The verdict depends on which MSD kind,
 // lag range and displacement lag were used: LinkTest carries them as `basis`.
+// No verdict without errors: a gamma or q whose standard error is not finite and positive, or
+// a q fit that ended at its search bound or did not converge (mark_undetermined), gives the
+// verdict "undetermined" with the reason, and consistent = false.
 #pragma once
 
 #include <string>
 
 namespace anomdiff::stats {
+
+enum class LinkVerdict { kConsistent, kRejected, kUndetermined };
+[[nodiscard]] const char* link_verdict_name(LinkVerdict v) noexcept;
 
 struct LinkTest {
   double gamma = 0.0, gamma_err = 0.0;
@@ -20,13 +26,18 @@ struct LinkTest {
   double z_score = 0.0;
   double level = 0.95;
   double critical_z = 1.959963984540054;
-  bool consistent = true;
-  std::string note;   // e.g. infinite variance for q >= 5/3
-  std::string basis;  // what the verdict rests on (filled in by the caller)
+  bool consistent = true;  // verdict == kConsistent
+  LinkVerdict verdict = LinkVerdict::kConsistent;
+  std::string undetermined_reason;  // why no verdict (verdict == kUndetermined)
+  std::string note;                 // e.g. infinite variance for q >= 5/3
+  std::string basis;                // what the verdict rests on (filled in by the caller)
 };
 
 // Throws InvalidParameter for q >= 3, negative errors, or level outside (0, 1).
 [[nodiscard]] LinkTest test_q_gamma_link(
     double gamma, double gamma_err, double q, double q_err, double level = 0.95);
+
+// Withdraws the verdict: undetermined, for `reason` (appended to any reason given before).
+void mark_undetermined(LinkTest& t, const std::string& reason);
 
 }  // namespace anomdiff::stats

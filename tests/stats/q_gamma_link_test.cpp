@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <utility>
 
 #include "stats/fit_analysis.hpp"
 #include "stats/synthetic_tracks.hpp"
@@ -22,6 +24,26 @@ TEST(QGammaLink, PropagatesTheErrorOfQAndScoresTheDifference) {
   EXPECT_FALSE(test_q_gamma_link(2.0, 0.01, 1.0, 0.01).consistent);  // gamma_pred = 1, z ~ 89
   EXPECT_FALSE(test_q_gamma_link(1.0, 0.1, 1.8, 0.1).note.empty());  // infinite variance noted
   EXPECT_THROW((void)test_q_gamma_link(1.0, 0.1, 3.0, 0.1), std::invalid_argument);
+}
+
+// No verdict without errors: an infinite error used to give z = 0, "consistent".
+TEST(QGammaLink, GivesNoVerdictWithoutFiniteErrors) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (const auto& [gamma_err, q_err] :
+       {std::pair{0.03, kInf}, std::pair{kInf, 0.04}, std::pair{0.0, 0.04}}) {
+    const LinkTest t = test_q_gamma_link(1.0, gamma_err, 1.0, q_err, 0.95);
+    EXPECT_EQ(t.verdict, LinkVerdict::kUndetermined) << gamma_err << " " << q_err;
+    EXPECT_FALSE(t.consistent);
+    EXPECT_FALSE(t.undetermined_reason.empty());
+  }
+  LinkTest t = test_q_gamma_link(1.0, 0.03, 1.0, 0.04, 0.95);
+  EXPECT_EQ(t.verdict, LinkVerdict::kConsistent);
+  mark_undetermined(t, "q fit at the search bound of q");
+  EXPECT_EQ(t.verdict, LinkVerdict::kUndetermined);
+  EXPECT_EQ(t.undetermined_reason, "q fit at the search bound of q");
+  mark_undetermined(t, "second reason");
+  EXPECT_EQ(t.undetermined_reason, "q fit at the search bound of q; second reason");
+  EXPECT_STREQ(link_verdict_name(t.verdict), "undetermined");
 }
 
 FitSettings aging_settings() {
@@ -62,7 +84,7 @@ TEST(QGammaLink, HasItsNominalSizeOnBrownianMotion) {
         analyse_tracks(brownian_tracks(300, 65, 1.0, 1.0, 7000 + static_cast<std::uint64_t>(seed)),
                        aging_settings());
     for (const AxisAnalysis& r : a.axes) {
-      if (!r.link.consistent) ++rejections;
+      if (r.link.verdict == LinkVerdict::kRejected) ++rejections;
     }
   }
   std::printf("Brownian motion: link rejected in %d of %d axis verdicts at the 95%% level\n",
