@@ -26,6 +26,9 @@ struct Box {
   double xlo = 0, xhi = 1, ylo = 0, yhi = 1, zlo = 0, zhi = 1;
   double xy = 0, xz = 0, yz = 0;
   bool present = false;
+  // False when the header's boundary flags ("ff ff pp") say x and y are not periodic; a box
+  // without flags (or no box) may be periodic.
+  bool periodic_xy = true;
 };
 
 // How x and y are obtained from the ATOMS columns.
@@ -158,6 +161,13 @@ class DumpParser {
     }
     Box b;
     b.present = true;
+    std::vector<std::string_view> boundary;  // the two-letter style per dimension: pp, ff, fs, ...
+    for (std::string_view f : flags) {
+      if (f.size() == 2 && f.find_first_not_of("pfsm") == std::string_view::npos) {
+        boundary.push_back(f);
+      }
+    }
+    if (boundary.size() >= 2) b.periodic_xy = boundary[0] == "pp" || boundary[1] == "pp";
     b.xy = tilt[0];
     b.xz = tilt[1];
     b.yz = tilt[2];
@@ -222,7 +232,7 @@ class DumpParser {
       fail(header_line, "scaled coordinates or image flags need an ITEM: BOX BOUNDS");
     }
     if (!warned_wrapped_ && (c.kind == PositionKind::kWrapped || c.kind == PositionKind::kScaled) &&
-        !images) {
+        !images && box_.periodic_xy) {
       ctx_.summary.warnings.push_back(
           ctx_.source + ":" + std::to_string(header_line) +
           ": positions are wrapped into the box and there are no image flags (ix iy): a "

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "stats/msd.hpp"
 
@@ -129,7 +130,32 @@ TEST(TrajectoryReader, TakesTimeAsStepTimesDtWithoutAnItemTime) {
   const TrackSet s = read(dump, o, &summary);
   EXPECT_EQ(s.t0, 100 * 1e-4);
   EXPECT_EQ(s.frame_dt, 200 * 1e-4 - 100 * 1e-4);
-  EXPECT_EQ(summary.warnings.size(), 1u);  // wrapped positions without image flags
+  EXPECT_TRUE(summary.warnings.empty());  // ff ff ff: x and y are not periodic, nothing wraps
+}
+
+// Wrapped positions without image flags are worth a warning only where a boundary is
+// periodic (the silo's own dumps are "ff ff pp": no warning).
+TEST(TrajectoryReader, WarnsOfWrappedPositionsOnlyInAPeriodicBox) {
+  auto dump = [](const std::string& flags) {
+    const std::string head =
+        "ITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS " + flags + "\n0 1\n0 1\n0 1\n";
+    return "ITEM: TIMESTEP\n100\n" + head + "ITEM: ATOMS id x y\n1 0.1 0.1\n2 0.5 0.5\n" +
+           "ITEM: TIMESTEP\n200\n" + head + "ITEM: ATOMS id x y\n1 0.2 0.1\n2 0.6 0.5\n";
+  };
+  ReadOptions o;
+  o.dt = 1e-4;
+  for (const auto& [flags, warnings] : {std::pair<std::string, std::size_t>{"pp pp pp", 1},
+                                        {"ff pp pp", 1},
+                                        {"ff ff pp", 0},
+                                        {"fs fm pp", 0},
+                                        {"", 1}}) {
+    ReadSummary summary;
+    (void)read(dump(flags), o, &summary);
+    EXPECT_EQ(summary.warnings.size(), warnings) << "BOX BOUNDS " << flags;
+    if (warnings > 0 && !summary.warnings.empty()) {
+      EXPECT_NE(summary.warnings[0].find("periodic"), std::string::npos);
+    }
+  }
 }
 
 TEST(TrajectoryReader, ConvertsScaledCoordinatesInATriclinicBox) {
