@@ -16,7 +16,7 @@ namespace {
 
 constexpr char kMagic[8] = {'A', 'N', 'D', 'M', 'C', 'K', 'P', 'T'};
 // 2: exit ids, exits.csv, sample displacements, pile rows; 3: reinsertion on the free surface
-// (fill height at opening, grains in flight, landing speed), surface.csv and its extremes.
+// (grains in flight, landing speed), surface.csv and its extremes.
 constexpr std::uint32_t kVersion = 3;
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
@@ -100,7 +100,6 @@ std::string serialize(const Checkpoint& c) {
   w.put(s.phase);
   w.put(static_cast<std::uint8_t>(s.settled));
   w.put(s.ke_at_opening);
-  w.put(s.fill_at_opening);
   w.put(s.max_landing_speed);
   w.put_vector(s.in_flight);
   w.put_vector(s.in_flight_since);
@@ -162,9 +161,9 @@ std::optional<Checkpoint> deserialize(const std::string& bytes) {
   const bool ok =
       r.get(version) && version == kVersion && r.get_string(c.config_json) && r.get(s.steps) &&
       r.get(s.open_step) && r.get(s.phase) && r.get(settled) && r.get(s.ke_at_opening) &&
-      r.get(s.fill_at_opening) && r.get(s.max_landing_speed) && r.get_vector(s.in_flight) &&
-      r.get_vector(s.in_flight_since) && r.get(s.max_flight_steps) && r.get(s.next_id) &&
-      r.get(s.rng) && for_each_array(s.particles, [&](auto& v) { return r.get_vector(v); }) &&
+      r.get(s.max_landing_speed) && r.get_vector(s.in_flight) && r.get_vector(s.in_flight_since) &&
+      r.get(s.max_flight_steps) && r.get(s.next_id) && r.get(s.rng) &&
+      for_each_array(s.particles, [&](auto& v) { return r.get_vector(v); }) &&
       r.get_vector(s.walls.x) && r.get_vector(s.walls.y) && r.get_vector(s.walls.radius) &&
       r.get_vector(s.walls.group) && r.get_vector(s.exit_times) && r.get_vector(s.exit_ids) &&
       r.get(o.window_x0) && r.get(o.window_y0) && r.get(o.field_nx) && r.get(o.field_ny) &&

@@ -10,27 +10,6 @@ namespace {
 bool overlap(double dx, double dy, double reach) { return dx * dx + dy * dy < reach * reach; }
 }  // namespace
 
-std::vector<int> contact_counts(const Particles& p,
-                                const WallGrains& w,
-                                const NeighborList& list,
-                                double gap) {
-  std::vector<int> n(p.size(), 0);
-  const auto first = list.pair_first(), second = list.pair_second();
-  for (std::size_t k = 0; k < list.pair_count(); ++k) {
-    const int i = first[k], j = second[k];
-    if (overlap(p.x[i] - p.x[j], p.y[i] - p.y[j], p.radius[i] + p.radius[j] + gap)) {
-      ++n[i];
-      ++n[j];
-    }
-  }
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (int k : list.wall_neighbors(i)) {
-      if (overlap(p.x[i] - w.x[k], p.y[i] - w.y[k], p.radius[i] + w.radius[k] + gap)) ++n[i];
-    }
-  }
-  return n;
-}
-
 std::vector<int> pile_grains(const Particles& p,
                              const WallGrains& w,
                              const NeighborList& list,

@@ -22,18 +22,12 @@ namespace anomdiff::dem {
 inline constexpr double kTouchGap = 0.1;       // [d]
 inline constexpr double kSurfaceColumn = 2.0;  // [d] columns of the free surface: two grains
 
-// Number of neighbours (mobile or wall) of every mobile grain closer than R_i + R_j + gap
-// (gap < the list's skin). Exact for overlaps (gap = 0) while the list is valid; a pair that
-// approached within the gap since the last build may be missed, which only delays its count.
-[[nodiscard]] std::vector<int> contact_counts(const Particles& p,
-                                              const WallGrains& w,
-                                              const NeighborList& list,
-                                              double gap = kTouchGap);
-
 // The pile: the grains connected to the floor through a chain of touching grains (closer than
 // R_i + R_j + gap), none of them in `excluded` (reinserted grains in flight). A cluster of
 // grains falling together touches itself but not the pile, so it is not part of it. Returns
-// 1 for a grain of the pile, 0 otherwise (in the format of contact_counts, for free_surface).
+// 1 for a grain of the pile, 0 otherwise (the `contacts` of free_surface and reinsertion). A
+// pair that approached within the gap since the list's last build may be missed, which only
+// delays its count by the few steps until the next build.
 [[nodiscard]] std::vector<int> pile_grains(const Particles& p,
                                            const WallGrains& w,
                                            const NeighborList& list,

@@ -37,6 +37,7 @@ struct Placement {
 // contacts[j]: 1 for a grain of the pile, 2 for a reinserted grain in flight, 0 otherwise.
 inline constexpr int kPileGrain = 1, kGrainInFlight = 2;
 inline constexpr int kPileOnlyDraws = 100;
+inline constexpr int kMaxDraws = 1000;
 
 // Where grain `self` (radius r) dropped at x first touches a support (a pile grain, with
 // in_flight_too also a grain in flight, or a floor grain): the height of its centre then and
@@ -66,6 +67,6 @@ struct Landing {
                                                         const std::vector<int>& contacts,
                                                         const WallGrains& w,
                                                         Random& rng,
-                                                        int max_tries = 1000);
+                                                        int max_tries = kMaxDraws);
 
 }  // namespace anomdiff::dem

@@ -395,7 +395,7 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
   }
   {  // Whole-run checks of the pile (dem/free_surface.hpp, docs/dem_output_format.md).
     const SurfaceExtremes& e = outputs.state().surface;
-    const double f0 = sim.fill_height_at_opening();
+    const double f0 = e.fill_at_opening;
     const double change = std::max(std::abs(e.fill_min - f0), std::abs(e.fill_max - f0));
     nlohmann::json pj;
     pj["samples"] = e.samples;

@@ -39,7 +39,7 @@ struct SurfaceExtremes {
   double speed_max = 0;               // largest speed of a grain inside the silo (y > 0) [d/tau]
   double packing_at_opening = 0;      // bulk packing fraction (dem/free_surface.hpp)
   double packing_min = 0;
-  double fill_at_opening = 0;
+  double fill_at_opening = 0;  // the first sample, at the opening [d]
   // max |h(t) phi(t) / (h(0) phi(0)) - 1|: the pile's grain area, conserved by the reinsertion
   double mass_balance_max_deviation = 0;
 };

@@ -96,10 +96,6 @@ void SiloSimulation::open_outlet() {
   system_.walls = std::move(kept);
   system_.list.invalidate();
   system_.refresh_forces();  // the removed grains' forces are gone from the next kick on
-  const Particles& p = system_.particles;
-  fill_at_opening_ = free_surface(p, pile_grains(p, system_.walls, system_.list, in_flight_),
-                                  config_.silo.width, kSurfaceColumn)
-                         .fill_height;
   phase_ = Phase::kDischarge;
   open_step_ = steps_;
   just_opened_ = true;
@@ -132,7 +128,8 @@ void SiloSimulation::handle_exits() {
         i, config_.silo.width, config_.protocol.reinsert_gap, p, contacts, system_.walls, rng_);
     if (!at) {
       throw std::runtime_error("reinsertion at t = " + std::to_string(t_now) +
-                               " tau: no free place on the free surface after 1000 draws");
+                               " tau: no free place on the free surface after " +
+                               std::to_string(kMaxDraws) + " draws");
     }
     p.x[i] = at->x;
     p.y[i] = at->y;
@@ -187,7 +184,6 @@ SiloSimulation::State SiloSimulation::state() const {
   s.phase = static_cast<int>(phase_);
   s.settled = settled_;
   s.ke_at_opening = ke_at_opening_;
-  s.fill_at_opening = fill_at_opening_;
   s.max_landing_speed = max_landing_speed_;
   s.in_flight = in_flight_;
   s.in_flight_since = in_flight_since_;
@@ -207,7 +203,6 @@ void SiloSimulation::restore(const State& s) {
   phase_ = static_cast<Phase>(s.phase);
   settled_ = s.settled;
   ke_at_opening_ = s.ke_at_opening;
-  fill_at_opening_ = s.fill_at_opening;
   max_landing_speed_ = s.max_landing_speed;
   in_flight_ = s.in_flight;
   in_flight_since_ = s.in_flight_since;

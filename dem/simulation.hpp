@@ -49,8 +49,6 @@ class SiloSimulation {
   // The step at which the settling criterion was met (valid when settled()).
   [[nodiscard]] long settle_step() const noexcept { return settle_step_; }
   [[nodiscard]] double ke_at_opening() const noexcept { return ke_at_opening_; }
-  // The free surface's mean height at opening (dem/free_surface.hpp) [d].
-  [[nodiscard]] double fill_height_at_opening() const noexcept { return fill_at_opening_; }
   // Reinserted grains not landed yet, and the largest impact speed of those that did [d/tau].
   [[nodiscard]] std::size_t grains_in_flight() const noexcept { return in_flight_.size(); }
   [[nodiscard]] const std::vector<std::int32_t>& in_flight() const noexcept { return in_flight_; }
@@ -78,7 +76,7 @@ class SiloSimulation {
     long steps = 0, open_step = 0;
     int phase = 0;
     bool settled = false;
-    double ke_at_opening = 0.0, fill_at_opening = 0.0, max_landing_speed = 0.0;
+    double ke_at_opening = 0.0, max_landing_speed = 0.0;
     std::vector<std::int32_t> in_flight;
     std::vector<std::int64_t> in_flight_since;
     std::int64_t max_flight_steps = 0;
@@ -106,7 +104,7 @@ class SiloSimulation {
   long steps_ = 0, open_step_ = 0, settle_step_ = 0;
   long settle_check_steps_ = 1, discharge_steps_total_ = 0;
   bool settled_ = false, just_opened_ = false, hold_ = false, ready_to_open_ = false;
-  double ke_at_opening_ = 0.0, fill_at_opening_ = 0.0, max_landing_speed_ = 0.0;
+  double ke_at_opening_ = 0.0, max_landing_speed_ = 0.0;
   std::vector<std::int32_t> in_flight_;        // slots of reinserted grains that have not landed
   std::vector<std::int64_t> in_flight_since_;  // the step each was reinserted on
   std::int64_t max_flight_steps_ = 0;

@@ -65,8 +65,7 @@ TEST(WholeRun, ThePileKeepsItsGrainsAndHeightAndReinsertedGrainsLandGently) {
   EXPECT_LT(pile.at("largest_landing_speed").get<double>(), reference);
   EXPECT_LT(2.0 * pile.at("largest_grain_speed_sampled").get<double>(), reference);
 
-  // Grain count: every exit is put back, so the silo always holds all its grains (the
-  // trajectory of ids: one new id per exit).
+  // surface.csv, which these figures come from, has one row per energy_dt from the opening.
   std::ifstream in(dir / "surface.csv");
   std::string line;
   long rows = 0;
