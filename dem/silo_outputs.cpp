@@ -68,7 +68,7 @@ void SiloOutputs::start() {
   std::fputs("t,phase,ke_per_grain\n", files_[kEnergy]);
   std::fputs("window,t_start,t_end,x,y,vy,samples\n", files_[kField]);
   std::fputs("t,id\n", files_[kExits]);
-  std::fputs("t,fill_height,airborne,in_flight,max_speed,packing\n", files_[kSurface]);
+  std::fputs("t,fill_height,airborne,in_flight,max_speed,packing,pile\n", files_[kSurface]);
 }
 
 void SiloOutputs::append_energy_rows(const std::string& rows) {
@@ -183,8 +183,9 @@ void SiloOutputs::sample_surface(const SiloSimulation& sim) {
   const auto in_flight = static_cast<long>(sim.grains_in_flight());
   const double packing =
       bulk_packing_fraction(p, config_.silo.width, fs.fill_height, kPackingMargin);
-  std::fprintf(files_[kSurface], "%.10g,%.10g,%ld,%ld,%.10g,%.10g\n", sim.discharge_time(),
-               fs.fill_height, fs.airborne, in_flight, speed, packing);
+  const long in_pile = std::count(pile.begin(), pile.end(), 1);
+  std::fprintf(files_[kSurface], "%.10g,%.10g,%ld,%ld,%.10g,%.10g,%ld\n", sim.discharge_time(),
+               fs.fill_height, fs.airborne, in_flight, speed, packing, in_pile);
   SurfaceExtremes& e = state_.surface;
   if (e.samples == 0) {  // the opening
     e.fill_min = e.fill_max = e.fill_at_opening = fs.fill_height;

@@ -8,9 +8,9 @@
 //   kinetic_energy.csv     t,phase,ke_per_grain every energy_dt, both phases
 //   velocity_field.csv     coarse-grained v_y on a grid, one block per time window
 //   exits.csv              t,id of every grain that left through the outlet, in exit order
-//   surface.csv            t,fill_height,airborne,in_flight,max_speed,packing every energy_dt of
-//   the
-//                          discharge: the whole-run checks (dem/free_surface.hpp)
+//   surface.csv            t,fill_height,airborne,in_flight,max_speed,packing,pile every
+//                          energy_dt of the discharge: the whole-run checks
+//                          (dem/free_surface.hpp)
 // It also measures the mean displacement of the window's grains between consecutive samples
 // (docs/dem_output_format.md "summary.json").
 #pragma once
