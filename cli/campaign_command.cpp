@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "dem/params.hpp"
 #include "validation/campaign/campaign.hpp"
 #include "validation/campaign/campaign_mpi.hpp"
 
@@ -23,13 +24,13 @@ namespace {
 constexpr int kInterrupted = 130;  // 128 + SIGINT, as `anomdiff silo` (docs/cli.md)
 
 struct CampaignArgs {
-  bool quick = false, full = false, quiet = false, no_png = false;
-  std::string out, worker;
+  bool quick = false, full = false, quiet = false, no_png = false, clamp_normal_force = false;
+  std::string out, worker, floor;
   std::vector<double> orifices;
   int runs = 0, grains = 0, jobs = 1, threads_per_run = 1;
   unsigned long long seed = 0;
   double time = 0, width = 0, max_prep_time = 0, sample_dt = 0, checkpoint_every = -1,
-         settle_ke = 0;
+         settle_ke = 0, follow_time = 0, floor_spacing = 0;
 };
 
 validation::CampaignSpec build_spec(const CampaignArgs& a, const CLI::App& cmd) {
@@ -46,6 +47,14 @@ validation::CampaignSpec build_spec(const CampaignArgs& a, const CLI::App& cmd) 
   if (given("--settle-ke")) s.silo.protocol.settle_ke_per_grain = a.settle_ke;
   if (given("--sample-dt")) s.silo.output.sample_dt = a.sample_dt;
   if (given("--checkpoint-every")) s.silo.output.checkpoint_every = a.checkpoint_every;
+  if (given("--follow-time")) s.silo.output.follow_time = a.follow_time;
+  // The alternative readings of the sensitivity study (docs/results/sensitivity.md).
+  if (given("--floor")) s.silo.silo.floor = dem::floor_layout_from_string(a.floor);
+  if (given("--floor-spacing")) {
+    s.silo.silo.floor_spacing = a.floor_spacing;
+    if (!given("--floor")) s.silo.silo.floor = dem::FloorLayout::kUniform;
+  }
+  if (given("--clamp-normal-force")) s.silo.contact.clamp_normal_force = true;
   s.silo.output.png = !a.no_png;
   return s;
 }
@@ -114,6 +123,13 @@ void add_campaign_command(CLI::App& app) {
   cmd->add_option("--sample-dt", args->sample_dt, "trajectory sampling interval [tau]");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
                   "checkpoint interval of each run [tau]");
+  cmd->add_option("--follow-time", args->follow_time,
+                  "follow a grain this long after it left the window [tau]");
+  cmd->add_option("--floor", args->floor, "closed floor: rough (default) or uniform");
+  cmd->add_option("--floor-spacing", args->floor_spacing,
+                  "centre spacing of a uniform floor's grains [d] (implies --floor uniform)");
+  cmd->add_flag("--clamp-normal-force", args->clamp_normal_force,
+                "clamp F_n at 0 (LAMMPS limit_damping); default: Eq. 1 as printed");
   cmd->add_option("--jobs", args->jobs, "local worker processes (without mpirun)")
       ->capture_default_str();
   cmd->add_option("--threads-per-run", args->threads_per_run, "OpenMP threads of each run")

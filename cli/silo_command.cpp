@@ -115,6 +115,7 @@ void run(SiloArgs& a, const CLI::App& cmd) {
     set("--time", again.config.protocol.discharge_time, a.config.protocol.discharge_time);
     set("--seed", again.config.protocol.seed, a.config.protocol.seed);
     set("--sample-dt", again.config.output.sample_dt, a.config.output.sample_dt);
+    set("--follow-time", again.config.output.follow_time, a.config.output.follow_time);
     set("--checkpoint-every", again.config.output.checkpoint_every,
         a.config.output.checkpoint_every);
     set("--dt", again.config.integrator.dt, a.config.integrator.dt);
@@ -185,6 +186,9 @@ void add_silo_command(CLI::App& app) {
                   "trajectory window W H [CENTRE_Y] [d]; default 20 20, centred on the pile")
       ->expected(2, 3);
   cmd->add_option("--sample-dt", c.output.sample_dt, "trajectory sampling interval [tau]")
+      ->capture_default_str();
+  cmd->add_option("--follow-time", c.output.follow_time,
+                  "keep writing a grain this long after it left the window [tau] (0: window only)")
       ->capture_default_str();
   cmd->add_option("--threads", c.output.threads, "OpenMP threads")->capture_default_str();
   cmd->add_flag("--quiet", c.output.quiet, "no progress on stderr");

@@ -17,7 +17,7 @@ namespace {
 constexpr char kMagic[8] = {'A', 'N', 'D', 'M', 'C', 'K', 'P', 'T'};
 // 2: exit ids, exits.csv, sample displacements, pile rows; 3: reinsertion on the free surface
 // (grains in flight, landing speed), surface.csv and its extremes.
-constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kVersion = 4;
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -129,6 +129,8 @@ std::string serialize(const Checkpoint& c) {
   w.put_vector(o.prev_x);
   w.put_vector(o.prev_y);
   w.put_vector(o.prev_id);
+  w.put_vector(o.follow_id);
+  w.put_vector(o.follow_seen);
   w.put(o.disp_sum_all);
   w.put(o.disp_sum_stationary);
   w.put(o.disp_pairs_all);
@@ -169,7 +171,8 @@ std::optional<Checkpoint> deserialize(const std::string& bytes) {
       r.get(o.window_x0) && r.get(o.window_y0) && r.get(o.field_nx) && r.get(o.field_ny) &&
       r.get(o.field_y_top) && r.get_vector(o.field_sum_vy) && r.get_vector(o.field_count) &&
       r.get_vector(o.file_sizes) && r.get(o.exits_written) && r.get_vector(o.prev_x) &&
-      r.get_vector(o.prev_y) && r.get_vector(o.prev_id) && r.get(o.disp_sum_all) &&
+      r.get_vector(o.prev_y) && r.get_vector(o.prev_id) &&
+      r.get_vector(o.follow_id) && r.get_vector(o.follow_seen) && r.get(o.disp_sum_all) &&
       r.get(o.disp_sum_stationary) && r.get(o.disp_pairs_all) && r.get(o.disp_pairs_stationary) &&
       r.get(o.surface) && r.get_string(c.energy_rows) && r.get(c.wall_seconds) &&
       r.get(c.discharge_wall_steps) && r.get(c.discharge_wall_seconds);

@@ -43,6 +43,7 @@ nlohmann::json to_json(const SiloConfig& c) {
                  {"window_height", c.output.window_height},
                  {"window_centre_y", c.output.window_centre_y},
                  {"sample_dt", c.output.sample_dt},
+                 {"follow_time", c.output.follow_time},
                  {"flow_bin", c.output.flow_bin},
                  {"energy_dt", c.output.energy_dt},
                  {"field_cell", c.output.field_cell},
@@ -101,6 +102,8 @@ SiloConfig config_from_json(const nlohmann::json& j) {
   c.output.window_height = get<double>(j, "output", "window_height");
   c.output.window_centre_y = get<double>(j, "output", "window_centre_y");
   c.output.sample_dt = get<double>(j, "output", "sample_dt");
+  // Absent from runs written before the option existed: they followed no grain.
+  c.output.follow_time = j.at("output").value("follow_time", 0.0);
   c.output.flow_bin = get<double>(j, "output", "flow_bin");
   c.output.energy_dt = get<double>(j, "output", "energy_dt");
   c.output.field_cell = get<double>(j, "output", "field_cell");

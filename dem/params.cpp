@@ -91,6 +91,7 @@ void validate(const OutputParams& p) {
     fail("OutputParams", "window_centre_y", p.window_centre_y, "must be finite");
   }
   positive("OutputParams", "sample_dt", p.sample_dt);
+  non_negative("OutputParams", "follow_time", p.follow_time);
   positive("OutputParams", "flow_bin", p.flow_bin);
   positive("OutputParams", "energy_dt", p.energy_dt);
   positive("OutputParams", "field_cell", p.field_cell);

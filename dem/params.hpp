@@ -78,6 +78,11 @@ struct OutputParams {
   double window_height = 20.0;    // [d]
   double window_centre_y = -1.0;  // [d]; < 0 means the middle of the settled pile
   double sample_dt = 0.01;        // trajectory sampling interval [tau]
+  // A grain that was in the window keeps being written for this long after its last sample
+  // inside it [tau]; 0: the window's grains only. Tracks cut at the window's edge keep only the
+  // grains that lag behind the flow (survivor bias): following them for the analysis' longest
+  // lag removes that (docs/dem_output_format.md "trajectories.csv").
+  double follow_time = 0.0;
   double flow_bin = 1.0;          // flow-rate histogram bin [tau]
   double energy_dt = 0.1;         // kinetic-energy sampling interval [tau]
   double field_cell = 2.0;        // coarse-graining cell of the velocity field [d]

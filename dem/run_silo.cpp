@@ -370,6 +370,15 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
                             {"paused_fraction", im.paused_fraction}};
     }
   }
+  {  // Where trajectories.csv's tracks start: the analysis needs the window to tell a grain
+     // inside it from one followed beyond it.
+    const SiloOutputs::State& o = outputs.state();
+    s["trajectory_window"] = {{"x0", o.window_x0},
+                              {"x1", o.window_x0 + config.output.window_width},
+                              {"y0", o.window_y0},
+                              {"y1", o.window_y0 + config.output.window_height},
+                              {"follow_time", config.output.follow_time}};
+  }
   {  // Mean displacement between consecutive samples of the window's grains.
     const SiloOutputs::State& o = outputs.state();
     const double sample_dt =

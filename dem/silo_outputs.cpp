@@ -137,24 +137,44 @@ void SiloOutputs::sample_trajectories(const SiloSimulation& sim) {
   const Particles& p = sim.system().particles;
   const double x0 = state_.window_x0, y0 = state_.window_y0;
   const double x1 = x0 + config_.output.window_width, y1 = y0 + config_.output.window_height;
+  const double t = sim.discharge_time();
+  const double follow = config_.output.follow_time;
+  std::vector<std::int64_t>& fid = state_.follow_id;
+  std::vector<double>& seen = state_.follow_seen;
+  if (fid.size() < p.size()) {
+    fid.resize(p.size(), -1);
+    seen.resize(p.size(), 0.0);
+  }
   in_window_.clear();
+  written_.clear();
+  double ylo = y0, yhi = y1;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.x[i] >= x0 && p.x[i] < x1 && p.y[i] >= y0 && p.y[i] < y1) {
       in_window_.push_back(static_cast<int>(i));
+      written_.push_back(static_cast<int>(i));
+      fid[i] = p.id[i];
+      seen[i] = t;
+    } else if (follow > 0.0 && fid[i] == p.id[i] && t - seen[i] <= follow + 1e-9) {
+      written_.push_back(static_cast<int>(i));
+      ylo = std::min(ylo, p.y[i]);
+      yhi = std::max(yhi, p.y[i]);
     }
   }
-  const double t = sim.discharge_time();
-  for (int i : in_window_) {
+  for (int i : written_) {
     std::fprintf(files_[kCsv], "%lld,%.10g,%.10g,%.10g\n", static_cast<long long>(p.id[i]), t,
                  p.x[i], p.y[i]);
   }
   if (std::FILE* f = files_[kDump]) {
+    // With grains followed beyond the window the box is the silo's width and the written rows'
+    // height range.
+    const double bx0 = follow > 0.0 ? -0.5 * config_.silo.width : x0;
+    const double bx1 = follow > 0.0 ? 0.5 * config_.silo.width : x1;
     std::fprintf(f,
                  "ITEM: TIME\n%.10g\nITEM: TIMESTEP\n%ld\nITEM: NUMBER OF ATOMS\n%zu\n"
                  "ITEM: BOX BOUNDS ff ff pp\n%.10g %.10g\n%.10g %.10g\n-0.5 0.5\n"
                  "ITEM: ATOMS id x y vx vy radius\n",
-                 t, sim.discharge_steps(), in_window_.size(), x0, x1, y0, y1);
-    for (int i : in_window_) {
+                 t, sim.discharge_steps(), written_.size(), bx0, bx1, ylo, yhi);
+    for (int i : written_) {
       std::fprintf(f, "%lld %.10g %.10g %.10g %.10g %.6g\n", static_cast<long long>(p.id[i]),
                    p.x[i], p.y[i], p.vx[i], p.vy[i], p.radius[i]);
     }

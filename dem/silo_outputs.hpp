@@ -3,7 +3,8 @@
 // checkpoint records each file's length; a resumed run truncates the files back to those
 // lengths and appends, which makes the finished files byte-identical to an uninterrupted run's.
 //
-//   trajectories.csv       id,t,x,y of the grains inside the window, every sample_dt
+//   trajectories.csv       id,t,x,y of the grains inside the window, every sample_dt, and of
+//                          the grains followed for follow_time after they left it
 //   trajectories.lammpstrj the same samples as a LAMMPS text dump
 //   kinetic_energy.csv     t,phase,ke_per_grain every energy_dt, both phases
 //   velocity_field.csv     coarse-grained v_y on a grid, one block per time window
@@ -60,6 +61,10 @@ class SiloOutputs {
     // the stationary part.
     std::vector<double> prev_x, prev_y;
     std::vector<std::int64_t> prev_id;
+    // Per particle slot: the id last seen inside the window (-1: none) and when [tau since
+    // opening]; a reinserted grain has a new id, so a slot's old track is not continued.
+    std::vector<std::int64_t> follow_id;
+    std::vector<double> follow_seen;
     double disp_sum_all = 0, disp_sum_stationary = 0;
     long disp_pairs_all = 0, disp_pairs_stationary = 0;
     SurfaceExtremes surface;
@@ -103,7 +108,8 @@ class SiloOutputs {
   std::vector<std::string> names_;
   std::vector<std::FILE*> files_;
   long sample_steps_ = 1, energy_steps_ = 1, window_steps_ = 1;
-  std::vector<int> in_window_;  // reused buffer: no allocation per sample after warm-up
+  std::vector<int> in_window_;  // reused buffers: no allocation per sample after warm-up
+  std::vector<int> written_;    // in_window_ and the grains followed beyond it
   std::string line_;
 };
 

@@ -124,6 +124,75 @@ TEST_F(PileTest, RunsFromOnePileEqualDirectRunsForTwoOrifices) {
   }
 }
 
+struct Row {
+  long id;
+  double t, x, y;
+};
+
+std::vector<Row> read_rows(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    Row r{};
+    if (std::sscanf(line.c_str(), "%ld,%lf,%lf,%lf", &r.id, &r.t, &r.x, &r.y) != 4) {
+      throw std::runtime_error(csv.string() + ": bad row " + line);
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// follow_time: the window's rows are unchanged, and every extra row is a grain that was inside
+// the window at most follow_time earlier (the survivor-bias fix, docs/dem_output_format.md).
+TEST_F(PileTest, FollowedGrainsAreWrittenBeyondTheWindowForFollowTime) {
+  const fs::path pile = dir_ / "seed7.pile";
+  SiloConfig c = small_silo(11.0);
+  c.output.window_height = 3.0;  // a grain crosses it within the 3 tau: the following shows
+  c.output.window_width = 8.0;
+  (void)prepare_pile(c, pile);
+  const RunSiloResult plain = run_silo(c, {dir_ / "plain", false, pile});
+  constexpr double kFollow = 1.0;
+  c.output.follow_time = kFollow;
+  const RunSiloResult followed = run_silo(c, {dir_ / "followed", false, pile});
+  ASSERT_TRUE(plain.completed && followed.completed);
+  const nlohmann::json& w = followed.summary.at("trajectory_window");
+  EXPECT_EQ(w.at("follow_time").get<double>(), kFollow);
+  nlohmann::json plain_window = w;
+  plain_window["follow_time"] = 0.0;
+  EXPECT_EQ(plain.summary.at("trajectory_window"), plain_window);
+  const double x0 = w.at("x0"), x1 = w.at("x1"), y0 = w.at("y0"), y1 = w.at("y1");
+  auto inside = [&](const Row& r) { return r.x >= x0 && r.x < x1 && r.y >= y0 && r.y < y1; };
+
+  const std::vector<Row> a = read_rows(dir_ / "plain" / "trajectories.csv");
+  const std::vector<Row> b = read_rows(dir_ / "followed" / "trajectories.csv");
+  std::vector<Row> b_inside;
+  for (const Row& r : b) {
+    if (inside(r)) b_inside.push_back(r);
+  }
+  ASSERT_EQ(a.size(), b_inside.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_TRUE(inside(a[i]));
+    EXPECT_EQ(a[i].id, b_inside[i].id);
+    EXPECT_EQ(a[i].t, b_inside[i].t);
+  }
+  std::map<long, double> last_inside;
+  long extra = 0;
+  constexpr double kPrinted = 1e-9;  // t printed with 10 digits, t < 10
+  for (const Row& r : b) {
+    if (inside(r)) {
+      last_inside[r.id] = r.t;
+      continue;
+    }
+    ++extra;
+    const auto it = last_inside.find(r.id);
+    ASSERT_NE(it, last_inside.end()) << "grain " << r.id << " at t = " << r.t;
+    EXPECT_LE(r.t - it->second, kFollow + kPrinted) << "grain " << r.id;
+  }
+  EXPECT_GT(extra, 0) << "no grain left the window: the test shows nothing";
+}
+
 TEST_F(PileTest, APileWithOtherSettingsIsRefusedNamingTheSetting) {
   const fs::path pile = dir_ / "p.pile";
   SiloConfig base = small_silo(3.8);

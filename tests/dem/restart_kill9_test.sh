@@ -10,7 +10,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # The preparation is capped at 6 tau (the outlet opens mid-settling): only the restart matters.
 args=(silo --orifice 4 --grains 150 --width 10 --time 4 --seed 3 --quiet --no-png
-      --sample-dt 0.02 --max-prep-time 6)
+      --sample-dt 0.02 --max-prep-time 6 --follow-time 1)
 
 "$bin" "${args[@]}" --threads 1 --out "$work/ref"
 
@@ -70,7 +70,7 @@ for f in trajectories.csv exits.csv kinetic_energy.csv velocity_field.csv flow_r
 done
 set +e
 other_seed=(silo --orifice 4 --grains 150 --width 10 --time 4 --seed 4 --quiet --no-png
-            --sample-dt 0.02 --max-prep-time 6)
+            --sample-dt 0.02 --max-prep-time 6 --follow-time 1)
 "$bin" "${other_seed[@]}" --from-pile "$work/seed3.pile" --out "$work/refused" 2>"$work/err2.txt"
 rc=$?
 set -e

@@ -31,6 +31,7 @@ TEST(CampaignSpec, FullIsThePapersScale) {
   EXPECT_EQ(s.silo.silo.grains, 5000);
   EXPECT_EQ(s.silo.silo.width, 50.0);
   EXPECT_EQ(s.silo.protocol.discharge_time, 50.0);
+  EXPECT_EQ(s.silo.output.follow_time, 20.0);  // the longest stationary lag, T_stat / 2
   const dem::SiloConfig paper;  // the paper's defaults (dem/params.hpp)
   EXPECT_EQ(s.silo.contact.kn, paper.contact.kn);
   EXPECT_EQ(s.silo.integrator.dt, paper.integrator.dt);
@@ -49,10 +50,12 @@ TEST(CampaignSpec, QuickIsExactlyTheAgreedOne) {
   EXPECT_EQ(s.silo.output.window_width, 20.0);
   EXPECT_EQ(s.silo.output.window_height, 20.0);
   EXPECT_LT(s.silo.output.window_centre_y, 0.0);  // < 0: the middle of the settled pile
+  EXPECT_EQ(s.silo.output.follow_time, 10.0);      // half the quick run: the longest lag
   // Everything else is the paper's default: the physics and protocol sections are untouched.
   dem::SiloConfig expected;
   expected.silo.grains = 2000;
   expected.protocol.discharge_time = 20.0;
+  expected.output.follow_time = 10.0;
   nlohmann::json a = dem::to_json(s.silo), b = dem::to_json(expected);
   a["output"].erase("checkpoint_every");
   b["output"].erase("checkpoint_every");

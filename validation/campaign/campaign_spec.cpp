@@ -22,6 +22,11 @@ namespace {
 constexpr double kFullDischargeTime = 50.0;    // [tau]
 constexpr double kFullCheckpointEvery = 5.0;   // [tau]: ~15 s of wall clock at 1.5e7 p-steps/s
 constexpr double kQuickDischargeTime = 20.0;   // [tau], fixed for the quick spec
+// Grains are followed beyond the window for the longest lag the claims use, half the stationary
+// span (validation/cases/silo_evidence.hpp): tracks cut at the window's edge would keep only the
+// grains that lag behind the flow at long lags (docs/validation.md "survivor bias").
+constexpr double kFullFollowTime = 20.0;   // [tau]
+constexpr double kQuickFollowTime = 10.0;  // [tau]
 constexpr double kQuickCheckpointEvery = 5.0;  // [tau]
 
 nlohmann::json comparable(nlohmann::json config) {
@@ -62,6 +67,7 @@ CampaignSpec full_campaign_spec() {
   s.silo.protocol.discharge_time = kFullDischargeTime;
   s.silo.output.checkpoint_every = kFullCheckpointEvery;
   s.silo.output.lammps_dump = false;  // 60 runs: trajectories.csv is what `anomdiff fit` reads
+  s.silo.output.follow_time = kFullFollowTime;
   return s;
 }
 
@@ -77,6 +83,7 @@ CampaignSpec quick_campaign_spec() {
   s.silo.output.window_width = 20.0;
   s.silo.output.window_height = 20.0;
   s.silo.output.window_centre_y = -1.0;  // the middle of the settled pile
+  s.silo.output.follow_time = kQuickFollowTime;
   s.silo.output.checkpoint_every = kQuickCheckpointEvery;
   return s;
 }
