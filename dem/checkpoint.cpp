@@ -171,11 +171,11 @@ std::optional<Checkpoint> deserialize(const std::string& bytes) {
       r.get(o.window_x0) && r.get(o.window_y0) && r.get(o.field_nx) && r.get(o.field_ny) &&
       r.get(o.field_y_top) && r.get_vector(o.field_sum_vy) && r.get_vector(o.field_count) &&
       r.get_vector(o.file_sizes) && r.get(o.exits_written) && r.get_vector(o.prev_x) &&
-      r.get_vector(o.prev_y) && r.get_vector(o.prev_id) &&
-      r.get_vector(o.follow_id) && r.get_vector(o.follow_seen) && r.get(o.disp_sum_all) &&
-      r.get(o.disp_sum_stationary) && r.get(o.disp_pairs_all) && r.get(o.disp_pairs_stationary) &&
-      r.get(o.surface) && r.get_string(c.energy_rows) && r.get(c.wall_seconds) &&
-      r.get(c.discharge_wall_steps) && r.get(c.discharge_wall_seconds);
+      r.get_vector(o.prev_y) && r.get_vector(o.prev_id) && r.get_vector(o.follow_id) &&
+      r.get_vector(o.follow_seen) && r.get(o.disp_sum_all) && r.get(o.disp_sum_stationary) &&
+      r.get(o.disp_pairs_all) && r.get(o.disp_pairs_stationary) && r.get(o.surface) &&
+      r.get_string(c.energy_rows) && r.get(c.wall_seconds) && r.get(c.discharge_wall_steps) &&
+      r.get(c.discharge_wall_seconds);
   if (!ok) return std::nullopt;
   s.settled = settled != 0;
   return c;
