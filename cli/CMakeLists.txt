@@ -23,6 +23,7 @@ add_executable(anomdiff
   fit_command.cpp
   silo_command.cpp
   validate_command.cpp
+  sensitivity_command.cpp
   campaign_command.cpp)
 target_include_directories(anomdiff PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(anomdiff PRIVATE

@@ -14,5 +14,6 @@ void add_fit_command(CLI::App& app);
 void add_silo_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 void add_campaign_command(CLI::App& app);
+void add_sensitivity_command(CLI::App& app);
 
 }  // namespace anomdiff::cli

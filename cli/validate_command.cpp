@@ -19,6 +19,8 @@ struct ValidateArgs {
   std::string campaign_dir;
   int jobs = validation::ValidationOptions{}.jobs;
   bool no_verification = false;
+  bool quiet = false;
+  std::string sensitivity;
 };
 
 void run_validate(const ValidateArgs& args) {
@@ -29,6 +31,8 @@ void run_validate(const ValidateArgs& args) {
   options.campaign_dir = args.campaign_dir;
   options.jobs = args.jobs;
   options.verification = !args.no_verification;
+  options.quiet = args.quiet;
+  options.sensitivity = args.sensitivity;
   const validation::Report report = validation::validate(options);
   std::printf("%-4s %-13s %s\n", "id", "verdict", "claim");
   for (const validation::Claim& claim : report.claims) {
@@ -61,6 +65,10 @@ void add_validate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-verification", args->no_verification,
                 "only the paper's claims (e.g. re-analysing a campaign with --campaign)");
+  cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
+  cmd->add_option("--sensitivity", args->sensitivity,
+                  "sensitivity.json of `anomdiff sensitivity`: claims that flip between readings "
+                  "become 'depends on the reading'");
   cmd->callback([args] { run_validate(*args); });
 }
 

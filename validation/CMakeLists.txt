@@ -15,9 +15,13 @@ anomdiff_module(validation
     campaign/campaign_runner.cpp
     cases/silo_run_data.cpp
     cases/silo_tracks.cpp
+    cases/window_start_msd.cpp
+    cases/silo_readings.cpp
+    sensitivity.cpp
     cases/silo_estimate.cpp
     cases/silo_velocity_profile.cpp
     cases/silo_evidence.cpp
+    cases/silo_flow_evidence.cpp
     cases/silo_claims.cpp
     figures/gnuplot_figure.cpp
     figures/silo_figures.cpp

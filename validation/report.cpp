@@ -32,12 +32,39 @@ std::string cell(const std::string& text) {
   return out;
 }
 
+// "50" or "20-50": %g, so that 5000 grains are not written 5e+03.
+std::string range(double low, double high) {
+  char buffer[64];
+  if (low == high) {
+    std::snprintf(buffer, sizeof buffer, "%g", low);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "%g-%g", low, high);
+  }
+  return buffer;
+}
+
 }  // namespace
+
+std::string describe(const CampaignSettings& settings) {
+  std::string text;
+  for (const OrificeRuns& o : settings.orifices) {
+    text += (text.empty() ? "" : "; ") + range(o.orifice, o.orifice) +
+            " d: " + std::to_string(o.runs) + (o.runs == 1 ? " run" : " runs");
+    if (o.planned > 0) text += " (of " + std::to_string(o.planned) + " planned)";
+    text += " of " + range(static_cast<double>(o.grains_min), static_cast<double>(o.grains_max)) +
+            " grains, " + range(o.duration_min, o.duration_max) + " tau of discharge";
+  }
+  return text;
+}
 
 std::string to_markdown(const Report& report) {
   std::ostringstream md;
   md << "# " << report.title << "\n\n";
   if (!report.mode.empty()) md << "Mode: **" << report.mode << "**.\n\n";
+  if (!report.campaign.orifices.empty()) {
+    md << "Silo runs (claims 6-14) from `" << report.campaign.source
+       << "`: " << describe(report.campaign) << ".\n\n";
+  }
 
   md << "## Verification\n\n"
      << "Each check compares a computed value with an exact or independent reference. "
@@ -87,6 +114,16 @@ std::string to_markdown(const Report& report) {
 }
 
 std::string claims_json(const Report& report) {
+  nlohmann::json orifices = nlohmann::json::array();
+  for (const OrificeRuns& o : report.campaign.orifices) {
+    orifices.push_back({{"orifice", o.orifice},
+                        {"runs", o.runs},
+                        {"planned_runs", o.planned > 0 ? nlohmann::json(o.planned) : nullptr},
+                        {"grains_min", o.grains_min},
+                        {"grains_max", o.grains_max},
+                        {"discharge_time_min", o.duration_min},
+                        {"discharge_time_max", o.duration_max}});
+  }
   nlohmann::json array = nlohmann::json::array();
   for (const Claim& c : report.claims) {
     array.push_back({{"id", c.id},
@@ -96,7 +133,11 @@ std::string claims_json(const Report& report) {
                      {"reason", c.reason},
                      {"figures", c.figures}});
   }
-  return array.dump(2) + "\n";
+  const nlohmann::json out = {
+      {"mode", report.mode},
+      {"campaign", {{"source", report.campaign.source}, {"orifices", orifices}}},
+      {"claims", array}};
+  return out.dump(2) + "\n";
 }
 
 std::string checks_json(const Report& report) {

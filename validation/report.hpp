@@ -11,16 +11,36 @@
 
 namespace anomdiff::validation {
 
+// The silo runs of one orifice that claims 6-14 rest on, as found on disk (summary.json).
+struct OrificeRuns {
+  double orifice = 0.0;  // [d]
+  int runs = 0;          // finished runs analysed
+  int planned = 0;       // runs per orifice in campaign_spec.json; 0: not a campaign directory
+  long grains_min = 0, grains_max = 0;            // summary.json "grains"
+  double duration_min = 0.0, duration_max = 0.0;  // "simulated_time" after the opening [tau]
+};
+
+struct CampaignSettings {
+  std::string source;  // the directory the runs were read from
+  std::vector<OrificeRuns> orifices;
+};
+
+// "3.8 d: 2 runs (of 20 planned) of 5000 grains, 50 tau of discharge; 11 d: ..." (ranges where
+// runs differ); empty for no orifices.
+[[nodiscard]] std::string describe(const CampaignSettings& settings);
+
 struct Report {
   std::string title = "anomdiff verification and validation report";
-  std::string mode;  // "quick" or "full"
+  std::string mode;           // "quick" or "full"
+  CampaignSettings campaign;  // the silo runs behind claims 6-14 (none: not analysed)
   std::vector<Check> checks;
   std::vector<Claim> claims;
 };
 
 [[nodiscard]] std::string to_markdown(const Report& report);
-// claims.json: an array with one object per claim, keys id, claim, result, verdict, reason,
-// figures.
+// claims.json: an object {"mode", "campaign": {"source", "orifices": [{"orifice", "runs",
+// "planned_runs", "grains_min", "grains_max", "discharge_time_min", "discharge_time_max"}]},
+// "claims": [one object per claim, keys id, claim, result, verdict, reason, figures]}.
 [[nodiscard]] std::string claims_json(const Report& report);
 [[nodiscard]] std::string checks_json(const Report& report);
 

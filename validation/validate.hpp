@@ -23,14 +23,36 @@ struct ValidationOptions {
   int jobs = 2;              // local processes of the campaign (one per core of the 2-core target)
   bool silo_claims = true;   // false: claims 1-5 and the verification only (tests)
   bool verification = true;  // false: the claims only (re-analysing a campaign)
+  bool quiet = false;        // no progress lines ("validate: ...") on stderr
+  // Non-empty: sensitivity.json of `anomdiff sensitivity`; the silo claims that flip between
+  // readings there become "depends on the reading" (validation/sensitivity.hpp).
+  std::filesystem::path sensitivity;
 };
 
-// Throws anomdiff::InvalidParameter for invalid options.
+// The orifices [d] that claims 6-14 are about (the paper's; validation/cases/silo_claims.hpp).
+inline constexpr double kSiloClaimOrifices[] = {3.8, 11.0, 16.0};
+
+// Throws anomdiff::InvalidParameter for invalid options, and std::invalid_argument for a
+// campaign_dir that is not a directory or (with silo_claims) fails require_silo_runs: checked
+// before anything runs.
 void validate_options(const ValidationOptions& options);
 
 // The silo run directories under `dir`, grouped by orifice (summary.json's "orifice"), each
 // group in seed order. A campaign directory (campaign_spec.json) lists its finished runs.
+// Throws std::invalid_argument for an unreadable campaign_spec.json or summary.json.
 [[nodiscard]] std::map<double, std::vector<std::filesystem::path>> find_silo_runs(
+    const std::filesystem::path& dir);
+
+// Throws std::invalid_argument, one line, when `runs` (find_silo_runs(dir)) is empty ("no
+// anomdiff silo runs (summary.json) under DIR") or lacks one of kSiloClaimOrifices (naming the
+// missing ones and what was found).
+void require_silo_runs(const std::map<double, std::vector<std::filesystem::path>>& runs,
+                       const std::filesystem::path& dir);
+
+// What the runs are (each run's summary.json: grains, simulated_time; campaign_spec.json: runs
+// planned per orifice), for the report. Throws std::invalid_argument for an unreadable file.
+[[nodiscard]] CampaignSettings campaign_settings(
+    const std::map<double, std::vector<std::filesystem::path>>& runs,
     const std::filesystem::path& dir);
 
 // Everything, returned as a Report (figures already written under options.out_dir).

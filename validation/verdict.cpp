@@ -10,6 +10,8 @@ std::string_view to_string(Verdict verdict) noexcept {
       return "fails";
     case Verdict::kInconclusive:
       return "inconclusive";
+    case Verdict::kDependsOnReading:
+      return "depends on the reading";
   }
   return "inconclusive";
 }

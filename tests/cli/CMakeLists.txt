@@ -50,3 +50,12 @@ anomdiff_cli_test(nlde_profile_nan 2 nlde --profile ${_nlde_data}/profile_nan.tx
 anomdiff_cli_test(nlde_profile_not_increasing 2 nlde --profile ${_nlde_data}/profile_not_increasing.txt)
 anomdiff_cli_test(nlde_profile_missing 2 nlde --profile ${_nlde_data}/no_such_file.txt)
 anomdiff_cli_test(nlde_unwritable_csv 4 nlde --csv /nonexistent-dir/out.csv)
+
+# anomdiff validate --campaign on a directory without the silo runs of claims 6-14 (empty, or
+# foreign: the docs) is refused in one line, exit 2, before anything runs (issue 11).
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/validate_empty_campaign)
+anomdiff_cli_test(validate_empty_campaign 2 validate
+  --campaign ${CMAKE_CURRENT_BINARY_DIR}/validate_empty_campaign
+  --out ${CMAKE_CURRENT_BINARY_DIR}/validate_empty_report)
+anomdiff_cli_test(validate_foreign_campaign 2 validate --campaign ${PROJECT_SOURCE_DIR}/docs
+  --out ${CMAKE_CURRENT_BINARY_DIR}/validate_foreign_report)

@@ -9,8 +9,13 @@ anomdiff_test_suite(validation
     dem_verification_test.cpp
     silo_estimate_test.cpp
     silo_tracks_test.cpp
+    window_start_msd_test.cpp
+    sensitivity_test.cpp
     silo_velocity_profile_test.cpp
+    silo_figures_test.cpp
     silo_claims_test.cpp
+    silo_flow_evidence_test.cpp
+    validate_test.cpp
   DEPENDS anomdiff::validation nlohmann_json::nlohmann_json)
 
 # The silo campaign (validation/campaign/): spec, run list, merge, refusals (fast, synthetic).

@@ -36,13 +36,39 @@ TEST(RelativeErrorCheck, DecidesOnTheToleranceAndCountsDigits) {
 }
 
 TEST(Report, ClaimsJsonHasTheRequiredKeys) {
-  const nlohmann::json claims = nlohmann::json::parse(claims_json(sample_report()));
+  const nlohmann::json json = nlohmann::json::parse(claims_json(sample_report()));
+  EXPECT_EQ(json.at("mode"), "quick");
+  const nlohmann::json& claims = json.at("claims");
   ASSERT_TRUE(claims.is_array());
   ASSERT_EQ(claims.size(), 1u);
   EXPECT_EQ(claims[0]["id"], 7);
   EXPECT_EQ(claims[0]["claim"], "a claim");
   EXPECT_EQ(claims[0]["result"], "x = 1 +- 0.1");
   EXPECT_EQ(claims[0]["verdict"], "inconclusive");
+}
+
+// The report says what the silo claims rest on (the old report printed "quick mode: 2 runs of
+// 2000 grains" whatever the campaign, and claims.json held no settings).
+TEST(Report, ClaimsJsonAndMarkdownHoldTheCampaignSettings) {
+  Report report = sample_report();
+  report.campaign.source = "/runs";
+  report.campaign.orifices.push_back({3.8, 2, 20, 5000, 5000, 50.0, 50.0});
+  report.campaign.orifices.push_back({16.0, 20, 20, 5000, 5000, 48.0, 50.0});
+  const nlohmann::json json = nlohmann::json::parse(claims_json(report));
+  EXPECT_EQ(json.at("mode"), "quick");
+  EXPECT_EQ(json.at("campaign").at("source"), "/runs");
+  const nlohmann::json& o = json.at("campaign").at("orifices");
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_EQ(o[0].at("orifice"), 3.8);
+  EXPECT_EQ(o[0].at("runs"), 2);
+  EXPECT_EQ(o[0].at("planned_runs"), 20);
+  EXPECT_EQ(o[0].at("grains_min"), 5000);
+  EXPECT_EQ(o[1].at("discharge_time_min"), 48.0);
+  EXPECT_EQ(o[1].at("discharge_time_max"), 50.0);
+  EXPECT_EQ(describe(report.campaign),
+            "3.8 d: 2 runs (of 20 planned) of 5000 grains, 50 tau of discharge; 16 d: 20 runs "
+            "(of 20 planned) of 5000 grains, 48-50 tau of discharge");
+  EXPECT_NE(to_markdown(report).find(describe(report.campaign)), std::string::npos);
 }
 
 TEST(Report, MarkdownEscapesTableCellsAndListsEverything) {

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <random>
 #include <set>
+#include <vector>
 
 #include "nlde/portable_random.hpp"
 #include "nlde/qgaussian.hpp"
@@ -31,7 +33,10 @@ OrificeEvidence agreeing(double orifice) {
   e.orifice = orifice;
   e.runs = 2;
   e.profile.ok = true;
-  e.profile.p_value = 0.5;
+  e.profile.band_ok = true;
+  e.profile.width_from_band = true;
+  e.profile.width.ok = true;
+  e.profile.width.p_value = 0.5;
   e.B = make(2.2, 0.05);
   e.stationary.ok = true;
   const bool small = orifice < 5.0;
@@ -50,9 +55,17 @@ OrificeEvidence agreeing(double orifice) {
   }
   e.early.ok = true;
   e.early.msd_ratio_z_over_x = 1.0;
+  for (FlowRemoval removal : kFlowRemovals) {  // every reading of the mean flow agrees
+    e.readings.push_back(e.stationary);
+    e.readings.back().removal = removal;
+  }
   e.t_stat = small ? make(10.0, 0.3) : orifice < 12.0 ? make(3.0, 0.3) : make(1.0, 0.3);
   e.t_stat_resolved = true;
+  e.exit_rate.ok = e.exit_rate.resolved = e.exit_rate.reached = true;
+  e.exit_rate.t_stat = e.t_stat;
   e.flow.fano = small ? make(2.0, 0.2) : make(0.5, 0.1);
+  e.flow.fano_curve = {{4.0, small ? 16.0 : 200.0, 20, e.flow.fano}};
+  e.flow.pause_ratio = small ? make(3.0, 0.4) : make(0.5, 0.1);
   return e;
 }
 
@@ -91,7 +104,11 @@ TEST(SiloClaims, ContradictingEvidenceFails) {
             })).verdict,
             Verdict::kFails);
   EXPECT_EQ(claim_gaussian_velocity_profile(changed([](auto& c) {
-              of(c, 11).profile.p_value = 1e-9;
+              of(c, 11).profile.width.p_value = 1e-9;
+            })).verdict,
+            Verdict::kFails);
+  EXPECT_EQ(claim_gaussian_velocity_profile(changed([](auto& c) {
+              of(c, 16).profile.band_ok = false;  // B in the band does not save it
             })).verdict,
             Verdict::kFails);
   EXPECT_EQ(claim_ballistic_to_diffusive(changed([](auto& c) {
@@ -99,9 +116,14 @@ TEST(SiloClaims, ContradictingEvidenceFails) {
             })).verdict,
             Verdict::kFails);
   EXPECT_EQ(claim_small_orifice_superdiffusive(changed([](auto& c) {
-              of(c, 3.8).stationary.min_slope[0] = make(0.8, 0.05);
+              for (StationaryMsd& r : of(c, 3.8).readings) r.min_slope[0] = make(0.8, 0.05);
             })).verdict,
             Verdict::kFails);
+  // One reading of the mean flow against the others: the verdict depends on the reading.
+  const Claim split = claim_small_orifice_superdiffusive(
+      changed([](auto& c) { of(c, 3.8).readings[1].min_slope[0] = make(0.8, 0.05); }));
+  EXPECT_EQ(split.verdict, Verdict::kDependsOnReading) << split.reason;
+  EXPECT_NE(split.result.find("window mean velocity"), std::string::npos) << split.result;
   EXPECT_EQ(claim_early_msd_four_thirds(changed([](auto& c) {
               of(c, 11).early.gamma[1] = make(1.0, 0.02);
             })).verdict,
@@ -119,12 +141,13 @@ TEST(SiloClaims, ContradictingEvidenceFails) {
             })).verdict,
             Verdict::kFails);
   EXPECT_EQ(claim_stationary_time_grows(changed([](auto& c) {
-              of(c, 3.8).t_stat = make(1.0, 0.3);
-              of(c, 16).t_stat = make(10.0, 0.3);
+              of(c, 3.8).exit_rate.t_stat = make(1.0, 0.3);
+              of(c, 16).exit_rate.t_stat = make(10.0, 0.3);
             })).verdict,
             Verdict::kFails);
   EXPECT_EQ(claim_small_orifice_intermittent(changed([](auto& c) {
-              of(c, 3.8).flow.fano = make(0.5, 0.1);
+              of(c, 3.8).flow.fano_curve[0].fano = make(0.5, 0.1);
+              of(c, 3.8).flow.pause_ratio = make(0.5, 0.1);
             })).verdict,
             Verdict::kFails);
 }
@@ -133,10 +156,10 @@ TEST(SiloClaims, UncertainOrMissingEvidenceIsInconclusive) {
   std::vector<OrificeEvidence> c = agreeing_campaign();
   of(c, 16).B = make(2.2, 0.5);  // too wide to decide
   EXPECT_EQ(claim_gaussian_velocity_profile(c).verdict, Verdict::kInconclusive);
-  // A noisy stationary time decides no comparison, even a reversed one.
+  // A stationary time hidden by the counting noise decides no comparison, even a reversed one.
   std::vector<OrificeEvidence> noisy = agreeing_campaign();
-  of(noisy, 3.8).t_stat = make(0.0, 0.3);
-  of(noisy, 3.8).t_stat_noisy = true;
+  of(noisy, 3.8).exit_rate.t_stat = make(0.0, 0.3);
+  of(noisy, 3.8).exit_rate.resolved = false;
   EXPECT_EQ(claim_stationary_time_grows(noisy).verdict, Verdict::kInconclusive);
   const std::vector<OrificeEvidence> only_small = {agreeing(3.8)};
   const Claim missing = claim_ballistic_to_diffusive(only_small);
@@ -210,6 +233,76 @@ TEST(SiloEvidence, SyntheticBrownianRunsFailTheEarlyClaims) {
   EXPECT_EQ(c11.verdict, Verdict::kFails) << c11.result << c11.reason;
 }
 
+// A stationary velocity field on the campaign's grid (2 d cells, x in [-24, 24], y = 1..59 above
+// the outlet plane), kFieldWindows windows over the synthetic run with Gaussian noise of
+// kFieldNoise per window. kGaussianThenPlug: Eq. 6 with B = 2.2 d and a virtual origin 3 d below
+// the outlet up to y = 21, a plug (flat top of half-width 14 d, shear layers of 3 d) above;
+// kPlug: that plug at every height (the middle of the campaign's silo).
+enum class FieldShape { kGaussianThenPlug, kPlug };
+constexpr int kFieldWindows = 10;
+constexpr double kFieldNoise = 0.02;  // [d/tau]: cell means' se ~ 0.006, real runs' ~ 0.03
+
+double plug_speed(double x) {
+  constexpr double kHalfWidth = 14.0, kEdge = 3.0, kSpeed = 1.5;
+  return kSpeed / 2 *
+         (std::erf((kHalfWidth - x) / (std::sqrt(2.0) * kEdge)) +
+          std::erf((kHalfWidth + x) / (std::sqrt(2.0) * kEdge)));
+}
+
+std::vector<FieldCell> synthetic_field(FieldShape shape, double duration, std::uint64_t seed) {
+  constexpr double kB = 2.2, kY0 = -3.0, kFlux = 40.0, kTopOfGaussian = 21.0;
+  std::mt19937_64 rng(seed);
+  std::vector<FieldCell> cells;
+  const double window = duration / kFieldWindows;
+  for (int w = 0; w < kFieldWindows; ++w) {
+    for (double y = 1.0; y < 60.0; y += 2.0) {
+      for (double x = -24.0; x <= 24.0; x += 2.0) {
+        const double variance = 2 * kB * (y - kY0);
+        const bool gaussian = shape == FieldShape::kGaussianThenPlug && y <= kTopOfGaussian;
+        const double speed = gaussian ? kFlux / std::sqrt(2 * std::numbers::pi * variance) *
+                                            std::exp(-x * x / (2 * variance))
+                                      : plug_speed(x);
+        FieldCell c;
+        c.window = w;
+        c.t_start = window * w;
+        c.t_end = window * (w + 1);
+        c.x = x;
+        c.y = y;
+        c.vy = -(speed + kFieldNoise * nlde::standard_normal(rng));
+        c.samples = 50;
+        cells.push_back(c);
+      }
+    }
+  }
+  return cells;
+}
+
+// The Gaussian holds near the outlet and the tracking window (y ~ 6-30 here) reaches the plug
+// above it: claim 6 is decided on the near-outlet rows, where Eq. 6 holds. (The first analysis
+// fitted the tracking window's heights, plug rows included, and failed this field.)
+TEST(SiloEvidence, GaussianNearTheOutletHoldsClaimSixWhateverTheTrackingWindow) {
+  std::vector<RunData> runs = {synthetic_run(true, 41), synthetic_run(true, 42)};
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].field = synthetic_field(FieldShape::kGaussianThenPlug, runs[i].duration, 51 + i);
+  }
+  const std::vector<OrificeEvidence> ev = {analyse_runs(11.0, runs), analyse_runs(16.0, runs)};
+  const Claim c6 = claim_gaussian_velocity_profile(ev);
+  EXPECT_EQ(c6.verdict, Verdict::kHolds) << c6.result << c6.reason;
+}
+
+// A plug at every height rejects the Gaussian everywhere: claim 6 fails. (The first analysis
+// fitted the Gaussian width V(y) over the tracking window's heights; for this seed its slope came
+// out <= 0, it called that "no fit" and returned inconclusive; the verdict here holds for any.)
+TEST(SiloEvidence, APlugAtEveryHeightFailsClaimSix) {
+  std::vector<RunData> runs = {synthetic_run(true, 43), synthetic_run(true, 44)};
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].field = synthetic_field(FieldShape::kPlug, runs[i].duration, 112 + i);
+  }
+  const std::vector<OrificeEvidence> ev = {analyse_runs(11.0, runs), analyse_runs(16.0, runs)};
+  const Claim c6 = claim_gaussian_velocity_profile(ev);
+  EXPECT_EQ(c6.verdict, Verdict::kFails) << c6.result << c6.reason;
+}
+
 TEST(SiloClaims, ReportHasClaimsSixToFourteenWithAllowedVerdicts) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / "anomdiff_silo_claims_test";
@@ -217,10 +310,10 @@ TEST(SiloClaims, ReportHasClaimsSixToFourteenWithAllowedVerdicts) {
   const std::vector<RunData> runs = {synthetic_run(true, 31)};
   const std::vector<OrificeEvidence> ev = {analyse_runs(16.0, runs)};
   Report report;
-  report.claims = silo_claims(ev, dir, false);
+  report.claims = silo_claims(ev, dir, "");
   const nlohmann::json claims = nlohmann::json::parse(claims_json(report));
   std::set<int> ids;
-  for (const auto& c : claims) {
+  for (const auto& c : claims.at("claims")) {
     ids.insert(c.at("id").get<int>());
     const std::string v = c.at("verdict").get<std::string>();
     EXPECT_TRUE(v == "holds" || v == "fails" || v == "inconclusive") << v;

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "validation/cases/silo_evidence.hpp"
 #include "validation/claim.hpp"
@@ -25,9 +27,10 @@ namespace anomdiff::validation {
 
 // Claims 6..14 in order, and figures 1..6 (PNG + the .dat/.gp behind each) written into
 // report_dir/figures; each claim lists the figures it rests on (paths relative to report_dir).
-// `full` only changes what an inconclusive verdict asks for.
+// `campaign` (the runs' settings in words, describe(CampaignSettings)) is appended to the
+// reason of every inconclusive verdict; empty: nothing appended.
 [[nodiscard]] std::vector<Claim> silo_claims(std::span<const OrificeEvidence> evidence,
                                              const std::filesystem::path& report_dir,
-                                             bool full);
+                                             const std::string& campaign);
 
 }  // namespace anomdiff::validation

@@ -5,11 +5,11 @@
 #include <exception>
 #include <limits>
 
-#include "dem/flow_intermittency.hpp"
 #include "nlde/errors.hpp"
 #include "nlde/qgaussian.hpp"
 #include "stats/drift.hpp"
 #include "stats/msd.hpp"
+#include "validation/cases/silo_flow_evidence.hpp"
 
 namespace anomdiff::validation {
 
@@ -35,12 +35,14 @@ std::vector<long> log_lags(long lo, long hi, int count) {
   return lags;
 }
 
-// MSD curve at the given lags (frames), from a curve holding lags 1..max.
+// The entries of `curve` whose lag is one of `lags`.
 AxisCurve pick(const stats::MsdCurve& curve, const std::vector<long>& lags, double speed) {
   AxisCurve c;
   for (long lag : lags) {
-    const auto i = static_cast<std::size_t>(lag - 1);
-    if (i >= curve.msd.size() || !(curve.msd[i] > 0.0)) continue;
+    const auto it = std::lower_bound(curve.lags.begin(), curve.lags.end(), lag);
+    if (it == curve.lags.end() || *it != lag) continue;
+    const auto i = static_cast<std::size_t>(it - curve.lags.begin());
+    if (!(curve.msd[i] > 0.0)) continue;
     c.tau.push_back(curve.tau[i]);
     c.msd.push_back(curve.msd[i]);
     c.mean_displacement.push_back(speed * curve.tau[i]);
@@ -48,74 +50,219 @@ AxisCurve pick(const stats::MsdCurve& curve, const std::vector<long>& lags, doub
   return c;
 }
 
-struct StationaryOne {
-  AxisCurve curve[2];
-  stats::LocalSlope slope[2];
-  stats::CrossoverFit cross[2], tcross[2];
-  double min_slope[2] = {kNaN, kNaN};
-};
+constexpr int kLagsPerDecade = 16;    // the stationary curves: 8 points per half-decade fit
+constexpr double kSlopeWindow = 0.5;  // [decades] of lag of each slope fit (claim 8)
 
-StationaryOne stationary_of(const stats::TrackSet& removed, double speed) {
-  StationaryOne one;
-  const long max_lag = std::max(2L, removed.n_frames / 2);
-  stats::MsdOptions options;
-  options.kind = stats::MsdKind::kTimeAveraged;
-  options.max_lag = max_lag;
-  const std::vector<long> lags = log_lags(1, max_lag, kMsdPoints);
-  for (stats::Axis axis : stats::kAxes) {
-    const int a = static_cast<int>(axis);
-    const stats::MsdCurve curve = stats::compute_msd(removed, axis, options);
-    one.curve[a] = pick(curve, lags, speed);
-    one.cross[a] = stats::fit_two_regimes(one.curve[a].mean_displacement, one.curve[a].msd);
-    one.tcross[a] = stats::fit_two_regimes(one.curve[a].tau, one.curve[a].msd);
-    one.slope[a] = stats::local_slope(curve, 8);
-    if (!one.slope[a].slope.empty()) {
-      one.min_slope[a] = *std::min_element(one.slope[a].slope.begin(), one.slope[a].slope.end());
+// kMsdPoints log-spaced lags for the fits, with kLagsPerDecade per decade for the slopes.
+std::vector<long> stationary_lags(long max_lag) {
+  const int dense = std::max(
+      2,
+      static_cast<int>(std::lround(std::log10(static_cast<double>(max_lag)) * kLagsPerDecade)) + 1);
+  std::vector<long> lags = log_lags(1, max_lag, dense);
+  const std::vector<long> fit = log_lags(1, max_lag, kMsdPoints);
+  lags.insert(lags.end(), fit.begin(), fit.end());
+  std::sort(lags.begin(), lags.end());
+  lags.erase(std::unique(lags.begin(), lags.end()), lags.end());
+  return lags;
+}
+
+// The smallest slope of least-squares power laws over windows of kSlopeWindow decades (one
+// window starting at every point that leaves a whole window): a single local slope from two
+// points is as noisy as those points, and its minimum over a curve picks the noise.
+double min_window_slope(const stats::MsdCurve& c) {
+  double best = kNaN;
+  const double span = std::log(10.0) * kSlopeWindow;
+  for (std::size_t a = 0; a < c.tau.size(); ++a) {
+    const double la = std::log(c.tau[a]);
+    if (std::log(c.tau.back()) - la < span - 1e-9) break;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
+    for (std::size_t b = a; b < c.tau.size() && std::log(c.tau[b]) - la <= span + 1e-9; ++b) {
+      if (!(c.msd[b] > 0.0)) continue;
+      const double x = std::log(c.tau[b]), y = std::log(c.msd[b]);
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
+      n += 1.0;
+    }
+    if (n < 3.0) continue;
+    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    best = std::isnan(best) ? slope : std::min(best, slope);
+  }
+  return best;
+}
+
+// The curve up to (not including) the first lag whose survival is below kMinSurvival.
+stats::MsdCurve surviving_prefix(const WindowStartCurve& w, long* max_lag) {
+  stats::MsdCurve c = w.curve;
+  std::size_t keep = 0;
+  while (keep < w.survival.size() && w.survival[keep] >= kMinSurvival) ++keep;
+  c.lags.resize(keep);
+  c.tau.resize(keep);
+  c.msd.resize(keep);
+  c.pairs.resize(keep);
+  c.mean_displacement.resize(keep);
+  if (max_lag != nullptr) *max_lag = keep > 0 ? c.lags.back() : 0;
+  return c;
+}
+
+stats::MsdCurve up_to(stats::MsdCurve c, long max_lag) {
+  std::size_t keep = 0;
+  while (keep < c.lags.size() && c.lags[keep] <= max_lag) ++keep;
+  c.lags.resize(keep);
+  c.tau.resize(keep);
+  c.msd.resize(keep);
+  c.pairs.resize(keep);
+  c.mean_displacement.resize(keep);
+  return c;
+}
+
+// The tracks of one reading: re-integrated without the mean flow, or the raw ones (per lag).
+stats::TrackSet removed_for(const stats::TrackSet& raw, FlowRemoval removal, const WindowBox& w) {
+  stats::TrackSet r = raw;
+  if (removal == FlowRemoval::kStripVelocity) remove_flow_profile(r, kFlowCell, &w);
+  if (removal == FlowRemoval::kWindowMean) remove_window_mean(r, w);
+  return r;
+}
+
+// |<v_y>| of the one-frame steps that start inside the window (a followed grain below it moves
+// faster and is not the window's flow).
+double window_speed(const stats::TrackSet& raw, const WindowBox& w) {
+  double sum = 0.0, n = 0.0;
+  for (const stats::Track& t : raw.tracks) {
+    for (std::size_t k = 0; k + 1 < t.y.size(); ++k) {
+      if (!w.contains(t.x[k], t.y[k])) continue;
+      sum += t.y[k + 1] - t.y[k];
+      n += 1.0;
     }
   }
-  return one;
-}
-
-stats::TrackSet remove_flow(stats::TrackSet tracks) {
-  remove_flow_profile(tracks, kFlowCell);
-  return tracks;
-}
-
-double speed_of(const stats::TrackSet& raw) { return std::abs(stats::mean_velocity(raw).vy); }
-
-// Displacements over `lag` frames: stationary ones from non-overlapping windows (every lag-th
-// frame, consecutive differences), early ones from the opening (aging).
-std::vector<double> pdf_sample(const stats::TrackSet& tracks,
-                               stats::Axis axis,
-                               long lag,
-                               bool early) {
-  stats::MsdOptions options;
-  if (early) {
-    options.kind = stats::MsdKind::kAging;
-    options.reference_frame = 0;
-    return stats::displacements(tracks, axis, options, lag);
+  if (!(n > 0.0)) {
+    throw InvalidParameter("window_speed", "steps", 0.0, "no step starts inside the window");
   }
-  options.kind = stats::MsdKind::kTimeAveraged;
-  return stats::displacements(every_nth_frame(tracks, lag), axis, options, 1);
+  return std::abs(sum / n) / raw.frame_dt;
 }
 
-PdfEvidence pdf_evidence(const stats::TrackSet& pooled,
-                         std::span<const stats::TrackSet> runs,
-                         stats::Axis axis,
-                         long lag,
-                         bool early,
-                         double speed) {
+struct CurveFits {
+  AxisCurve curve;
+  stats::LocalSlope slope;
+  stats::CrossoverFit cross, tcross;
+  double min_slope = kNaN;
+};
+
+CurveFits fits_of(const stats::MsdCurve& c, long max_lag, double speed) {
+  CurveFits f;
+  f.curve = pick(c, log_lags(1, max_lag, kMsdPoints), speed);
+  f.cross = stats::fit_two_regimes(f.curve.mean_displacement, f.curve.msd);
+  f.tcross = stats::fit_two_regimes(f.curve.tau, f.curve.msd);
+  f.slope = stats::local_slope(c, 8);
+  f.min_slope = min_window_slope(c);
+  return f;
+}
+
+// The stationary MSD of one reading from the runs' stationary tracks (strided), pooled and per
+// run (the run-to-run scatter of every fitted number).
+StationaryMsd stationary_reading(std::span<const stats::TrackSet> stat,
+                                 std::span<const RunData> runs,
+                                 FlowRemoval removal,
+                                 long max_lag,
+                                 double speed,
+                                 std::span<const double> run_speed) {
+  StationaryMsd s;
+  s.removal = removal;
+  const std::vector<long> lags = stationary_lags(max_lag);
+  std::vector<WindowStartSums> pooled, window_only;
+  std::vector<std::vector<WindowStartSums>> each(stat.size());
+  for (stats::Axis axis : stats::kAxes) {
+    StartSelection starts;
+    starts.last = std::numeric_limits<long>::max();
+    starts.strip = kFlowCell;
+    pooled.emplace_back(axis, removal, lags, starts);
+    starts.window_only = true;
+    window_only.emplace_back(axis, removal, lags, starts);
+  }
+  for (std::size_t r = 0; r < stat.size(); ++r) {
+    const stats::TrackSet removed = removed_for(stat[r], removal, runs[r].window);
+    for (stats::Axis axis : stats::kAxes) {
+      const int a = static_cast<int>(axis);
+      StartSelection starts;
+      starts.window = runs[r].window;
+      starts.last = std::numeric_limits<long>::max();
+      starts.strip = kFlowCell;
+      WindowStartSums one(axis, removal, lags, starts);
+      one.add(stat[r], removed);
+      pooled[a].add(one);
+      each[r].push_back(std::move(one));
+      starts.window_only = true;
+      WindowStartSums cut(axis, removal, lags, starts);
+      cut.add(stat[r], removed);
+      window_only[a].add(cut);
+    }
+  }
+  const double frame_dt = stat[0].frame_dt;
+  for (stats::Axis axis : stats::kAxes) {
+    const int a = static_cast<int>(axis);
+    const WindowStartCurve all = pooled[a].curve(frame_dt);
+    long usable = 0;
+    const stats::MsdCurve c = surviving_prefix(all, &usable);
+    if (usable < 4) {
+      throw InvalidParameter(
+          "stationary MSD", "lags", static_cast<double>(usable),
+          "fewer than 4 lags keep " + format_number(kMinSurvival) + " of their starts");
+    }
+    s.max_lag_time = frame_dt * static_cast<double>(usable);
+    s.survival_at_max_lag[a] = all.survival[c.lags.size() - 1];
+    const WindowStartCurve cut = window_only[a].curve(frame_dt);
+    for (std::size_t i = 0; i < cut.curve.lags.size(); ++i) {
+      if (cut.curve.lags[i] != usable) continue;
+      s.window_only_msd_ratio[a] = cut.curve.msd[i] / c.msd.back();
+      s.window_only_survival[a] = cut.survival[i];
+    }
+    const CurveFits f = fits_of(c, usable, speed);
+    s.curve[a] = f.curve;
+    s.slope[a] = f.slope;
+    s.crossover[a] = f.cross;
+    s.time_crossover[a] = f.tcross;
+    std::vector<double> gs, gl, cd, ct, ms;
+    for (std::size_t r = 0; r < each.size(); ++r) {
+      try {
+        const CurveFits o =
+            fits_of(up_to(each[r][a].curve(frame_dt).curve, usable), usable, run_speed[r]);
+        gs.push_back(o.cross.gamma_short);
+        gl.push_back(o.cross.gamma_long);
+        cd.push_back(o.cross.tau_crossover);
+        ct.push_back(o.tcross.tau_crossover);
+        ms.push_back(o.min_slope);
+      } catch (const std::exception&) {
+        // a run without pairs at these lags adds no scatter
+      }
+    }
+    s.gamma_short[a] = combine(f.cross.gamma_short, kNaN, gs);
+    s.gamma_long[a] = combine(f.cross.gamma_long, kNaN, gl);
+    s.crossover_displacement[a] = combine(f.cross.tau_crossover, kNaN, cd);
+    s.crossover_time[a] = combine(f.tcross.tau_crossover, kNaN, ct);
+    s.min_slope[a] = combine(f.min_slope, kNaN, ms);
+  }
+  s.ok = true;
+  return s;
+}
+
+// test_three_halves: the KS and AD tests against Eq. 15 (claim 11, the early PDFs only: the CDF
+// in long double costs most of the analysis on the stationary samples of 10^6 values).
+PdfEvidence pdf_evidence(const std::vector<double>& d,
+                         std::span<const std::vector<double>> runs,
+                         double lag_time,
+                         double speed,
+                         bool test_three_halves) {
   PdfEvidence e;
-  e.lag_time = pooled.frame_dt * static_cast<double>(lag);
+  e.lag_time = lag_time;
   e.mean_displacement = speed * e.lag_time;
   try {
-    const std::vector<double> d = pdf_sample(pooled, axis, lag, early);
     e.count = static_cast<long>(d.size());
     e.fit = stats::fit_qgaussian_ml(d);
     std::vector<double> per_run;
-    for (const stats::TrackSet& run : runs) {
+    for (const std::vector<double>& run : runs) {
       try {
-        per_run.push_back(stats::fit_qgaussian_ml(pdf_sample(run, axis, lag, early)).q);
+        per_run.push_back(stats::fit_qgaussian_ml(run).q);
       } catch (const std::exception&) {
         per_run.push_back(kNaN);  // a run with too few displacements adds no scatter
       }
@@ -137,7 +284,7 @@ PdfEvidence pdf_evidence(const stats::TrackSet& pooled,
     };
     const double law_iqr = nlde::quantile(three_halves, 0.75) - nlde::quantile(three_halves, 0.25);
     const double sample_iqr = quantile_of(0.75) - quantile_of(0.25);
-    if (sample_iqr > 0.0) {
+    if (test_three_halves && sample_iqr > 0.0) {
       const double median = quantile_of(0.5);
       std::vector<double> w;
       for (double v : d) w.push_back((v - median) * law_iqr / sample_iqr);
@@ -154,88 +301,6 @@ PdfEvidence pdf_evidence(const stats::TrackSet& pooled,
     e.message = ex.what();
   }
   return e;
-}
-
-constexpr double kFlowBin = 1.0;     // [tau] counting bins of the Fano factor (= flow_bin)
-constexpr double kPauseGaps = 10.0;  // a pause: a gap longer than 10 mean gaps
-
-FlowEvidence flow_evidence(std::span<const RunData> runs, double t_from) {
-  FlowEvidence f;
-  f.from_exit_times =
-      std::all_of(runs.begin(), runs.end(), [](const RunData& r) { return r.has_exit_times; });
-  f.method =
-      "Fano factor var/mean of the exit counts in bins of 1 tau from max(first exit, "
-      "t_stat) on";
-  f.method += f.from_exit_times
-                  ? " (exits.csv, dem::flow_intermittency: delta-method error; paused fraction = "
-                    "time in gaps > 10 mean gaps)"
-                  : " (flow_rate.csv's bins, error F sqrt(2/(M-1)); paused fraction = share of "
-                    "empty bins)";
-  std::vector<double> fano, fano_err, paused;
-  double rate_sum = 0.0;
-  for (const RunData& run : runs) {
-    if (f.from_exit_times) {
-      if (run.exit_times.size() < 3 ||
-          run.duration - std::max(run.exit_times.front(), t_from) < 2 * kFlowBin) {
-        fano.push_back(kNaN);
-        fano_err.push_back(kNaN);
-        paused.push_back(kNaN);
-        continue;
-      }
-      const double t0 = std::max(run.exit_times.front(), t_from);
-      const double mean_gap =
-          (run.exit_times.back() - t0) / static_cast<double>(run.exit_times.size() - 1);
-      const dem::Intermittency in = dem::flow_intermittency(
-          run.exit_times, t0, run.duration, kFlowBin, kPauseGaps * std::max(mean_gap, 1e-9));
-      fano.push_back(in.fano_factor);
-      fano_err.push_back(in.fano_factor_err);
-      paused.push_back(in.paused_fraction);
-      rate_sum += in.rate;
-      continue;
-    }
-    std::vector<long> counts;
-    bool started = false;
-    for (const FlowBin& b : run.flow) {
-      started = started || (b.discharged > 0 && b.t_start >= t_from - 1e-9);
-      if (started && b.t_end <= run.duration + 1e-9) counts.push_back(b.discharged);
-    }
-    const auto n = static_cast<double>(counts.size());
-    if (counts.size() < 3) {
-      fano.push_back(kNaN);
-      fano_err.push_back(kNaN);
-      paused.push_back(kNaN);
-      continue;
-    }
-    double sum = 0.0, sum_sq = 0.0, empty = 0.0;
-    for (long c : counts) {
-      sum += static_cast<double>(c);
-      sum_sq += static_cast<double>(c) * static_cast<double>(c);
-      if (c == 0) empty += 1.0;
-    }
-    const double mean = sum / n, var = (sum_sq - n * mean * mean) / (n - 1.0);
-    rate_sum += mean / kFlowBin;
-    fano.push_back(mean > 0.0 ? var / mean : kNaN);
-    fano_err.push_back(mean > 0.0 ? var / mean * std::sqrt(2.0 / (n - 1.0)) : kNaN);
-    paused.push_back(empty / n);
-  }
-  int k = 0;
-  double mean_f = 0.0, err_sq = 0.0, mean_p = 0.0;
-  for (std::size_t i = 0; i < fano_err.size(); ++i) {
-    if (!std::isfinite(fano_err[i]) || !std::isfinite(fano[i])) continue;
-    mean_f += fano[i];
-    err_sq += fano_err[i] * fano_err[i];
-    mean_p += paused[i];
-    ++k;
-  }
-  if (k > 0) {
-    mean_f /= k;
-    mean_p /= k;
-    f.fano = combine(mean_f, std::sqrt(err_sq) / k, fano);
-    f.paused_fraction = combine(mean_p, kNaN, paused);
-    f.rate = rate_sum / k;
-  }
-  f.fano_runs = fano;
-  return f;
 }
 
 }  // namespace
@@ -329,40 +394,48 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
       ev.field_windows.push_back(std::move(fw));
     }
   }
+  // Claim 6 on the whole silo's field: the Gaussian band must start within one orifice width of
+  // the outlet (silo_velocity_profile.hpp); B's error also from the per-run fits over that band.
   ev.stationary_field = average_field(fields, t_from);
   double x_max = 0.0;
   for (const AveragedCell& c : ev.stationary_field) x_max = std::max(x_max, std::abs(c.x));
   x_max -= kFlowCell / 2;  // leave out the cells against the rough walls
-  double y_low = std::numeric_limits<double>::infinity(), y_high = -y_low;
-  for (const stats::Track& t : runs[0].tracks.tracks) {
-    for (double y : t.y) {
-      y_low = std::min(y_low, y);
-      y_high = std::max(y_high, y);
-    }
-  }
-  ev.profile = fit_velocity_profile(ev.stationary_field, y_low, y_high, x_max);
-  {
-    std::vector<double> per_run;
+  ev.profile = fit_velocity_profile(ev.stationary_field, x_max, orifice);
+  if (ev.profile.width.ok) {
+    const WidthGrowthFit& w = ev.profile.width;
     for (const auto& f : fields) {
       const std::vector<FieldCell>* one = &f;
-      const VelocityProfileFit p = fit_velocity_profile(
-          average_field(std::span<const std::vector<FieldCell>>(one, 1), t_from), y_low, y_high,
-          x_max);
-      per_run.push_back(p.ok ? p.B : kNaN);
+      const std::vector<ProfileRow> rows = fit_profile_rows(
+          average_field(std::span<const std::vector<FieldCell>>(one, 1), t_from), x_max);
+      const WidthGrowthFit p = fit_width_growth(rows, w.y_low, w.y_high);
+      ev.B_runs.push_back(p.ok ? p.B : kNaN);
     }
-    if (ev.profile.ok) ev.B = combine(ev.profile.B, ev.profile.B_err, per_run);
+    ev.B = combine(w.B, w.B_err, ev.B_runs);
   }
 
-  // Stationary tracks, stride, local-flow removal.
+  // Stationary tracks, stride; the readings of the mean flow (window_start_msd.hpp).
   const long k_stat = std::lround(t_from / raw[0].frame_dt);
   std::vector<stats::TrackSet> stat_raw;
-  for (const stats::TrackSet& r : raw) {
-    stat_raw.push_back(frame_range(r, k_stat, r.n_frames - 1));
+  std::vector<double> run_speed;
+  for (std::size_t r = 0; r < raw.size(); ++r) {
+    stat_raw.push_back(frame_range(raw[r], k_stat, raw[r].n_frames - 1));
+    double v = kNaN;
+    try {
+      v = window_speed(stat_raw.back(), runs[r].window);
+    } catch (const std::exception&) {
+    }
+    run_speed.push_back(v);
   }
-  try {
-    ev.stationary_speed = speed_of(pool_runs(stat_raw));
-  } catch (const std::exception& e) {
-    ev.notes.push_back(std::string("no stationary steps: ") + e.what());
+  {
+    double sum = 0.0;
+    int n = 0;
+    for (double v : run_speed) {
+      if (!std::isfinite(v)) continue;
+      sum += v;
+      ++n;
+    }
+    if (n > 0) ev.stationary_speed = sum / n;
+    if (n == 0) ev.notes.push_back("no stationary step inside the window");
   }
   {
     const double per_frame = ev.stationary_speed * raw[0].frame_dt;
@@ -372,84 +445,103 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
                     : max_stride;
     ev.frame_dt = raw[0].frame_dt * static_cast<double>(ev.stride);
   }
-  std::vector<stats::TrackSet> stat_removed;
-  try {
-    for (const stats::TrackSet& r : stat_raw) {
-      stat_removed.push_back(remove_flow(every_nth_frame(r, ev.stride)));
-    }
-    const stats::TrackSet pooled = pool_runs(stat_removed);
-    StationaryOne all = stationary_of(pooled, ev.stationary_speed);
-    std::vector<StationaryOne> each;
-    for (std::size_t i = 0; i < stat_removed.size(); ++i) {
-      try {
-        each.push_back(stationary_of(stat_removed[i], speed_of(stat_raw[i])));
-      } catch (const std::exception&) {
-      }
-    }
-    StationaryMsd& s = ev.stationary;
-    for (int a = 0; a < 2; ++a) {
-      s.curve[a] = all.curve[a];
-      s.slope[a] = all.slope[a];
-      s.crossover[a] = all.cross[a];
-      s.time_crossover[a] = all.tcross[a];
-      std::vector<double> gs, gl, cd, ct, ms;
-      for (const StationaryOne& o : each) {
-        gs.push_back(o.cross[a].gamma_short);
-        gl.push_back(o.cross[a].gamma_long);
-        cd.push_back(o.cross[a].tau_crossover);
-        ct.push_back(o.tcross[a].tau_crossover);
-        ms.push_back(o.min_slope[a]);
-      }
-      s.gamma_short[a] = combine(all.cross[a].gamma_short, kNaN, gs);
-      s.gamma_long[a] = combine(all.cross[a].gamma_long, kNaN, gl);
-      s.crossover_displacement[a] = combine(all.cross[a].tau_crossover, kNaN, cd);
-      s.crossover_time[a] = combine(all.tcross[a].tau_crossover, kNaN, ct);
-      s.min_slope[a] = combine(all.min_slope[a], kNaN, ms);
-    }
-    s.ok = true;
-  } catch (const std::exception& e) {
-    ev.stationary.message = e.what();
+  std::vector<stats::TrackSet> stat_strided;
+  for (stats::TrackSet& r : stat_raw) {
+    stat_strided.push_back(every_nth_frame(r, ev.stride));
+    r = stats::TrackSet{};  // the strided copy is all that is needed from here on
   }
+  // The longest lag: half the stationary span, and no longer than every run follows its grains.
+  long max_lag = std::max(2L, stat_strided[0].n_frames / 2);
+  for (const RunData& r : runs) {
+    if (r.follow_time > 0.0) {
+      max_lag = std::min(max_lag, std::max(2L, std::lround(r.follow_time / ev.frame_dt)));
+    }
+  }
+  for (FlowRemoval removal : kFlowRemovals) {
+    StationaryMsd s;
+    try {
+      s = stationary_reading(stat_strided, runs, removal, max_lag, ev.stationary_speed, run_speed);
+    } catch (const std::exception& e) {
+      s.removal = removal;
+      s.message = e.what();
+    }
+    ev.readings.push_back(std::move(s));
+  }
+  ev.stationary = ev.readings.front();
 
-  // Stationary PDFs over short and long windows.
-  if (!stat_removed.empty() && ev.stationary_speed > 0.0) {
-    const stats::TrackSet pooled = pool_runs(stat_removed);
-    const long span = pooled.n_frames;
+  // Stationary PDFs over short and long windows (the default reading), from non-overlapping
+  // windows that start inside the trajectory window.
+  if (ev.stationary.ok && ev.stationary_speed > 0.0) {
+    const long span = stat_strided[0].n_frames;
+    const long usable = std::lround(ev.stationary.max_lag_time / ev.frame_dt);
+    std::vector<stats::TrackSet> removed;
+    for (std::size_t r = 0; r < stat_strided.size(); ++r) {
+      removed.push_back(removed_for(stat_strided[r], FlowRemoval::kStripVelocity, runs[r].window));
+    }
     for (int which = 0; which < 2; ++which) {
       const double target = which == 0 ? kShortDisplacement : kLongDisplacement;
       const long lag = std::max(1L, std::lround(target / (ev.stationary_speed * ev.frame_dt)));
       for (stats::Axis axis : stats::kAxes) {
         PdfEvidence& e =
             which == 0 ? ev.short_pdf[static_cast<int>(axis)] : ev.long_pdf[static_cast<int>(axis)];
-        if (lag > span / 4) {
+        if (lag > span / 4 || lag > usable) {
           e.lag_time = ev.frame_dt * static_cast<double>(lag);
           e.mean_displacement = target;
           e.message = "the window of mean displacement " + format_number(target) + " d needs " +
-                      format_number(e.lag_time) +
-                      " tau, more than a quarter of the stationary span";
+                      format_number(e.lag_time) + " tau, more than " +
+                      (lag > usable ? "the longest lag whose grains are followed"
+                                    : "a quarter of the stationary span");
           continue;
         }
-        e = pdf_evidence(pooled, stat_removed, axis, lag, false, ev.stationary_speed);
+        std::vector<double> pooled;
+        std::vector<std::vector<double>> per_run;
+        for (std::size_t r = 0; r < stat_strided.size(); ++r) {
+          StartSelection starts;
+          starts.window = runs[r].window;
+          starts.last = std::numeric_limits<long>::max();
+          starts.stride = lag;  // non-overlapping windows
+          per_run.push_back(window_start_displacements(stat_strided[r], removed[r], axis,
+                                                       FlowRemoval::kStripVelocity, starts, lag));
+          pooled.insert(pooled.end(), per_run.back().begin(), per_run.back().end());
+        }
+        e = pdf_evidence(pooled, per_run, ev.frame_dt * static_cast<double>(lag),
+                         ev.stationary_speed, false);
       }
     }
   }
+  stat_strided.clear();
 
-  // Early regime: from the opening until the mean vertical displacement reaches 2 d.
+  // Early regime: from the opening until the mean vertical displacement reaches 2 d, for the
+  // grains inside the window at the opening (followed beyond it: every track present at frame
+  // 0 started inside).
   try {
-    std::vector<stats::TrackSet> early_raw;
-    for (const stats::TrackSet& r : raw) early_raw.push_back(every_nth_frame(r, ev.stride));
-    const stats::TrackSet pooled_raw = pool_runs(early_raw);
+    EarlyMsd& early = ev.early;
     stats::MsdOptions aging;
     aging.kind = stats::MsdKind::kAging;
     aging.reference_frame = 0;
-    const stats::MsdCurve mean_curve = stats::compute_msd(pooled_raw, stats::Axis::kY, aging);
-    EarlyMsd& early = ev.early;
+    // The pooled mean vertical displacement and the tracks left, per lag, summed over runs.
+    std::vector<double> sum_dy, pairs;
+    std::vector<stats::TrackSet> early_raw;
+    for (const stats::TrackSet& r : raw) {
+      early_raw.push_back(every_nth_frame(r, ev.stride));
+      const stats::MsdCurve c = stats::compute_msd(early_raw.back(), stats::Axis::kY, aging);
+      if (sum_dy.size() < c.lags.size()) {
+        sum_dy.resize(c.lags.size(), 0.0);
+        pairs.resize(c.lags.size(), 0.0);
+      }
+      for (std::size_t i = 0; i < c.lags.size(); ++i) {
+        sum_dy[i] += c.mean_displacement[i] * c.pairs[i];
+        pairs[i] += c.pairs[i];
+      }
+    }
     long k_end = 0;
-    for (std::size_t i = 0; i < mean_curve.lags.size(); ++i) {
-      // Only lags that keep at least half of the grains tracked from the opening.
-      if (mean_curve.pairs[i] < 0.5 * mean_curve.pairs.front()) break;
-      k_end = mean_curve.lags[i];
-      if (std::abs(mean_curve.mean_displacement[i]) >= kEarlyDisplacement) {
+    std::vector<double> mean_dy(sum_dy.size(), 0.0);
+    for (std::size_t i = 0; i < sum_dy.size(); ++i) {
+      // Only lags whose ends are in the data for kMinSurvival of the grains of the opening.
+      if (!(pairs[i] >= kMinSurvival * pairs.front())) break;
+      mean_dy[i] = sum_dy[i] / pairs[i];
+      k_end = static_cast<long>(i) + 1;
+      if (std::abs(mean_dy[i]) >= kEarlyDisplacement) {
         early.reached = true;
         break;
       }
@@ -459,8 +551,8 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
                              "need at least 4 frames from the opening");
     const auto i_end = static_cast<std::size_t>(k_end - 1);
     early.lag_end = k_end;
-    early.t_end = mean_curve.tau[i_end];
-    early.mean_displacement_end = std::abs(mean_curve.mean_displacement[i_end]);
+    early.t_end = ev.frame_dt * static_cast<double>(k_end);
+    early.mean_displacement_end = std::abs(mean_dy[i_end]);
     if (!early.reached) {
       ev.notes.push_back("the early window ends at t = " + format_number(early.t_end) +
                          " tau with a mean displacement of " +
@@ -468,47 +560,80 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
     }
     long k_lo = 1;
     for (std::size_t i = 0; i < i_end; ++i) {
-      if (std::abs(mean_curve.mean_displacement[i]) >= kEarlyFitStart) break;
-      k_lo = mean_curve.lags[i] + 1;
+      if (std::abs(mean_dy[i]) >= kEarlyFitStart) break;
+      k_lo = static_cast<long>(i) + 2;
     }
     k_lo = std::min(k_lo, k_end / 4);
-    std::vector<stats::TrackSet> early_removed;
-    for (const stats::TrackSet& r : early_raw) {
-      early_removed.push_back(remove_flow(frame_range(r, 0, k_end)));
+    // Both readings of the mean flow: one velocity per x strip (static), and the strip's mean
+    // displacement at each lag (per lag), which follows the acceleration from rest.
+    std::vector<stats::TrackSet> early_static, early_per_lag;
+    std::vector<stats::TrackSet> early_cut;
+    for (std::size_t r = 0; r < early_raw.size(); ++r) {
+      stats::TrackSet cut = frame_range(early_raw[r], 0, k_end);
+      stats::TrackSet st = cut;
+      remove_flow_profile(st, kFlowCell, &runs[r].window);
+      early_static.push_back(std::move(st));
+      early_per_lag.push_back(remove_mean_displacement_per_lag(cut, 0, kFlowCell));
+      early_cut.push_back(std::move(cut));
     }
-    const stats::TrackSet pooled = pool_runs(early_removed);
+    early_raw.clear();
+    const stats::TrackSet pooled_static = pool_runs(early_static);
+    // The per-lag means of the pooled reading are over all runs' grains of a strip.
+    const stats::TrackSet pooled_per_lag =
+        remove_mean_displacement_per_lag(pool_runs(early_cut), 0, kFlowCell);
     stats::ExponentOptions options;
     options.lags = log_lags(std::max(1L, k_lo), k_end, kExponentLags);
     aging.max_lag = k_end;
     const double early_speed = early.mean_displacement_end / early.t_end;
-    for (stats::Axis axis : stats::kAxes) {
-      const int a = static_cast<int>(axis);
-      const stats::MsdCurve curve = stats::compute_msd(pooled, axis, aging);
-      early.curve[a] = pick(curve, log_lags(1, k_end, kMsdPoints), early_speed);
-      early.fit[a] = stats::fit_exponent(pooled, axis, aging, options);
+    auto fit_all = [&](const stats::TrackSet& pooled, std::span<const stats::TrackSet> each,
+                       stats::Axis axis, stats::ExponentFit& fit, Estimate& gamma) {
+      fit = stats::fit_exponent(pooled, axis, aging, options);
       std::vector<double> per_run;
-      for (const stats::TrackSet& r : early_removed) {
+      for (const stats::TrackSet& r : each) {
         try {
           per_run.push_back(stats::fit_exponent(r, axis, aging, options).gamma);
         } catch (const std::exception&) {
           per_run.push_back(kNaN);
         }
       }
-      early.gamma[a] = combine(early.fit[a].gamma, early.fit[a].gamma_err, per_run);
+      gamma = combine(fit.gamma, fit.gamma_err, per_run);
+    };
+    double end_msd[2][2] = {{0, 0}, {0, 0}};  // [reading][axis]
+    for (stats::Axis axis : stats::kAxes) {
+      const int a = static_cast<int>(axis);
+      const stats::MsdCurve curve = stats::compute_msd(pooled_per_lag, axis, aging);
+      early.curve[a] = pick(curve, log_lags(1, k_end, kMsdPoints), early_speed);
+      fit_all(pooled_per_lag, early_per_lag, axis, early.fit[a], early.gamma[a]);
+      fit_all(pooled_static, early_static, axis, early.fit_static[a], early.gamma_static[a]);
+      if (!curve.msd.empty()) end_msd[0][a] = curve.msd.back();
+      const stats::MsdCurve st = stats::compute_msd(pooled_static, axis, aging);
+      if (!st.msd.empty()) end_msd[1][a] = st.msd.back();
     }
-    if (!early.curve[0].msd.empty() && !early.curve[1].msd.empty()) {
-      early.msd_ratio_z_over_x = early.curve[1].msd.back() / early.curve[0].msd.back();
-    }
+    if (end_msd[0][0] > 0.0) early.msd_ratio_z_over_x = end_msd[0][1] / end_msd[0][0];
+    if (end_msd[1][0] > 0.0) early.msd_ratio_static = end_msd[1][1] / end_msd[1][0];
     early.ok = true;
     for (stats::Axis axis : stats::kAxes) {
+      std::vector<std::vector<double>> per_run;
+      for (const stats::TrackSet& r : early_per_lag) {
+        per_run.push_back(stats::displacements(r, axis, aging, k_end));
+      }
       ev.early_pdf[static_cast<int>(axis)] =
-          pdf_evidence(pooled, early_removed, axis, k_end, true, early_speed);
+          pdf_evidence(stats::displacements(pooled_per_lag, axis, aging, k_end), per_run,
+                       early.t_end, early_speed, true);
     }
   } catch (const std::exception& e) {
     ev.early.message = e.what();
   }
 
-  ev.flow = flow_evidence(runs, t_from);
+  // The exit stream (claims 13, 14), counted from the exit rate's t_stat; where the counting
+  // noise does not resolve it, from the end of the first window that met the band at the
+  // window's cap (T/4); without exits.csv, from the velocity's t_stat.
+  ev.exit_rate = exit_rate_stationarity(runs, ev.duration);
+  double flow_from = t_from;
+  if (ev.exit_rate.ok) {
+    flow_from = ev.exit_rate.t_stat.value + (ev.exit_rate.resolved ? 0.0 : ev.exit_rate.window / 2);
+  }
+  ev.flow = flow_evidence(runs, flow_from);
 
   return ev;
 }

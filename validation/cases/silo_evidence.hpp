@@ -4,6 +4,7 @@
 //   stationary time   per run, from the mean vertical velocity of the tracked grains (the middle
 //                     of the silo) in bins of kVelocityBin: the start of the first bin from
 //                     which every bin lies within max(3 sd, 10%) of the mean over [T/2, T];
+//                     claims 13 and 14 use the exit rate's instead (silo_flow_evidence.hpp);
 //   sampling          frames every `stride` samples, stride chosen so that the mean stationary
 //                     displacement per frame is about kStepDisplacement = 0.01 d (paper, Sec. 3.1);
 //   mean flow         removed per run and regime as a function of x (remove_flow_profile,
@@ -30,6 +31,7 @@
 #include "validation/cases/silo_run_data.hpp"
 #include "validation/cases/silo_tracks.hpp"
 #include "validation/cases/silo_velocity_profile.hpp"
+#include "validation/cases/window_start_msd.hpp"
 
 namespace anomdiff::validation {
 
@@ -45,7 +47,11 @@ struct AxisCurve {
   std::vector<double> tau, mean_displacement, msd;  // at log-spaced lags
 };
 
+// The stationary MSD under one reading of the mean flow (window_start_msd.hpp): displacements
+// that start inside the trajectory window, at lags up to the longest whose ends are in the data
+// for at least kMinSurvival of the starts (and within the runs' follow time).
 struct StationaryMsd {
+  FlowRemoval removal = FlowRemoval::kStripVelocity;
   bool ok = false;
   std::string message;
   AxisCurve curve[2];                     // x, y(z)
@@ -53,8 +59,17 @@ struct StationaryMsd {
   stats::CrossoverFit crossover[2];       // of MSD against the mean displacement
   stats::CrossoverFit time_crossover[2];  // of MSD against tau
   Estimate gamma_short[2], gamma_long[2], crossover_displacement[2], crossover_time[2];
-  Estimate min_slope[2];  // the smallest local slope over the range
+  // The smallest slope of power laws fitted over half-decade windows of lag (a minimum of single
+  // local slopes would pick the noise).
+  Estimate min_slope[2];
+  double max_lag_time = 0.0;  // [tau]
+  double survival_at_max_lag[2] = {0.0, 0.0};
+  // The survivor bias of window-only tracks at the longest lag: their MSD over the followed
+  // grains' MSD, and the share of starts whose pair they keep.
+  double window_only_msd_ratio[2] = {0.0, 0.0};
+  double window_only_survival[2] = {0.0, 0.0};
 };
+inline constexpr double kMinSurvival = 0.9;
 
 struct EarlyMsd {
   bool ok = false;
@@ -64,8 +79,15 @@ struct EarlyMsd {
   long lag_end = 0;  // frames (after striding)
   AxisCurve curve[2];
   stats::ExponentFit fit[2];
+  // The mean flow removed per lag (remove_mean_displacement_per_lag): the reading claim 9
+  // decides on, since the flow accelerates from the opening.
   Estimate gamma[2];
   double msd_ratio_z_over_x = 0.0;  // at t_end
+  // The static reading (remove_flow_profile: one velocity per x strip for the whole window),
+  // reported beside it.
+  stats::ExponentFit fit_static[2];
+  Estimate gamma_static[2];
+  double msd_ratio_static = 0.0;
 };
 
 struct PdfEvidence {
@@ -80,6 +102,14 @@ struct PdfEvidence {
   stats::Histogram histogram;  // of the displacements normalised by their sd
 };
 
+// One point of the Fano-factor curve (claim 14).
+struct FanoPoint {
+  double bin = 0.0;       // [tau]
+  double bin_gaps = 0.0;  // bin / mean gap: the mean count per bin
+  long bins = 0;          // whole bins, all runs
+  Estimate fano;          // mean over runs; error max(delta method, run scatter)
+};
+
 struct FlowEvidence {
   bool from_exit_times = false;  // exits.csv; else flow_rate.csv's bins
   std::vector<double> fano_runs;
@@ -87,6 +117,31 @@ struct FlowEvidence {
   Estimate paused_fraction;
   double rate = 0.0;  // exits per tau, mean over runs
   std::string method;
+  // Claim 14 (silo_flow_evidence.hpp): the Fano factor against the bin, and the pauses, over
+  // [t_from, T) of each run; from exits.csv only (empty / unknown for flow_rate.csv's bins).
+  double t_from = 0.0;                // [tau]
+  double mean_gap = 0.0;              // between consecutive exits [tau], mean over runs
+  std::vector<FanoPoint> fano_curve;  // at kFanoBins
+  long gaps = 0;                      // between consecutive exits, all runs
+  long pauses = 0;                    // gaps longer than kPauseGaps of their run's mean gap
+  double pauses_poisson = 0.0;        // expected for Poisson streams: sum (n - 1) e^-kPauseGaps
+  Estimate pause_ratio;               // pauses / pauses_poisson
+  double longest_gap = 0.0;           // in mean gaps, the longest over runs
+};
+
+// When the exit rate of an orifice's runs, pooled, becomes stationary (claim 13;
+// silo_flow_evidence.hpp gives the definition).
+struct ExitRateStationarity {
+  bool ok = false;         // every run has exit times (exits.csv)
+  std::string message;     // why not ok, or the limitation met
+  bool resolved = false;   // the window the counting noise needs fits in T/4
+  bool reached = false;    // t_stat <= T/2 (else the "late" rate is not stationary)
+  double late_rate = 0.0;  // exits per tau and run over [T/2, T]
+  double window = 0.0;     // W [tau] of the running rate
+  double late_fano = 1.0;  // max(1, Fano factor of the late counts in bins of W): sets W
+  Estimate t_stat;         // [tau]; error: bootstrap over runs
+  Estimate discharged;     // grains per run that left before t_stat
+  int replicas = 0;        // bootstrap resamples behind the errors
 };
 
 struct FieldWindow {
@@ -109,12 +164,15 @@ struct OrificeEvidence {
   VelocitySeries velocity;                 // pooled, for the figure
   std::vector<FieldWindow> field_windows;  // run-averaged field per window (fig. 1)
   std::vector<AveragedCell> stationary_field;
-  VelocityProfileFit profile;
-  Estimate B;
-  StationaryMsd stationary;
+  VelocityProfileFit profile;           // claim 6: rows, near-outlet Gaussian band, B
+  Estimate B;                           // profile.width's B, error also from the per-run fits
+  std::vector<double> B_runs;           // over the same rows, NaN where a run has < 3 fitted rows
+  StationaryMsd stationary;             // the default reading, kStripVelocity
+  std::vector<StationaryMsd> readings;  // every FlowRemoval, the default first
   EarlyMsd early;
   PdfEvidence short_pdf[2], long_pdf[2], early_pdf[2];
   FlowEvidence flow;
+  ExitRateStationarity exit_rate;  // claim 13; t_stat above is the velocity's cross-check
 };
 
 // The runs of one orifice in seed order (read with read_run). Throws InvalidParameter for an

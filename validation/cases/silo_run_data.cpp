@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -79,8 +80,18 @@ RunData read_run(const std::filesystem::path& dir) {
     try {
       summary = nlohmann::json::parse(in);
       run.duration = summary.at("simulated_time").get<double>();
+      if (summary.contains("trajectory_window")) {
+        const nlohmann::json& w = summary.at("trajectory_window");
+        run.window = {w.at("x0").get<double>(), w.at("x1").get<double>(), w.at("y0").get<double>(),
+                      w.at("y1").get<double>()};
+        run.follow_time = w.at("follow_time").get<double>();
+      } else {
+        constexpr double kAll = std::numeric_limits<double>::infinity();
+        run.window = {-kAll, kAll, -kAll, kAll};
+      }
     } catch (const nlohmann::json::exception& e) {
-      throw std::invalid_argument((dir / "summary.json").string() + ": no number simulated_time (" +
+      throw std::invalid_argument((dir / "summary.json").string() +
+                                  ": no number simulated_time or a malformed trajectory_window (" +
                                   e.what() + ")");
     }
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "stats/trajectory.hpp"
+#include "validation/cases/silo_tracks.hpp"
 
 namespace anomdiff::validation {
 
@@ -32,6 +33,10 @@ struct RunData {
   bool has_exit_times = false;     // exits.csv present (newer runs, CONTRACTS 1a)
   std::vector<double> exit_times;  // since the opening [tau], in exit order
   double duration = 0.0;           // simulated time after the opening [tau] (summary.json)
+  // summary.json "trajectory_window"; runs written before it existed wrote the window's grains
+  // only: their window is every sample (an infinite box) and follow_time 0.
+  WindowBox window;
+  double follow_time = 0.0;  // [tau]
 };
 
 // Throws std::invalid_argument naming the file and line for a missing or malformed file.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 
 #include "nlde/errors.hpp"
@@ -79,7 +80,7 @@ stats::TrackSet pool_runs(std::span<const stats::TrackSet> runs) {
   return out;
 }
 
-long remove_flow_profile(stats::TrackSet& tracks, double strip) {
+long remove_flow_profile(stats::TrackSet& tracks, double strip, const WindowBox* window) {
   if (!(strip > 0.0) || !std::isfinite(strip)) {
     throw InvalidParameter("remove_flow_profile", "strip", strip, "must be finite and > 0");
   }
@@ -91,16 +92,27 @@ long remove_flow_profile(stats::TrackSet& tracks, double strip) {
   auto index = [strip](double x) { return static_cast<long>(std::floor(x / strip)); };
   for (const stats::Track& t : tracks.tracks) {
     for (std::size_t k = 0; k + 1 < t.x.size(); ++k) {
+      if (window != nullptr && !window->contains(t.x[k], t.y[k])) continue;
       Sum& s = strips[index(t.x[k])];
       s.vx += t.x[k + 1] - t.x[k];
       s.vy += t.y[k + 1] - t.y[k];
       ++s.n;
     }
   }
+  if (strips.empty()) return 0;  // no step at all: nothing to remove
+  auto nearest = [&strips](long i) -> const Sum& {
+    auto it = strips.lower_bound(i);
+    if (it == strips.end()) return std::prev(it)->second;
+    if (it->first == i || it == strips.begin()) return it->second;
+    const auto below = std::prev(it);
+    return i - below->first <= it->first - i ? below->second : it->second;
+  };
   for (stats::Track& t : tracks.tracks) {
     double x = t.x.empty() ? 0.0 : t.x[0], y = t.y.empty() ? 0.0 : t.y[0];
     for (std::size_t k = 0; k + 1 < t.x.size(); ++k) {
-      const Sum& s = strips[index(t.x[k])];
+      // A strip that no step inside the window crossed (a followed grain beside the window)
+      // takes the nearest strip's mean.
+      const Sum& s = nearest(index(t.x[k]));
       const double n = static_cast<double>(s.n);
       const double nx = x + (t.x[k + 1] - t.x[k]) - s.vx / n;
       const double ny = y + (t.y[k + 1] - t.y[k]) - s.vy / n;

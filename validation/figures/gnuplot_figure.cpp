@@ -17,9 +17,9 @@ void write_data(const std::filesystem::path& dir,
 bool render(const std::filesystem::path& dir, const GnuplotFigure& figure) {
   const std::string png = figure.name + ".png";
   const std::string tmp = png + ".tmp";
-  const std::string script = "set terminal pngcairo size " + std::to_string(figure.width) + "," +
-                             std::to_string(figure.height) + " font 'sans,10'\nset output '" + tmp +
-                             "'\n" + figure.script + "\nunset output\n";
+  const std::string script = "set terminal pngcairo enhanced size " + std::to_string(figure.width) +
+                             "," + std::to_string(figure.height) + " font 'sans,10'\nset output '" +
+                             tmp + "'\n" + figure.script + "\nunset output\n";
   write_data(dir, figure.name + ".gp", script);
   // The directory is ours (created above) and the names are fixed identifiers: no quoting issue.
   const std::string command =

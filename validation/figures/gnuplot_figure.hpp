@@ -1,7 +1,7 @@
 // A figure of the report: its data file(s) and gnuplot script are written into a directory and
-// gnuplot (terminal pngcairo) renders NAME.png there. Every file appears whole or not at all:
-// data and script by dem::write_file_atomically, the PNG by rendering to NAME.png.tmp and
-// renaming it.
+// gnuplot (terminal pngcairo, enhanced text: x_{sub}, 10^{n}) renders NAME.png there. Every file
+// appears whole or not at all: data and script by dem::write_file_atomically, the PNG by rendering
+// to NAME.png.tmp and renaming it.
 #pragma once
 
 #include <filesystem>

@@ -26,6 +26,10 @@ std::string num(double v) {
 
 std::string label(double orifice) { return num(orifice) + " d"; }
 
+// Log axes labelled 10^n (enhanced text: the exponent is a superscript) instead of 0.000010.
+const char* const kDecadesX = "set format x \"10^{%L}\"\n";
+const char* const kDecadesY = "set format y \"10^{%L}\"\n";
+
 void add(std::vector<std::string>& written,
          const std::filesystem::path& dir,
          const GnuplotFigure& figure) {
@@ -48,7 +52,8 @@ void figure1(std::span<const OrificeEvidence> evidence,
              const std::filesystem::path& dir,
              std::vector<std::string>& written) {
   std::vector<const OrificeEvidence*> rows;
-  for (double d : {11.0, 3.8}) {
+  // The paper's two orifices in its order, then the third.
+  for (double d : {11.0, 3.8, 16.0}) {
     if (const OrificeEvidence* e = find(evidence, d); e && !e->field_windows.empty()) {
       rows.push_back(e);
     }
@@ -58,20 +63,19 @@ void figure1(std::span<const OrificeEvidence> evidence,
   std::ostringstream dat, gp;
   dat << "# x [d]  y [d]  v_y [d/tau], one block per (orifice, window)\n";
   long block = 0;
+  // A diverging palette centred on 0: a grain at rest is white, downward flow blue.
   gp << "set multiplot layout " << rows.size() << "," << kPanels
      << " title 'Fig. 1: run-averaged vertical velocity v_y [d/tau]; time increases to the "
         "right'\n"
-     << "set palette defined (0 'blue', 1 'white', 2 'red')\nset size ratio -1\n"
+     << "set palette defined (-1 'blue', 0 'white', 1 'red')\nset size ratio -1\n"
      << "set xlabel 'x [d]'\nset ylabel 'y [d]'\nset xtics 10\n";
   for (const OrificeEvidence* e : rows) {
-    // The colour range of the pile below the top of the tracking window: the sparse cells at
-    // the free surface (reinserted grains settling, surface avalanches) would wash it out.
-    const double top = e->profile.rows.empty() ? 30.0 : e->profile.rows.back().y;
-    double lowest = -0.1;
-    for (const AveragedCell& c : e->stationary_field) {
-      if (c.y <= top) lowest = std::min(lowest, c.vy);
-    }
-    gp << "set cbrange [" << num(1.5 * lowest) << ":" << num(-0.15 * lowest) << "]\n";
+    // Symmetric about 0 (+-max|v_y| of the stationary field, the outlet's jet included), the
+    // same for every window of the orifice; faster cells of a window saturate.
+    double largest = 0.0;
+    for (const AveragedCell& c : e->stationary_field) largest = std::max(largest, std::abs(c.vy));
+    if (!(largest > 0.0)) largest = 1.0;
+    gp << "set cbrange [" << num(-largest) << ":" << num(largest) << "]\n";
     for (std::size_t w : spread(e->field_windows.size(), kPanels)) {
       const FieldWindow& fw = e->field_windows[w];
       dat << "# " << label(e->orifice) << " t = " << num(fw.t_start) << "-" << num(fw.t_end)
@@ -100,7 +104,7 @@ void velocity_series(std::span<const OrificeEvidence> evidence,
   dat << "# t_mid [tau]  -<v_y> [d/tau], one block per orifice\n";
   gp << "set xlabel 't since opening [tau]'\nset ylabel 'mean downward speed in the window "
         "[d/tau]'\nset key top left\nset title 'Mean velocity of the tracked grains (claim 13); "
-        "arrows: t_stat'\n";
+        "arrows: t_{stat}'\n";
   std::string plot = "plot ";
   for (std::size_t i = 0; i < evidence.size(); ++i) {
     const OrificeEvidence& e = evidence[i];
@@ -146,7 +150,8 @@ void pdf_figure(std::span<const OrificeEvidence> evidence,
   }
   if (used.empty()) return;
   write_data(dir, name + ".dat", dat.str());
-  gp << "set multiplot layout 1,2 title '" << title << "'\nset logscale y\nset yrange [1e-5:1]\n"
+  gp << "set multiplot layout 1,2 title '" << title << "'\nset logscale y\n"
+     << kDecadesY << "set yrange [1e-5:1]\n"
      << "set xrange [-6:6]\nset xlabel 'displacement / sd'\nset ylabel 'PDF'\n"
      << "gauss(u) = exp(-u*u/2)/sqrt(2*pi)\nlaw(u) = (2/pi)/(1+u*u)**2\n";
   for (int a = 0; a < 2; ++a) {
@@ -177,7 +182,8 @@ void figure4(std::span<const OrificeEvidence> evidence,
   gp << "set multiplot layout 1," << used.size()
      << " title 'Fig. 4: stationary MSD against the mean displacement (mean flow profile "
         "removed)'\n"
-     << "set logscale xy\nset xlabel 'mean displacement [d]'\nset ylabel 'MSD [d^2]'\n"
+     << "set logscale xy\n"
+     << kDecadesX << kDecadesY << "set xlabel 'mean displacement [d]'\nset ylabel 'MSD [d^2]'\n"
      << "set key top left\n";
   for (std::size_t i = 0; i < used.size(); ++i) {
     const StationaryMsd& s = used[i]->stationary;
@@ -227,7 +233,9 @@ void figure6(std::span<const OrificeEvidence> evidence,
   const double t0 = used[0]->early.curve[0].tau.front();
   const double m0 = used[0]->early.curve[0].msd.front();
   gp << "set multiplot layout 1,2 title 'Fig. 6: MSD from the opening (early discharge)'\n"
-     << "set logscale xy\nset xlabel 't [tau]'\nset ylabel 'MSD [d^2]'\nset key top left\n";
+     << "set logscale xy\n"
+     << kDecadesX << kDecadesY
+     << "set xlabel 't [tau]'\nset ylabel 'MSD [d^2]'\nset key top left\n";
   for (int a = 0; a < 2; ++a) {
     gp << "set title '(" << (a == 0 ? "a) horizontal" : "b) vertical") << "'\nplot ";
     for (std::size_t i = 0; i < used.size(); ++i) {

@@ -1,6 +1,7 @@
 // Figures 1-6 of the seed paper, redrawn from our runs (plus the window-velocity series behind
 // claim 13), into one directory: PNG (gnuplot pngcairo) with the .dat and .gp behind each.
-//   fig1_velocity_field      run-averaged v_y per time window, 11 d (top) and 3.8 d (bottom)
+//   fig1_velocity_field      run-averaged v_y per time window, 11 d and 3.8 d (the paper's),
+//                            then 16 d; colours symmetric about v_y = 0
 //   fig2_pdf_short           stationary PDFs, mean displacement 0.1 d, x (a) and z (b)
 //   fig3_pdf_long            stationary PDFs, mean displacement 2 d
 //   fig4_msd_vs_displacement stationary MSD against the mean displacement, 16 d (a), 3.8 d (b)
