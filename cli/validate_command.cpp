@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/version.hpp"
 #include "validation/validate.hpp"
 
 namespace anomdiff::cli {
@@ -33,6 +34,7 @@ void run_validate(const ValidateArgs& args) {
   options.verification = !args.no_verification;
   options.quiet = args.quiet;
   options.sensitivity = args.sensitivity;
+  options.commit = kGitCommit;
   const validation::Report report = validation::validate(options);
   std::printf("%-4s %-13s %s\n", "id", "verdict", "claim");
   for (const validation::Claim& claim : report.claims) {

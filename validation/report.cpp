@@ -61,6 +61,7 @@ std::string to_markdown(const Report& report) {
   std::ostringstream md;
   md << "# " << report.title << "\n\n";
   if (!report.mode.empty()) md << "Mode: **" << report.mode << "**.\n\n";
+  if (!report.commit.empty()) md << "Code: commit `" << report.commit << "`.\n\n";
   if (!report.campaign.orifices.empty()) {
     md << "Silo runs (claims 6-14) from `" << report.campaign.source
        << "`: " << describe(report.campaign) << ".\n\n";
@@ -135,6 +136,7 @@ std::string claims_json(const Report& report) {
   }
   const nlohmann::json out = {
       {"mode", report.mode},
+      {"commit", report.commit},
       {"campaign", {{"source", report.campaign.source}, {"orifices", orifices}}},
       {"claims", array}};
   return out.dump(2) + "\n";

@@ -32,13 +32,14 @@ struct CampaignSettings {
 struct Report {
   std::string title = "anomdiff verification and validation report";
   std::string mode;           // "quick" or "full"
+  std::string commit;         // the code that produced it (git, at configure time), or ""
   CampaignSettings campaign;  // the silo runs behind claims 6-14 (none: not analysed)
   std::vector<Check> checks;
   std::vector<Claim> claims;
 };
 
 [[nodiscard]] std::string to_markdown(const Report& report);
-// claims.json: an object {"mode", "campaign": {"source", "orifices": [{"orifice", "runs",
+// claims.json: an object {"mode", "commit", "campaign": {"source", "orifices": [{"orifice", "runs",
 // "planned_runs", "grains_min", "grains_max", "discharge_time_min", "discharge_time_max"}]},
 // "claims": [one object per claim, keys id, claim, result, verdict, reason, figures]}.
 [[nodiscard]] std::string claims_json(const Report& report);

@@ -179,6 +179,7 @@ Report run_validation(const ValidationOptions& options) {
   validate_options(options);
   Report report;
   report.mode = options.full ? "full" : "quick";
+  report.commit = options.commit;
   if (options.verification) {
     progress(options, "verification: q-Gaussian cases");
     for (Check& check : qgaussian_verification()) report.checks.push_back(std::move(check));

@@ -27,6 +27,7 @@ struct ValidationOptions {
   // Non-empty: sensitivity.json of `anomdiff sensitivity`; the silo claims that flip between
   // readings there become "depends on the reading" (validation/sensitivity.hpp).
   std::filesystem::path sensitivity;
+  std::string commit;  // recorded in the report (the CLI passes its build's git commit)
 };
 
 // The orifices [d] that claims 6-14 are about (the paper's; validation/cases/silo_claims.hpp).

@@ -329,8 +329,9 @@ Claim claim_early_msd_four_thirds(std::span<const OrificeEvidence> evidence) {
   std::vector<Condition> conditions;
   std::string result =
       "aging MSD from the opening of the grains inside the window then (followed beyond it), "
-      "gamma with sandwich/run-scatter errors; mean flow removed per lag (each x strip's mean "
-      "displacement at that lag: the flow accelerates), the static reading (one velocity per "
+      "gamma with sandwich/run-scatter errors; mean flow removed per lag (the mean displacement "
+      "at that lag of the grains of all runs that started in the same 2 d cell: the flow "
+      "accelerates), the static reading (one velocity per "
       "strip) in brackets: ";
   if (evidence.empty()) {
     claim.result = "no runs";

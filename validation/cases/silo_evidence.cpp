@@ -564,8 +564,9 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
       k_lo = static_cast<long>(i) + 2;
     }
     k_lo = std::min(k_lo, k_end / 4);
-    // Both readings of the mean flow: one velocity per x strip (static), and the strip's mean
-    // displacement at each lag (per lag), which follows the acceleration from rest.
+    // Both readings of the mean flow: one velocity per x strip (static), and the mean
+    // displacement of the grains of the same 2 d cell at each lag (per lag), which follows the
+    // acceleration from rest.
     std::vector<stats::TrackSet> early_static, early_per_lag;
     std::vector<stats::TrackSet> early_cut;
     for (std::size_t r = 0; r < early_raw.size(); ++r) {
@@ -573,14 +574,30 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
       stats::TrackSet st = cut;
       remove_flow_profile(st, kFlowCell, &runs[r].window);
       early_static.push_back(std::move(st));
-      early_per_lag.push_back(remove_mean_displacement_per_lag(cut, 0, kFlowCell));
       early_cut.push_back(std::move(cut));
     }
     early_raw.clear();
+    // The per-lag means are the ensemble's (every run's grains of a cell): the runs repeat one
+    // protocol, and a 2 d cell of one run holds ~4 grains, whose own motion would be a quarter
+    // of its mean. Each run's tracks, with those means removed, give its own gamma.
     const stats::TrackSet pooled_static = pool_runs(early_static);
-    // The per-lag means of the pooled reading are over all runs' grains of a strip.
     const stats::TrackSet pooled_per_lag =
         remove_mean_displacement_per_lag(pool_runs(early_cut), 0, kFlowCell);
+    {  // Split back by run: the removal keeps the order of the tracks present at frame 0.
+      std::size_t next = 0;
+      for (const stats::TrackSet& r : early_cut) {
+        stats::TrackSet one;
+        one.t0 = r.t0;
+        one.frame_dt = r.frame_dt;
+        one.n_frames = r.n_frames;
+        one.source = r.source;
+        for (const stats::Track& t : r.tracks) {
+          if (t.first_frame != 0) continue;
+          one.tracks.push_back(pooled_per_lag.tracks.at(next++));
+        }
+        early_per_lag.push_back(std::move(one));
+      }
+    }
     stats::ExponentOptions options;
     options.lags = log_lags(std::max(1L, k_lo), k_end, kExponentLags);
     aging.max_lag = k_end;

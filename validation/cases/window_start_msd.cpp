@@ -243,9 +243,9 @@ void remove_window_mean(stats::TrackSet& tracks, const WindowBox& window) {
 
 stats::TrackSet remove_mean_displacement_per_lag(const stats::TrackSet& tracks,
                                                  long reference,
-                                                 double strip) {
-  if (!(strip > 0.0) || !std::isfinite(strip)) {
-    throw InvalidParameter("remove_mean_displacement_per_lag", "strip", strip,
+                                                 double cell) {
+  if (!(cell > 0.0) || !std::isfinite(cell)) {
+    throw InvalidParameter("remove_mean_displacement_per_lag", "cell", cell,
                            "must be finite and > 0");
   }
   stats::TrackSet out;
@@ -253,16 +253,17 @@ stats::TrackSet remove_mean_displacement_per_lag(const stats::TrackSet& tracks,
   out.frame_dt = tracks.frame_dt;
   out.source = tracks.source;
   out.n_frames = tracks.n_frames;
-  std::vector<long> strip_of;
+  std::vector<std::pair<long, long>> cell_of;  // the cell at the reference
   for (const stats::Track& t : tracks.tracks) {
     if (reference < t.first_frame || reference > t.last_frame()) continue;
     out.tracks.push_back(t);
     const auto j = static_cast<std::size_t>(reference - t.first_frame);
-    strip_of.push_back(static_cast<long>(std::floor(t.x[j] / strip)));
+    cell_of.emplace_back(static_cast<long>(std::floor(t.x[j] / cell)),
+                         static_cast<long>(std::floor(t.y[j] / cell)));
   }
-  // Per strip and frame offset from the reference: the sums of the displacements.
-  std::map<long, std::vector<std::pair<double, double>>> sx;
-  std::map<long, std::vector<double>> count;
+  // Per cell and frame offset from the reference: the sums of the displacements.
+  std::map<std::pair<long, long>, std::vector<std::pair<double, double>>> sx;
+  std::map<std::pair<long, long>, std::vector<double>> count;
   auto grow = [](auto& v, std::size_t n) {
     if (v.size() < n) v.resize(n);
   };
@@ -270,8 +271,8 @@ stats::TrackSet remove_mean_displacement_per_lag(const stats::TrackSet& tracks,
     const stats::Track& t = out.tracks[i];
     const auto j0 = static_cast<std::size_t>(reference - t.first_frame);
     const std::size_t len = t.x.size() - j0;
-    auto& x = sx[strip_of[i]];
-    auto& n = count[strip_of[i]];
+    auto& x = sx[cell_of[i]];
+    auto& n = count[cell_of[i]];
     grow(x, len);
     grow(n, len);
     for (std::size_t k = 0; k < len; ++k) {
@@ -283,8 +284,8 @@ stats::TrackSet remove_mean_displacement_per_lag(const stats::TrackSet& tracks,
   for (std::size_t i = 0; i < out.tracks.size(); ++i) {
     stats::Track& t = out.tracks[i];
     const auto j0 = static_cast<std::size_t>(reference - t.first_frame);
-    const auto& x = sx[strip_of[i]];
-    const auto& n = count[strip_of[i]];
+    const auto& x = sx[cell_of[i]];
+    const auto& n = count[cell_of[i]];
     for (std::size_t k = 1; j0 + k < t.x.size(); ++k) {
       t.x[j0 + k] -= x[k].first / n[k];
       t.y[j0 + k] -= x[k].second / n[k];

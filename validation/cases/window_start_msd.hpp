@@ -106,12 +106,15 @@ void remove_window_mean(stats::TrackSet& tracks, const WindowBox& window);
 
 // The per-lag reading for displacements from one reference frame (the aging MSD from the
 // opening): every track present at `reference` gets, at each later frame k, the mean
-// displacement x(k) - x(reference) of the tracks of its x strip (strip of the position at
-// `reference`) present at k subtracted, so that stats' aging <dx^2> of the result is the
-// per-lag conditional variance (up to the factor (n-1)/n of a strip of n grains). Tracks absent
-// at `reference` are dropped. Throws InvalidParameter for strip <= 0.
+// displacement x(k) - x(reference) of the tracks of its cell (cell x cell square holding its
+// position at `reference`) present at k subtracted, so that stats' aging <dx^2> of the result is
+// the per-lag conditional variance (up to the factor (n-1)/n of a cell of n grains). Cells, not
+// x strips: after the opening the flow accelerates first near the outlet, so grains of one strip
+// at different heights move apart on average and a strip's mean would leave that in the
+// variance. Tracks absent at `reference` are dropped; the others keep their order. Throws
+// InvalidParameter for cell <= 0.
 [[nodiscard]] stats::TrackSet remove_mean_displacement_per_lag(const stats::TrackSet& tracks,
                                                                long reference,
-                                                               double strip);
+                                                               double cell);
 
 }  // namespace anomdiff::validation
