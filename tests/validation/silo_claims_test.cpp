@@ -152,6 +152,22 @@ TEST(SiloClaims, ContradictingEvidenceFails) {
             Verdict::kFails);
 }
 
+// What would decide an undecided claim comes from its errors (issue 11): a run-scatter error
+// from 4 runs, 0.05 from the band's edge with se 0.05, needs 4 (2 x 0.05 / 0.05)^2 = 16 runs;
+// an error without runs behind it gives no number.
+TEST(SiloClaims, AnUndecidedClaimSaysHowManyRunsWouldDecideIt) {
+  std::vector<OrificeEvidence> c = agreeing_campaign();
+  Estimate near_edge = make(1.25, 0.05);
+  near_edge.runs = 4;
+  for (StationaryMsd& r : of(c, 16).readings) r.gamma_long[1] = near_edge;
+  of(c, 16).stationary.gamma_long[1] = near_edge;
+  const Claim claim = claim_ballistic_to_diffusive(c);
+  EXPECT_EQ(claim.verdict, Verdict::kInconclusive);
+  EXPECT_NE(claim.reason.find("about 16 runs per orifice"), std::string::npos) << claim.reason;
+  of(c, 16).stationary.gamma_long[1].runs = 0;
+  EXPECT_NE(claim_ballistic_to_diffusive(c).reason.find("is not known"), std::string::npos);
+}
+
 TEST(SiloClaims, UncertainOrMissingEvidenceIsInconclusive) {
   std::vector<OrificeEvidence> c = agreeing_campaign();
   of(c, 16).B = make(2.2, 0.5);  // too wide to decide

@@ -69,7 +69,11 @@ struct Condition {
   std::string text;
   Band band;
   double runs_needed = 0.0;  // for an undecided band (Judgement); NaN: not computable
-  Condition(std::string t, Band b) : text(std::move(t)), band(b) {}
+  // A band decided elsewhere: how many runs would decide it is not known.
+  Condition(std::string t, Band b)
+      : text(std::move(t)),
+        band(b),
+        runs_needed(b == Band::kUndecided ? std::numeric_limits<double>::quiet_NaN() : 0.0) {}
   Condition(std::string t, Judgement j)
       : text(std::move(t)), band(j.band), runs_needed(j.runs_needed) {}
 };
