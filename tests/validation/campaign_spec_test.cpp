@@ -32,7 +32,7 @@ TEST(CampaignSpec, FullIsThePapersScale) {
   EXPECT_EQ(s.silo.silo.width, 50.0);
   EXPECT_EQ(s.silo.protocol.discharge_time, 50.0);
   EXPECT_EQ(s.silo.output.follow_time, 20.0);  // the longest stationary lag, T_stat / 2
-  const dem::SiloConfig paper;  // the paper's defaults (dem/params.hpp)
+  const dem::SiloConfig paper;                 // the paper's defaults (dem/params.hpp)
   EXPECT_EQ(s.silo.contact.kn, paper.contact.kn);
   EXPECT_EQ(s.silo.integrator.dt, paper.integrator.dt);
   EXPECT_NO_THROW(validate(s));
@@ -50,7 +50,7 @@ TEST(CampaignSpec, QuickIsExactlyTheAgreedOne) {
   EXPECT_EQ(s.silo.output.window_width, 20.0);
   EXPECT_EQ(s.silo.output.window_height, 20.0);
   EXPECT_LT(s.silo.output.window_centre_y, 0.0);  // < 0: the middle of the settled pile
-  EXPECT_EQ(s.silo.output.follow_time, 10.0);      // half the quick run: the longest lag
+  EXPECT_EQ(s.silo.output.follow_time, 10.0);     // half the quick run: the longest lag
   // Everything else is the paper's default: the physics and protocol sections are untouched.
   dem::SiloConfig expected;
   expected.silo.grains = 2000;

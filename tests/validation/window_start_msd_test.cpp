@@ -153,9 +153,9 @@ TEST(WindowStartMsd, PoolingBySumsEqualsOnePassAndSurvivalCountsGrainsThatLeft) 
   EXPECT_NEAR(one.survival[2], 0.8, 0.05);
 }
 
-// The early regime (claim 9): grains accelerating from rest (2 d cells of ~240 grains), y = y0 - a t^2 / 2, plus Brownian
-// noise. One velocity per strip over the span T (the static reading) leaves (a t (t - T) / 2)^2
-// in the MSD; the per-lag removal leaves 2 D t, gamma = 1.
+// The early regime (claim 9): grains accelerating from rest (2 d cells of ~240 grains), y = y0 - a
+// t^2 / 2, plus Brownian noise. One velocity per strip over the span T (the static reading) leaves
+// (a t (t - T) / 2)^2 in the MSD; the per-lag removal leaves 2 D t, gamma = 1.
 TEST(RemoveMeanDisplacementPerLag, RecoversDiffusionInAnAcceleratingFlow) {
   constexpr double kAccel = 0.5;
   std::mt19937_64 rng(14);

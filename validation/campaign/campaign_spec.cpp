@@ -19,14 +19,14 @@ namespace {
 // passed the 20 x 20 d window for the large orifices with 25 2-tau field windows to show it;
 // for 3.8 d (~4 grains/tau) it is the paper's point that the stationary regime comes much later
 // (claim 13), and the field windows show how far it got. docs/campaign.md.
-constexpr double kFullDischargeTime = 50.0;    // [tau]
-constexpr double kFullCheckpointEvery = 5.0;   // [tau]: ~15 s of wall clock at 1.5e7 p-steps/s
-constexpr double kQuickDischargeTime = 20.0;   // [tau], fixed for the quick spec
+constexpr double kFullDischargeTime = 50.0;   // [tau]
+constexpr double kFullCheckpointEvery = 5.0;  // [tau]: ~15 s of wall clock at 1.5e7 p-steps/s
+constexpr double kQuickDischargeTime = 20.0;  // [tau], fixed for the quick spec
 // Grains are followed beyond the window for the longest lag the claims use, half the stationary
 // span (validation/cases/silo_evidence.hpp): tracks cut at the window's edge would keep only the
 // grains that lag behind the flow at long lags (docs/validation.md "survivor bias").
-constexpr double kFullFollowTime = 20.0;   // [tau]
-constexpr double kQuickFollowTime = 10.0;  // [tau]
+constexpr double kFullFollowTime = 20.0;       // [tau]
+constexpr double kQuickFollowTime = 10.0;      // [tau]
 constexpr double kQuickCheckpointEvery = 5.0;  // [tau]
 
 nlohmann::json comparable(nlohmann::json config) {
