@@ -93,28 +93,28 @@ double min_window_slope(const stats::MsdCurve& c) {
 }
 
 // The curve up to (not including) the first lag whose survival is below kMinSurvival.
-stats::MsdCurve surviving_prefix(const WindowStartCurve& w, long* max_lag) {
-  stats::MsdCurve c = w.curve;
-  std::size_t keep = 0;
-  while (keep < w.survival.size() && w.survival[keep] >= kMinSurvival) ++keep;
+// The first `keep` lags of a curve.
+stats::MsdCurve first_lags(stats::MsdCurve c, std::size_t keep) {
   c.lags.resize(keep);
   c.tau.resize(keep);
   c.msd.resize(keep);
   c.pairs.resize(keep);
   c.mean_displacement.resize(keep);
+  return c;
+}
+
+stats::MsdCurve surviving_prefix(const WindowStartCurve& w, long* max_lag) {
+  std::size_t keep = 0;
+  while (keep < w.survival.size() && w.survival[keep] >= kMinSurvival) ++keep;
+  stats::MsdCurve c = first_lags(w.curve, keep);
   if (max_lag != nullptr) *max_lag = keep > 0 ? c.lags.back() : 0;
   return c;
 }
 
-stats::MsdCurve up_to(stats::MsdCurve c, long max_lag) {
+stats::MsdCurve up_to(const stats::MsdCurve& c, long max_lag) {
   std::size_t keep = 0;
   while (keep < c.lags.size() && c.lags[keep] <= max_lag) ++keep;
-  c.lags.resize(keep);
-  c.tau.resize(keep);
-  c.msd.resize(keep);
-  c.pairs.resize(keep);
-  c.mean_displacement.resize(keep);
-  return c;
+  return first_lags(c, keep);
 }
 
 // The tracks of one reading: re-integrated without the mean flow, or the raw ones (per lag).
