@@ -46,6 +46,8 @@ Case make_case(double nu, int cells, double T) {
   p.times = {T};
   p.cells = cells;
   p.half_line = true;
+  p.mode = SolveMode::physical;  // the same x-space scheme as the peer
+  p.moment_bias = 1e-6;          // the domain this benchmark's figures were taken on
   const MeshSpec spec = resolve_mesh(p);
   Case c{make_grid(spec), {}, {}, {}, {}, p.t0, T};
   c.equation.nu = nu;

@@ -35,8 +35,12 @@ struct NldeArgs {
   double t = 10.0;
   double mass = 1.0;
   int cells = 400;
-  std::string mesh;  // "", "uniform", "sinh"
-  bool self_similar = false;
+  std::string mesh;           // "", "uniform", "sinh"
+  bool self_similar = false;  // --self-similar: the same as --mode self-similar
+  std::string mode = "auto";  // auto, physical, self-similar
+  double accuracy = 0.0;      // --accuracy: target L1 error at t (0: off)
+  int order = 2;
+  bool gamma = false;  // --gamma: the domain also bounds the <x^2> truncation (moment_bias)
   bool half_line = false;
   std::string initial = "exact";
   double rtol = 1e-8;
@@ -133,7 +137,15 @@ nlde::NldeProblem make_problem(const NldeArgs& a) {
   } else if (a.mesh == "sinh") {
     p.mesh = nlde::MeshKind::sinh;
   }
-  p.self_similar = a.self_similar;
+  if (a.self_similar || a.mode == "self-similar") {
+    p.mode = nlde::SolveMode::self_similar;
+  } else if (a.mode == "physical") {
+    p.mode = nlde::SolveMode::physical;
+  }
+  p.order = a.order;
+  // The gamma accuracy (1e-3) needs the x^2-weighted tail inside the domain: the
+  // moment-bias rule with 1e-6 (docs/nlde.md "Truncated domain").
+  if (a.gamma) p.moment_bias = 1e-6;
   p.half_line = a.half_line;
   if (a.initial == "gaussian") p.initial = nlde::InitialKind::gaussian;
   if (!a.profile_path.empty()) {
@@ -248,7 +260,30 @@ nlohmann::json to_json(const nlde::NldeResult& r) {
   j["mesh"] = nlde::to_string(r.mesh.kind);
   j["half_width"] = r.mesh.half_width;
   j["half_line"] = r.mesh.half_line;
-  j["self_similar"] = r.problem.self_similar;
+  j["self_similar"] = r.self_similar;
+  j["mode"] = r.self_similar ? "self_similar" : "physical";
+  j["order"] = r.order;
+  j["mesh_cells"] = r.mesh_cells;
+  j["rtol"] = r.rtol;
+  j["atol"] = r.atol;
+  if (r.accuracy > 0.0) {
+    j["accuracy"] = r.accuracy;
+  } else {
+    j["accuracy"] = nullptr;
+  }
+  // NaN is not JSON: a missing estimate (one mesh) is null.
+  if (std::isfinite(r.error_estimate)) {
+    j["error_estimate"] = r.error_estimate;
+  } else {
+    j["error_estimate"] = nullptr;
+  }
+  j["error_estimate_basis"] = r.error_estimate_basis;
+  j["exact_known"] = r.exact_known;
+  if (r.exact_known) {
+    j["error_achieved"] = last.error_l1;
+  } else {
+    j["error_achieved"] = nullptr;
+  }
   j["mass_initial"] = r.mass_initial;
   j["mass_final"] = last.mass;
   j["error_l1"] = last.error_l1;
@@ -281,6 +316,10 @@ void run_nlde(const NldeArgs& args) {
   if (args.mesh != "" && args.mesh != "uniform" && args.mesh != "sinh") {
     throw std::invalid_argument("nlde: --mesh '" + args.mesh + "' must be uniform or sinh");
   }
+  if (args.mode != "auto" && args.mode != "physical" && args.mode != "self-similar") {
+    throw std::invalid_argument("nlde: --mode '" + args.mode +
+                                "' must be auto, physical or self-similar");
+  }
   if (args.initial != "exact" && args.initial != "gaussian") {
     throw std::invalid_argument("nlde: --initial '" + args.initial + "' must be exact or gaussian");
   }
@@ -289,6 +328,7 @@ void run_nlde(const NldeArgs& args) {
   nlde::SolverOptions options;
   options.rtol = args.rtol;
   options.atol = args.atol;
+  options.accuracy = args.accuracy;
   nlde::validate(options, problem.cells);
   // Output files are opened (as temporaries) before the solve, so an unwritable path fails fast.
   std::optional<AtomicOutput> csv, json;
@@ -298,27 +338,50 @@ void run_nlde(const NldeArgs& args) {
   if (!args.plot_path.empty()) plot.emplace(args.plot_path);
 
   const nlde::MeshSpec mesh = nlde::resolve_mesh(problem);
+  const bool self_similar = nlde::uses_self_similar(problem);
   std::printf(
       "anomdiff nlde: dp/dt = D d2(p^nu)/dx2, nu = %.17g (q = %.17g), D = %.17g, "
-      "mass = %.17g\n  t0 = %.17g, t = %.17g (%zu outputs), initial = %s%s\n  mesh = %s, "
-      "cells = %d%s, half width = %.6g, sinh width = %.6g; rtol = %.3g, atol = %.3g\n",
+      "mass = %.17g\n  t0 = %.17g, t = %.17g (%zu outputs), initial = %s, %s mode\n",
       problem.nu, 2 - problem.nu, problem.D, problem.mass, problem.t0, problem.times.back(),
       problem.times.size(),
       args.profile_path.empty() ? args.initial.c_str() : args.profile_path.c_str(),
-      problem.self_similar ? ", self-similar mode" : "", nlde::to_string(mesh.kind), mesh.cells,
-      mesh.half_line ? " (half line)" : "", mesh.half_width, mesh.sinh_width, options.rtol,
-      options.atol);
+      self_similar ? "self-similar" : "physical");
+  if (options.accuracy > 0.0) {
+    std::printf(
+        "  accuracy %.3g (L1 at t): mesh sequence, order, domain and tolerances chosen by the "
+        "solver\n",
+        options.accuracy);
+  } else {
+    std::printf(
+        "  mesh = %s, cells = %d%s, half width = %.6g, sinh width = %.6g, order %d; rtol = "
+        "%.3g, atol = %.3g\n",
+        nlde::to_string(mesh.kind), mesh.cells, mesh.half_line ? " (half line)" : "",
+        mesh.half_width, mesh.sinh_width, problem.order, options.rtol, options.atol);
+  }
   const nlde::NldeResult r = nlde::solve(problem, options);
   if (r.status != nlde::SolveStatus::success) throw NumericalFailure("nlde: " + r.message);
   const nlde::NldeOutput& last = r.outputs.back();
+  std::string meshes;
+  for (int n : r.mesh_cells) meshes += (meshes.empty() ? "" : ", ") + std::to_string(n);
   std::printf(
-      "  t = %.6g: L1 error %.3e, Linf error %.3e, mass %.17g (relative change %.2e)\n"
+      "  solved: order %d on %d cells (%s mesh, half width %.6g); meshes solved: %s; rtol %.3g, "
+      "atol <= %.3g\n",
+      r.order, r.mesh.cells, nlde::to_string(r.mesh.kind), r.mesh.half_width, meshes.c_str(),
+      r.rtol, r.atol);
+  if (std::isfinite(r.error_estimate)) {
+    std::printf("  estimated L1 error %.3e (%s)\n", r.error_estimate,
+                r.error_estimate_basis.c_str());
+  }
+  std::printf(
+      "  t = %.6g: L1 error %.3e%s, Linf error %.3e, mass %.17g (relative change %.2e)\n"
       "  gamma measured %.8f, exact 2/(3-q) = %.8f\n"
       "  CVODE: %ld steps, %ld rhs evals, %ld Jacobians, %ld error-test fails, %ld "
       "convergence fails; %.3f s\n",
-      last.t, last.error_l1, last.error_linf, last.mass, last.mass / r.mass_initial - 1,
-      r.gamma_measured, r.gamma_exact, r.stats.steps, r.stats.rhs_evals, r.stats.jacobian_evals,
-      r.stats.error_test_fails, r.stats.nonlinear_conv_fails, r.wall_seconds);
+      last.t, last.error_l1,
+      r.exact_known ? " (achieved)" : " (to the source solution of equal mass)", last.error_linf,
+      last.mass, last.mass / r.mass_initial - 1, r.gamma_measured, r.gamma_exact, r.stats.steps,
+      r.stats.rhs_evals, r.stats.jacobian_evals, r.stats.error_test_fails,
+      r.stats.nonlinear_conv_fails, r.wall_seconds);
 
   if (csv) {
     auto& s = csv->stream();
@@ -366,7 +429,18 @@ void add_nlde_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--cells", a->cells, "finite-volume cells (>= 3)")->capture_default_str();
   cmd->add_option("--mesh", a->mesh, "uniform|sinh (default: sinh for nu < 1, else uniform)");
-  cmd->add_flag("--self-similar", a->self_similar, "solve in xi = x/(D t)^beta, s = ln t");
+  cmd->add_option("--mode", a->mode,
+                  "auto|physical|self-similar (auto: self-similar for exact initial data)")
+      ->capture_default_str();
+  cmd->add_flag("--self-similar", a->self_similar, "the same as --mode self-similar");
+  cmd->add_option("--accuracy", a->accuracy,
+                  "target L1 error at t: the solver picks meshes, order, domain and tolerances "
+                  "and reports its error estimate (rtol, atol and cells are then ignored)");
+  cmd->add_option("--order", a->order,
+                  "spatial order 2, or 4 (Richardson on cells and 2 cells; nu <= 1)")
+      ->capture_default_str();
+  cmd->add_flag("--gamma", a->gamma,
+                "choose the domain for <x^2> too (gamma to 1e-3 for 1/3 < nu < 1; wider)");
   cmd->add_flag("--half-line", a->half_line, "solve on x >= 0 with symmetry at 0");
   cmd->add_option("--initial", a->initial, "exact|gaussian")->capture_default_str();
   cmd->add_option("--rtol", a->rtol, "CVODE relative tolerance")->capture_default_str();

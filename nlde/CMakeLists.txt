@@ -12,6 +12,7 @@ anomdiff_module(nlde
     cvode_handle.cpp
     mol_solver.cpp
     nlde_problem.cpp
+    richardson.cpp
     nlde_solve.cpp
     manufactured_solution.cpp
   DEPENDS Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared

@@ -22,10 +22,13 @@ struct CosineManufacturedSolution {
 };
 
 // L1 errors against the exact cell averages at t = 1, from exact averages at t = 0, with
-// CVODE at rtol 1e-11 (time error far below the finest spatial error, ~1e-6), on meshes of
-// `cells` cells of kind `mesh` over [-1, 1]. Throws NumericalFailure if a solve fails.
+// CVODE at rtol 1e-11 (time error far below the finest spatial error), on meshes of `cells`
+// cells of kind `mesh` over [-1, 1]; order 4: each Richardson-extrapolated from the solutions
+// on n and 2n cells (nlde/richardson.hpp). Throws NumericalFailure if a solve fails,
+// InvalidParameter for an order other than 2 or 4.
 [[nodiscard]] std::vector<double> manufactured_l1_errors(const CosineManufacturedSolution& m,
                                                          MeshKind mesh,
-                                                         const std::vector<int>& cells);
+                                                         const std::vector<int>& cells,
+                                                         int order = 2);
 
 }  // namespace anomdiff::nlde

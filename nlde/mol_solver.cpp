@@ -130,6 +130,12 @@ void validate(const SolverOptions& o, int cells) {
     throw InvalidParameter(kWhere, "max_steps", static_cast<double>(o.max_steps), "must be > 0");
   if (o.max_order < 1 || o.max_order > 5)
     throw InvalidParameter(kWhere, "max_order", o.max_order, "must be in 1..5");
+  require_finite(kWhere, "accuracy", o.accuracy);
+  if (!(o.accuracy >= 0.0 && o.accuracy < 0.5)) {
+    throw InvalidParameter(kWhere, "accuracy", o.accuracy,
+                           "must be in [0, 0.5) (an L1 error; 0 turns the control off)");
+  }
+  if (o.max_cells < 16) throw InvalidParameter(kWhere, "max_cells", o.max_cells, "must be >= 16");
   require_finite(kWhere, "initial_step", o.initial_step);
   require_finite(kWhere, "max_step", o.max_step);
   if (!(o.initial_step >= 0.0))

@@ -36,11 +36,18 @@ struct SolverOptions {
   // is > 0, so that the far algebraic tails of fast diffusion (p ~ 1e-60 on a sinh mesh) are
   // integrated to relative accuracy rtol; their x^2-weighted share of <x^2> is not small.
   bool scale_atol_by_exact = true;
+  // solve() only: the L1 error at the last time to reach, > 0 (0: off, solve `cells` as given).
+  // solve() then picks the mode's mesh sequence, the domain, the spatial order and rtol/atol
+  // itself and stops when its a-posteriori estimate is <= accuracy (nlde/nlde_solve.hpp);
+  // rtol, atol and atol_vector here are ignored.
+  double accuracy = 0.0;
+  // solve() with accuracy only: the most cells a mesh of the sequence may have.
+  int max_cells = 1 << 18;
 };
 
 // Throws InvalidParameter naming the field: rtol in (0, 0.1], atol >= 0 and finite (each entry
 // of atol_vector too, which must have `cells` entries when given; not all zero), max_steps > 0,
-// max_order in 1..5, steps >= 0.
+// max_order in 1..5, steps >= 0, accuracy in [0, 0.5), max_cells >= 16.
 void validate(const SolverOptions& options, int cells);
 
 struct SolverStats {

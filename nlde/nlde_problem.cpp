@@ -31,7 +31,46 @@ double gaussian_variance(const NldeProblem& p) {
   return v.is_finite() ? v.value() : std::pow(scale(b, p.t0), 2);
 }
 
+// The half width closest to `target` whose uniform mesh of `cells` cells has a face at
+// +-front: the cells inside the front, k = front/h on the half line (2 front/h on the full line,
+// where it has the parity of `cells` so that the mesh stays symmetric), rounded from target.
+double front_aligned_half_width(double front, double target, int cells, bool half_line) {
+  if (half_line) {
+    const double inside = std::max(1.0, std::round(cells * front / target));
+    return cells * front / inside;
+  }
+  const int parity = cells % 2;
+  const double half = std::max(1.0, std::round((cells * front / target - parity) / 2.0));
+  const double inside = 2.0 * half + parity;  // cells between -front and +front
+  return cells * front / inside;
+}
+
 }  // namespace
+
+const char* to_string(SolveMode mode) noexcept {
+  switch (mode) {
+    case SolveMode::automatic:
+      return "automatic";
+    case SolveMode::physical:
+      return "physical";
+    case SolveMode::self_similar:
+      return "self_similar";
+  }
+  return "unknown";
+}
+
+bool uses_self_similar(const NldeProblem& p) noexcept {
+  switch (p.mode) {
+    case SolveMode::physical:
+      return false;
+    case SolveMode::self_similar:
+      return true;
+    case SolveMode::automatic:
+      break;
+  }
+  return p.initial == InitialKind::exact && p.left.kind == BoundaryKind::zero_flux &&
+         p.right.kind == BoundaryKind::zero_flux;
+}
 
 void validate(const NldeProblem& p) {
   require_positive("nu", p.nu);
@@ -94,20 +133,30 @@ void validate(const NldeProblem& p) {
   e.left = p.left;
   e.right = p.right;
   validate(e);
-  if (p.self_similar &&
+  if (p.order != 2 && p.order != 4) {
+    throw InvalidParameter(kWhere, "order", p.order, "must be 2 or 4");
+  }
+  if (p.order == 4 && p.nu > 1.0) {
+    throw InvalidParameter(kWhere, "order", p.order,
+                           "order 4 (Richardson extrapolation) needs a smooth solution, nu <= 1 "
+                           "(nu = " +
+                               format_double(p.nu) + " has a front)");
+  }
+  if (p.mode == SolveMode::self_similar &&
       (p.left.kind != BoundaryKind::zero_flux || p.right.kind != BoundaryKind::zero_flux)) {
-    throw InvalidParameter(kWhere, "self_similar", 1.0,
+    throw InvalidParameter(kWhere, "mode", 1.0,
                            "needs zero-flux boundaries (a Dirichlet value is not stationary)");
   }
 }
 
 MeshSpec resolve_mesh(const NldeProblem& p) {
   validate(p);
+  const bool ss = uses_self_similar(p);
   const double t_last = p.times.back();
   // Self-similar: the stationary profile is the exact solution at D t = 1 in xi.
-  const Barenblatt b(p.nu, p.self_similar ? 1.0 : p.D, p.mass);
-  const double t_ref = p.self_similar ? 1.0 : t_last;
-  const double length_scale = p.self_similar ? std::pow(p.D * p.t0, 1.0 / (p.nu + 1.0)) : 1.0;
+  const Barenblatt b(p.nu, ss ? 1.0 : p.D, p.mass);
+  const double t_ref = ss ? 1.0 : t_last;
+  const double length_scale = ss ? std::pow(p.D * p.t0, 1.0 / (p.nu + 1.0)) : 1.0;
   MeshSpec spec;
   spec.cells = p.cells;
   spec.half_line = p.half_line;
@@ -128,10 +177,11 @@ MeshSpec resolve_mesh(const NldeProblem& p) {
           L, std::max(std::abs(p.profile_x.front()), std::abs(p.profile_x.back())) / length_scale);
     }
     spec.half_width = L;
+    if (ss && p.nu > 1.0 && p.align_front && spec.kind == MeshKind::uniform) {
+      spec.half_width = front_aligned_half_width(front(b, t_ref), L, spec.cells, spec.half_line);
+    }
   }
-  spec.sinh_width = p.sinh_width > 0.0 ? p.sinh_width
-                    : p.self_similar   ? scale(b, 1.0)
-                                       : scale(b, p.t0);
+  spec.sinh_width = p.sinh_width > 0.0 ? p.sinh_width : ss ? scale(b, 1.0) : scale(b, p.t0);
   validate(spec);
   return spec;
 }

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "nlde/barenblatt.hpp"
 #include "nlde/errors.hpp"
 #include "nlde/qgaussian.hpp"
+#include "nlde/richardson.hpp"
 #include "nlde/self_similar.hpp"
 
 namespace anomdiff::nlde {
@@ -65,23 +67,33 @@ std::vector<double> exact_cell_averages(const Barenblatt& b,
   return p;
 }
 
-}  // namespace
+// One mesh, integrated: the grid, the initial data and the CVODE result, all in the solver's
+// variables (P = lambda p in xi when self-similar).
+struct Level {
+  MeshSpec spec;
+  Grid grid;
+  std::vector<double> p0;
+  MolSolution solution;
+  double rtol = 0.0;
+  double atol_max = 0.0;
+};
 
-NldeResult solve(const NldeProblem& problem, const SolverOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  NldeResult result;
-  result.problem = problem;
-  result.mesh = resolve_mesh(problem);  // validates the problem
-  result.q = 2.0 - problem.nu;
-  result.gamma_exact = 2.0 / (3.0 - result.q);
-  const Grid grid = make_grid(result.mesh);
-  validate(options, grid.cells());
+// What every mesh of one solve() shares.
+struct Setup {
+  const NldeProblem* problem;
+  bool self_similar;
+  double length0;      // lambda(t0) (1 in physical mode)
+  double length_last;  // lambda(t_last)
+  MolEquation equation;
+  std::vector<double> t_solver;
+  double t0_solver;
+  double exact_mass;  // the mass of the reference source solution (set by the first level)
+  [[nodiscard]] double length_at(double t) const {
+    return self_similar ? similarity_length(problem->nu, problem->D, t) : 1.0;
+  }
+};
 
-  const bool ss = problem.self_similar;
-  // Length scale of the computational coordinate: 1 (x) or lambda(t) (xi).
-  auto length_at = [&](double t) { return ss ? similarity_length(problem.nu, problem.D, t) : 1.0; };
-  const double length0 = length_at(problem.t0);
-
+std::vector<double> initial_data(const NldeProblem& problem, const Grid& grid, double length0) {
   std::vector<double> p0;
   switch (problem.initial) {
     case InitialKind::exact:
@@ -101,62 +113,102 @@ NldeResult solve(const NldeProblem& problem, const SolverOptions& options) {
       p0 = interpolate_profile(problem, grid, length0);
       break;
   }
-  // In xi the unknown is P = lambda p.
-  if (ss) {
-    for (double& v : p0) v *= length0;
-  }
-  // Physical mass and second moment of the initial data (integral P dxi = integral p dx).
-  result.mass_initial = total_mass(grid, p0);
-  result.second_moment_initial = second_moment(grid, p0) * length0 * length0;
-  if (!(result.mass_initial > 0.0)) {
-    throw InvalidParameter("NldeProblem", "initial mass", result.mass_initial,
-                           "the initial data have no mass on the mesh");
-  }
-  const double exact_mass =
-      problem.initial == InitialKind::profile ? result.mass_initial : problem.mass;
-  const Barenblatt exact(problem.nu, problem.D, exact_mass);
+  return p0;
+}
 
-  MolEquation equation = ss ? self_similar_equation(problem.nu) : MolEquation{};
-  if (!ss) {
-    equation.nu = problem.nu;
-    equation.D = problem.D;
-    equation.left = problem.left;
-    equation.right = problem.right;
+// The per-cell absolute tolerances of `options` for this mesh (see SolverOptions and the
+// header's accuracy controller).
+std::vector<double> absolute_tolerances(const Setup& s,
+                                        const Grid& grid,
+                                        const std::vector<double>& p0,
+                                        const SolverOptions& options) {
+  const NldeProblem& problem = *s.problem;
+  if (!options.atol_vector.empty()) return options.atol_vector;
+  std::vector<double> atol(grid.cells(), options.atol);
+  // The floor keeps atol_i > 0 where rtol * p underflows.
+  constexpr double kFloor = 1e-300;
+  if (problem.nu >= 1.0) return atol;
+  if (options.accuracy > 0.0) {
+    // Relative in the tails from the initial data themselves (no exact solution needed).
+    for (int i = 0; i < grid.cells(); ++i) {
+      if (p0[i] > 0.0) atol[i] = std::max(kFloor, std::min(options.atol, options.rtol * p0[i]));
+    }
+    return atol;
   }
-  std::vector<double> t_solver(problem.times.size());
-  std::transform(problem.times.begin(), problem.times.end(), t_solver.begin(),
-                 [&](double t) { return ss ? std::log(t) : t; });
-  const double t0_solver = ss ? std::log(problem.t0) : problem.t0;
-  SolverOptions opts = options;
+  if (!options.scale_atol_by_exact) return atol;
   // Only fast diffusion has algebraic tails whose relative accuracy matters; for nu >= 1 the
   // exact values fall to 0 (the front) or to Gaussian tails, where a tiny atol would only make
-  // CVODE resolve noise.
-  if (opts.atol_vector.empty() && opts.scale_atol_by_exact && problem.nu < 1.0) {
-    // The exact unknowns at the first and last time (stationary P when self-similar).
-    const std::vector<double> e0 = exact_cell_averages(exact, grid, length0, problem.t0);
-    const double length_last = length_at(problem.times.back());
-    const std::vector<double> e1 =
-        exact_cell_averages(exact, grid, length_last, problem.times.back());
-    opts.atol_vector.resize(grid.cells());
-    for (int i = 0; i < grid.cells(); ++i) {
-      const double smallest =
-          std::min(e0[i] * (ss ? length0 : 1.0), e1[i] * (ss ? length_last : 1.0));
-      // The floor keeps atol_i > 0 where rtol * p underflows.
-      constexpr double kFloor = 1e-300;
-      opts.atol_vector[i] =
-          smallest > 0.0 ? std::max(kFloor, std::min(opts.atol, opts.rtol * smallest)) : opts.atol;
-    }
+  // CVODE resolve noise. The exact unknowns at the first and last time (one stationary P when
+  // self-similar).
+  const Barenblatt exact(problem.nu, problem.D, s.exact_mass);
+  std::vector<double> e0 = exact_cell_averages(exact, grid, s.length0, problem.t0);
+  std::vector<double> e1;
+  if (s.self_similar) {
+    for (double& v : e0) v *= s.length0;
+  } else {
+    e1 = exact_cell_averages(exact, grid, 1.0, problem.times.back());
   }
-  MolSolution sol = integrate(equation, grid, p0, t0_solver, t_solver, opts);
+  for (int i = 0; i < grid.cells(); ++i) {
+    const double smallest = s.self_similar ? e0[i] : std::min(e0[i], e1[i]);
+    if (smallest > 0.0) atol[i] = std::max(kFloor, std::min(options.atol, options.rtol * smallest));
+  }
+  return atol;
+}
 
-  for (std::size_t k = 0; k < sol.times.size(); ++k) {
+Level run_level(Setup& s, const MeshSpec& spec, const SolverOptions& options) {
+  const NldeProblem& problem = *s.problem;
+  Level level{spec, make_grid(spec), {}, {}, options.rtol, 0.0};
+  level.p0 = initial_data(problem, level.grid, s.length0);
+  // In xi the unknown is P = lambda p.
+  if (s.self_similar) {
+    for (double& v : level.p0) v *= s.length0;
+  }
+  const double mass = total_mass(level.grid, level.p0);
+  if (!(mass > 0.0)) {
+    throw InvalidParameter("NldeProblem", "initial mass", mass,
+                           "the initial data have no mass on the mesh");
+  }
+  if (!(s.exact_mass > 0.0)) {
+    s.exact_mass = problem.initial == InitialKind::profile ? mass : problem.mass;
+  }
+  SolverOptions opts = options;
+  opts.atol_vector = absolute_tolerances(s, level.grid, level.p0, options);
+  level.atol_max = *std::max_element(opts.atol_vector.begin(), opts.atol_vector.end());
+  opts.accuracy = 0.0;
+  level.solution = integrate(s.equation, level.grid, level.p0, s.t0_solver, s.t_solver, opts);
+  return level;
+}
+
+void add_stats(SolverStats& total, const SolverStats& s) {
+  total.steps += s.steps;
+  total.rhs_evals += s.rhs_evals;
+  total.jacobian_evals += s.jacobian_evals;
+  total.linear_setups += s.linear_setups;
+  total.error_test_fails += s.error_test_fails;
+  total.nonlinear_iterations += s.nonlinear_iterations;
+  total.nonlinear_conv_fails += s.nonlinear_conv_fails;
+  total.last_order = s.last_order;
+  total.last_step = s.last_step;
+}
+
+// The outputs of `profiles` (solver variables, one per output time reached) on `grid`.
+void fill_outputs(NldeResult& result,
+                  const Setup& s,
+                  const Grid& grid,
+                  const std::vector<double>& p0,
+                  const std::vector<std::vector<double>>& profiles) {
+  const NldeProblem& problem = *s.problem;
+  result.mass_initial = total_mass(grid, p0);
+  result.second_moment_initial = second_moment(grid, p0) * s.length0 * s.length0;
+  const Barenblatt exact(problem.nu, problem.D, s.exact_mass);
+  for (std::size_t k = 0; k < profiles.size(); ++k) {
     const double t = problem.times[k];
-    const double length = length_at(t);
+    const double length = s.length_at(t);
     NldeOutput out;
     out.t = t;
     out.x.resize(grid.cells());
     out.width.resize(grid.cells());
-    out.p = sol.profiles[k];
+    out.p = profiles[k];
     for (int i = 0; i < grid.cells(); ++i) {
       out.x[i] = length * grid.centres()[i];
       out.width[i] = length * grid.widths()[i];
@@ -195,9 +247,193 @@ NldeResult solve(const NldeProblem& problem, const SolverOptions& options) {
     result.gamma_measured =
         std::log(last.second_moment / result.second_moment_initial) / std::log(last.t / problem.t0);
   }
-  result.stats = sol.stats;
-  result.status = sol.status;
-  result.message = sol.message;
+}
+
+// Richardson-extrapolated profiles (order 2 -> 4) of two nested levels, on the coarse grid.
+std::vector<std::vector<double>> extrapolated(const Level& coarse, const Level& fine) {
+  std::vector<std::vector<double>> out;
+  const auto& c = coarse.solution.profiles;
+  const auto& f = fine.solution.profiles;
+  for (std::size_t k = 0; k < std::min(c.size(), f.size()); ++k) {
+    out.push_back(richardson_extrapolate(c[k], restrict_to_coarse(fine.grid, f[k]), 2.0));
+  }
+  return out;
+}
+
+// The failure, if any, of a level, for the result's message.
+bool failed(const Level& level, NldeResult& result) {
+  if (level.solution.status == SolveStatus::success) return false;
+  result.status = level.solution.status;
+  result.message =
+      "mesh of " + std::to_string(level.grid.cells()) + " cells: " + level.solution.message;
+  return true;
+}
+
+// The controller of the header comment (options.accuracy > 0).
+void solve_to_accuracy(NldeResult& result, Setup& s, const SolverOptions& options) {
+  const NldeProblem& problem = *s.problem;
+  const double eps = options.accuracy;
+  const bool extrapolate = problem.nu <= 1.0;
+  result.order = extrapolate ? 4 : 2;
+  NldeProblem base = problem;
+  base.cells = problem.half_line ? 16 : 32;
+  if (problem.nu <= 1.0) base.tail_fraction = 1e-2 * eps;
+  const MeshSpec spec0 = resolve_mesh(base);
+  SolverOptions opts = options;
+  opts.rtol = std::clamp(0.1 * eps, 1e-13, 1e-3);
+  const double length = problem.half_line ? spec0.half_width : 2.0 * spec0.half_width;
+  opts.atol = 0.1 * eps / length;
+  opts.atol_vector.clear();
+  result.rtol = opts.rtol;
+
+  std::map<int, Level> levels;
+  auto level = [&](int k) -> const Level& {
+    auto it = levels.find(k);
+    if (it == levels.end()) {
+      MeshSpec spec = spec0;
+      spec.cells = spec0.cells << k;
+      it = levels.emplace(k, run_level(s, spec, opts)).first;
+      result.mesh_cells.push_back(spec.cells);
+      add_stats(result.stats, it->second.solution.stats);
+      result.atol = std::max(result.atol, it->second.atol_max);
+    }
+    return it->second;
+  };
+  // The last-time profile of level k (extrapolated from k-1, k when order 4) on mesh k-1 or k.
+  auto last = [](const Level& l) -> const std::vector<double>& {
+    return l.solution.profiles.back();
+  };
+  const double p_nominal = extrapolate ? 4.0 : std::min(2.0, 1.0 + 1.0 / (problem.nu - 1.0));
+  int k = 2;
+  double estimate = std::numeric_limits<double>::infinity();
+  for (;;) {
+    const Level& l2 = level(k - 2);
+    const Level& l1 = level(k - 1);
+    const Level& l0 = level(k);
+    for (const Level* l : {&l2, &l1, &l0}) {
+      if (failed(*l, result)) {
+        fill_outputs(result, s, l->grid, l->p0, l->solution.profiles);
+        return;
+      }
+    }
+    double rate = 0.0;
+    if (extrapolate) {
+      const std::vector<double> r1 = richardson_extrapolate(
+          last(l2), restrict_to_coarse(l1.grid, last(l1)), 2.0);  // on mesh k-2
+      const std::vector<double> r0 = richardson_extrapolate(
+          last(l1), restrict_to_coarse(l0.grid, last(l0)), 2.0);  // on mesh k-1
+      estimate = l1_distance(l2.grid, restrict_to_coarse(l1.grid, r0), r1) / 15.0;
+      rate = 16.0;
+      result.error_estimate_basis = "|R_k - R_(k-1)|/15: the extrapolated solutions of meshes " +
+                                    std::to_string(l2.grid.cells()) + "/" +
+                                    std::to_string(l1.grid.cells()) + " and " +
+                                    std::to_string(l1.grid.cells()) + "/" +
+                                    std::to_string(l0.grid.cells()) + " (fourth order)";
+    } else {
+      const double d1 = l1_distance(l2.grid, restrict_to_coarse(l1.grid, last(l1)), last(l2));
+      const double d0 = l1_distance(l1.grid, restrict_to_coarse(l0.grid, last(l0)), last(l1));
+      const double observed = d0 > 0.0 && d1 > 0.0 ? std::log2(d1 / d0) : p_nominal;
+      const double p = std::clamp(observed, 1.0, p_nominal);
+      rate = std::exp2(p);
+      estimate = d0 / (rate - 1.0);
+      char basis[200];
+      std::snprintf(basis, sizeof basis,
+                    "|P_k - P_(k-1)|/(2^p - 1), meshes %d and %d, p = %.2f (observed %.2f, "
+                    "clamped to [1, %.2f])",
+                    l1.grid.cells(), l0.grid.cells(), p, observed, p_nominal);
+      result.error_estimate_basis = basis;
+    }
+    result.error_estimate = estimate;
+    if (estimate <= eps || (l0.grid.cells() * 2 > options.max_cells)) {
+      const Level& home = extrapolate ? l1 : l0;
+      result.mesh = home.spec;
+      if (extrapolate) {
+        fill_outputs(result, s, l1.grid, l1.p0, extrapolated(l1, l0));
+      } else {
+        fill_outputs(result, s, l0.grid, l0.p0, l0.solution.profiles);
+      }
+      if (estimate > eps) {
+        char message[200];
+        std::snprintf(message, sizeof message,
+                      "accuracy %.3g not reached within max_cells = %d: estimate %.3g on %d cells",
+                      eps, options.max_cells, estimate, l0.grid.cells());
+        result.status = SolveStatus::failure;
+        result.message = message;
+      } else {
+        result.status = SolveStatus::success;
+        result.message = "reached the last output time; estimated L1 error <= accuracy";
+      }
+      return;
+    }
+    // The level at which the estimate is predicted to fall below eps (at least one more).
+    const double predicted = std::ceil(std::log(estimate / eps) / std::log(rate));
+    k += std::isfinite(predicted) ? std::clamp(static_cast<int>(predicted), 1, 20) : 1;
+    while ((spec0.cells << k) > options.max_cells) --k;
+  }
+}
+
+}  // namespace
+
+NldeResult solve(const NldeProblem& problem, const SolverOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  NldeResult result;
+  result.problem = problem;
+  result.mesh = resolve_mesh(problem);  // validates the problem
+  result.q = 2.0 - problem.nu;
+  result.gamma_exact = 2.0 / (3.0 - result.q);
+  result.self_similar = uses_self_similar(problem);
+  result.exact_known = problem.initial == InitialKind::exact;
+  result.accuracy = options.accuracy;
+  result.order = problem.order;
+  validate(options, result.mesh.cells);
+
+  Setup s{&problem, result.self_similar, 1.0, 1.0, {}, {}, 0.0, 0.0};
+  s.length0 = s.length_at(problem.t0);
+  s.length_last = s.length_at(problem.times.back());
+  s.equation = s.self_similar ? self_similar_equation(problem.nu) : MolEquation{};
+  if (!s.self_similar) {
+    s.equation.nu = problem.nu;
+    s.equation.D = problem.D;
+    s.equation.left = problem.left;
+    s.equation.right = problem.right;
+  }
+  s.t_solver.resize(problem.times.size());
+  std::transform(problem.times.begin(), problem.times.end(), s.t_solver.begin(),
+                 [&](double t) { return s.self_similar ? std::log(t) : t; });
+  s.t0_solver = s.self_similar ? std::log(problem.t0) : problem.t0;
+
+  if (options.accuracy > 0.0) {
+    solve_to_accuracy(result, s, options);
+  } else {
+    result.rtol = options.rtol;
+    const Level coarse = run_level(s, result.mesh, options);
+    result.mesh_cells.push_back(coarse.grid.cells());
+    add_stats(result.stats, coarse.solution.stats);
+    result.atol = coarse.atol_max;
+    result.status = coarse.solution.status;
+    result.message = coarse.solution.message;
+    if (problem.order == 4 && !failed(coarse, result)) {
+      MeshSpec fine_spec = result.mesh;
+      fine_spec.cells *= 2;
+      const Level fine = run_level(s, fine_spec, options);
+      result.mesh_cells.push_back(fine.grid.cells());
+      add_stats(result.stats, fine.solution.stats);
+      result.atol = std::max(result.atol, fine.atol_max);
+      if (failed(fine, result)) {
+        fill_outputs(result, s, fine.grid, fine.p0, fine.solution.profiles);
+      } else {
+        const auto& c = coarse.solution.profiles.back();
+        const auto f = restrict_to_coarse(fine.grid, fine.solution.profiles.back());
+        result.error_estimate = l1_distance(coarse.grid, f, c) / 3.0;
+        result.error_estimate_basis = "|F - C|/3 of meshes " + std::to_string(coarse.grid.cells()) +
+                                      " and " + std::to_string(fine.grid.cells()) +
+                                      ": the 2N solution's error, a bound for the extrapolated one";
+        fill_outputs(result, s, coarse.grid, coarse.p0, extrapolated(coarse, fine));
+      }
+    } else {
+      fill_outputs(result, s, coarse.grid, coarse.p0, coarse.solution.profiles);
+    }
+  }
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

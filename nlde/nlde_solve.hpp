@@ -1,8 +1,31 @@
 // solve(problem, options): set up the mesh and initial data of an NldeProblem, integrate with
 // the method-of-lines solver (nlde/mol_solver.hpp), and compare every output with the exact
 // source solution of the same mass (nlde/barenblatt.hpp).
+//
+// Three ways to run:
+//  * order 2 (default): one mesh of problem.cells cells; no error estimate (NaN).
+//  * order 4 (nu <= 1): the meshes of N and 2N cells, Richardson-extrapolated onto N
+//    (nlde/richardson.hpp); error_estimate = |F - C|/3, the estimated error of the 2N solution,
+//    an upper bound for the extrapolated one's (which is O(N^-4)).
+//  * options.accuracy = EPS > 0: the accuracy controller. It solves nested meshes
+//    n_k = n_0 2^k (n_0 = 16 on a half line, 32 on the full line), in the mode of
+//    problem.mode, with
+//      - order 4 for nu <= 1 (R_k from meshes k-1, k), estimate_k = |R_k - R_(k-1)|/15 (the
+//        extrapolated error falls 16x per level), returned on mesh k-1;
+//      - order 2 for nu > 1 (the finest mesh k), estimate_k = |P_k - P_(k-1)|/(2^p - 1) with p
+//        the order observed on meshes k-2..k, clamped to [1, min(2, 1 + 1/(nu-1))] (the front's
+//        limit, docs/nlde.md);
+//    each L1 distance taken on the coarser mesh at the last time. It stops at the first level
+//    with estimate <= EPS; from the estimate at level 2 it jumps to the level that the rate
+//    predicts (the estimate needs levels j-2..j only). Time tolerances follow EPS: rtol =
+//    EPS/10 and atol = EPS/(20 L) (atol-size noise over the whole domain [-L, L] adds at most
+//    EPS/10 to the L1), for nu < 1 also at most rtol times the initial data in each cell (the
+//    tails relative); for nu <= 1 the domain leaves out at most EPS/100 of the mass.
+//    A controller that reaches max_cells without the estimate below EPS returns status failure
+//    with the best profile and its estimate.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,14 +65,28 @@ struct NldeResult {
   // ln(<x^2>(t_last)/<x^2>(t0))/ln(t_last/t0) from the numerical profiles, and 2/(3-q).
   double gamma_measured = 0.0;
   double gamma_exact = 0.0;
-  SolverStats stats;
+  bool self_similar = false;  // the mode problem.mode resolved to
+  int order = 2;              // spatial order of the returned profiles (4: extrapolated)
+  // True when the initial data are the exact solution's (InitialKind::exact): p_exact and the
+  // errors are then the achieved errors. Otherwise p_exact is the source solution of equal
+  // mass, a reference the solution approaches, and error_l1 a distance to it.
+  bool exact_known = false;
+  // The a-posteriori estimate of the L1 error at the last time (see above; NaN for one mesh)
+  // and how it was formed.
+  double error_estimate = std::numeric_limits<double>::quiet_NaN();
+  std::string error_estimate_basis = "none: one mesh";
+  double accuracy = 0.0;        // options.accuracy as asked (0: none)
+  std::vector<int> mesh_cells;  // cells of every mesh solved, in order
+  double rtol = 0.0;            // the time tolerances used (atol: the largest entry)
+  double atol = 0.0;
+  SolverStats stats;  // summed over all meshes solved (last_order, last_step: the last mesh)
   SolveStatus status = SolveStatus::not_run;
   std::string message = "solve() was not called";
   double wall_seconds = 0.0;
 };
 
-// Throws InvalidParameter for a bad problem or options; integration failures are reported in
-// the result's status and message.
+// Throws InvalidParameter for a bad problem or options; integration failures (and an
+// accuracy not reached within max_cells) are reported in the result's status and message.
 [[nodiscard]] NldeResult solve(const NldeProblem& problem, const SolverOptions& options = {});
 
 }  // namespace anomdiff::nlde

@@ -78,6 +78,7 @@ TEST(MolSolver, StepLimitGivesAFailureNamingTheFlagTimeAndStep) {
   problem.nu = 2.0;
   problem.times = {100.0};
   problem.cells = 50;
+  problem.mode = SolveMode::physical;  // the moving front needs far more than 5 steps
   SolverOptions options;
   options.max_steps = 5;
   const NldeResult r = solve(problem, options);
@@ -188,6 +189,7 @@ TEST(NldeProblem, DefaultDomainFollowsTheExactSolution) {
   NldeProblem p;
   p.nu = 2.0;
   p.times = {8.0};
+  p.mode = SolveMode::physical;  // the domain in x
   const MeshSpec porous = resolve_mesh(p);
   EXPECT_EQ(porous.kind, MeshKind::uniform);
   // Front at t = 8: sigma(8)/sqrt(1 - q) with sigma = s_q 8^(1/3); margin 1.1.

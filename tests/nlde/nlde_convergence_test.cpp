@@ -31,7 +31,7 @@ TEST_P(ExactConvergence, SecondOrderInL1AgainstExactCellAverages) {
     p.times = {10.0};
     p.cells = n;
     p.half_line = true;
-    p.moment_bias = 0.0;  // the tail-mass domain suffices for the profile; keeps cells central
+    p.mode = SolveMode::physical;  // the second-order scheme in x (self-similar: its own test)
     SolverOptions o;
     o.rtol = 1e-11;  // time error ~1e-11 relative, far below the finest L1 error (~1e-5)
     const NldeResult r = solve(p, o);

@@ -26,6 +26,7 @@ NldeResult run(double q, double moment_bias) {
   p.half_line = true;
   p.mesh = MeshKind::sinh;  // resolves sigma(t0) and sigma(T) = 100^beta sigma(t0) alike
   p.moment_bias = moment_bias;
+  p.mode = SolveMode::physical;  // gamma from <x^2>(t) of a moving profile, not by construction
   SolverOptions o;
   o.rtol = 1e-10;  // time error ~1e-10, negligible against the ~1e-5 spatial error in <x^2>
   return solve(p, o);

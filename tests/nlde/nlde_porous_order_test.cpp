@@ -25,6 +25,7 @@ TEST_P(PorousOrder, MeasuredOrderLiesBetweenTheFrontBoundAndTwo) {
     p.times = {10.0};
     p.cells = n;
     p.half_line = true;
+    p.mode = SolveMode::physical;  // the moving front (self-similar, aligned: docs/nlde.md)
     SolverOptions o;
     o.rtol = 1e-10;
     const NldeResult r = solve(p, o);

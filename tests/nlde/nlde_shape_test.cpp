@@ -41,6 +41,8 @@ TEST(Shape, UnitVarianceProfileAtQThreeHalvesIsSeedEquation14) {
     p.times = {10.0};
     p.cells = cells;
     p.half_line = true;
+    p.mode = SolveMode::physical;
+    p.moment_bias = 1e-6;  // the unit-variance scaling needs <x^2>: the domain for it
     SolverOptions o;
     o.rtol = 1e-10;
     const NldeResult r = solve(p, o);
@@ -97,6 +99,7 @@ TEST_P(LateTimeShape, GaussianStartApproachesTheQGaussianOfQTwoMinusNu) {
   // two and then stays there (the distances above stop falling at ~5e-4 / ~5e-5).
   NldeProblem exact_start = p;
   exact_start.initial = InitialKind::exact;
+  exact_start.mode = SolveMode::physical;  // the same mesh and variables as the Gaussian start
   const NldeResult reference = solve(exact_start, o);
   ASSERT_EQ(reference.status, SolveStatus::success) << reference.message;
   const double floor =

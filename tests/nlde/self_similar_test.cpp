@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "nlde/barenblatt.hpp"
 #include "nlde/nlde_solve.hpp"
 #include "nlde/self_similar.hpp"
 
@@ -20,6 +21,10 @@ constexpr double kAtol = 1e-14;           // SolverOptions' default absolute tol
 // The semi-discrete scheme keeps P >= 0 exactly; the BDF steps may undershoot ahead of a
 // porous-medium front by about the absolute tolerance (measured <= 10 atol).
 constexpr double kUndershoot = 100 * kAtol;
+// L1 of rounding in cell averages of unit mass: ~500 ulps of 1 (the exact averages come from
+// differences of cdf values, each ~1e-16 relative, over up to 400 cells; measured 7e-15 to
+// 1.2e-14 for the exact steady state of FrontAlignedFaces).
+constexpr double kRoundingL1 = 500 * 2.2e-16;
 
 NldeResult run(
     double nu, int cells, InitialKind initial, double half_width = 0.0, bool nonnegative = false) {
@@ -30,7 +35,7 @@ NldeResult run(
   p.times = {1e2 * kT0, 1e4 * kT0, 1e8 * kT0};
   p.cells = cells;
   p.half_line = true;
-  p.self_similar = true;
+  p.mode = SolveMode::self_similar;
   p.initial = initial;
   p.half_width = half_width;
   SolverOptions o;
@@ -61,8 +66,10 @@ TEST_P(SelfSimilar, FollowsTheExactSolutionToOneHundredMillionT0) {
         nu, cells, r.outputs[0].error_l1, r.outputs[1].error_l1, r.outputs[2].error_l1,
         r.stats.steps);
     // Stationary: the error settles at the discrete steady state's distance to the exact one;
-    // from 1e4 to 1e8 t0 it changes by less than 1% of itself.
-    EXPECT_NEAR(r.outputs[2].error_l1, r.outputs[1].error_l1, 1e-2 * r.outputs[1].error_l1);
+    // from 1e4 to 1e8 t0 it changes by less than 1% of itself, or by rounding where that
+    // distance is itself rounding (nu = 2 on front-aligned faces, FrontAlignedFaces below).
+    EXPECT_NEAR(r.outputs[2].error_l1, r.outputs[1].error_l1,
+                1e-2 * r.outputs[1].error_l1 + kRoundingL1);
   }
   // Well balanced: the steady state is the exact profile at the centres, second order where
   // the profile is smooth (nu <= 1: ratio 4.0 measured; > 3.0 asserted, order > 1.58). For
@@ -83,7 +90,7 @@ TEST_P(SelfSimilar, GaussianStartRelaxesToTheExactProfile) {
   probe.times = {1e8 * kT0};
   probe.cells = 200;
   probe.half_line = true;
-  probe.self_similar = true;
+  probe.mode = SolveMode::self_similar;
   probe.initial = InitialKind::gaussian;
   const double L = resolve_mesh(probe).half_width;
   const NldeResult gauss = run(nu, 200, InitialKind::gaussian, L);
@@ -114,6 +121,43 @@ TEST_P(SelfSimilar, GaussianStartRelaxesToTheExactProfile) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Regimes, SelfSimilar, ::testing::Values(0.5, 1.0, 2.0, 3.0));
+
+// nu = 2: the exact profile is a parabola, P = (C - k xi^2)_+ with 2k = beta/2, and on a uniform
+// mesh its exact cell averages C - k (c_i^2 + h^2/12) give mu_i = 2 P_i + beta c_i^2/2 = const
+// on the positive cells. With a face on the front xi_f, the first empty cell has mu = beta c^2/2
+// > 2C, so the upwinded mobility there is its own P = 0 and no flux leaves: the exact cell
+// averages are a discrete steady state, and the error is rounding. Without the face on the front
+// the front cell is partly full and carries an O(h^2) error.
+TEST(SelfSimilar, FrontAlignedFacesMakeThePorousMediumSteadyStateExact) {
+  for (int cells : {50, 101}) {
+    for (bool half_line : {true, false}) {
+      NldeProblem p;
+      p.nu = 2.0;
+      p.times = {1e3};
+      p.cells = cells;
+      p.half_line = half_line;
+      p.mode = SolveMode::self_similar;
+      SolverOptions o;
+      o.rtol = 1e-9;  // as above: the steady state to rounding (rtol 1e-6 leaves ~5e-13)
+      const NldeResult aligned = solve(p, o);
+      p.align_front = false;
+      const NldeResult plain = solve(p, o);
+      ASSERT_EQ(aligned.status, SolveStatus::success) << aligned.message;
+      ASSERT_EQ(plain.status, SolveStatus::success) << plain.message;
+      const double xi_f = front(Barenblatt(2.0), 1.0);
+      std::printf(
+          "nu = 2, %d cells%s: L1 aligned %.3e (L = %.6g, front at %.6g), plain %.3e "
+          "(L = %.6g)\n",
+          cells, half_line ? " (half line)" : "", aligned.outputs.back().error_l1,
+          aligned.mesh.half_width, xi_f, plain.outputs.back().error_l1, plain.mesh.half_width);
+      EXPECT_LT(aligned.outputs.back().error_l1, kRoundingL1);
+      EXPECT_GT(plain.outputs.back().error_l1, 1e3 * kRoundingL1);
+      // The aligned half width moved by less than a cell from front_margin * xi_f.
+      const double h = (half_line ? 1.0 : 2.0) * plain.mesh.half_width / cells;
+      EXPECT_LT(std::abs(aligned.mesh.half_width - plain.mesh.half_width), h);
+    }
+  }
+}
 
 TEST(SelfSimilar, EquationHasUnitDiffusivityAndDriftBeta) {
   const MolEquation e = self_similar_equation(3.0);

@@ -49,6 +49,8 @@ GammaTable nlde_gamma_table(bool full) {
     // (a uniform mesh sized for t_last under-resolves t0 and biases gamma by ~3e-3).
     problem.half_line = true;
     problem.mesh = nlde::MeshKind::sinh;
+    problem.mode = nlde::SolveMode::physical;  // gamma from a moving profile
+    problem.moment_bias = 1e-6;  // the domain for <x^2> (nlde::NldeProblem::moment_bias)
     nlde::SolverOptions options;
     options.rtol = 1e-10;  // time error far below the ~1e-5 spatial error of <x^2>
     const nlde::NldeResult r = nlde::solve(problem, options);

@@ -28,7 +28,7 @@ nlde::NldeResult solve_half_line(double nu, int cells) {
   p.times = {10.0};
   p.cells = cells;
   p.half_line = true;
-  p.moment_bias = 0.0;  // the tail-mass domain, as in tests/nlde/nlde_convergence_test.cpp
+  p.mode = nlde::SolveMode::physical;  // the x-space scheme, as in nlde_convergence_test.cpp
   nlde::SolverOptions o;
   o.rtol = 1e-11;  // time error far below the finest L1 error (~1e-5)
   return nlde::solve(p, o);
