@@ -17,6 +17,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/version.
 add_executable(anomdiff
   main.cpp
   run_guarded.cpp
+  preflight.cpp
   atomic_output.cpp
   qgaussian_command.cpp
   nlde_command.cpp

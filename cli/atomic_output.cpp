@@ -2,18 +2,32 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <string>
 #include <system_error>
 
+#include "dem/atomic_file.hpp"
+
 namespace anomdiff::cli {
 
-AtomicOutput::AtomicOutput(std::filesystem::path target)
-    : target_(std::move(target)),
-      temporary_(target_.string() + ".tmp." + std::to_string(::getpid())) {
-  stream_.open(temporary_, std::ios::binary | std::ios::trunc);
+namespace {
+// The system's reason where there is one (std::ios_base::failure's what() appends it).
+[[noreturn]] void fail(const std::string& what, int error) {
+  if (error == 0) throw std::ios_base::failure(what, std::error_code(EIO, std::generic_category()));
+  throw std::ios_base::failure(what, std::error_code(error, std::generic_category()));
+}
+}  // namespace
+
+AtomicOutput::AtomicOutput(std::filesystem::path target) : target_(std::move(target)) {
+  const dem::OutputTarget t = dem::resolve_output(target_);
+  resolved_ = t.path;
+  if (!t.stream) temporary_ = resolved_.string() + ".tmp." + std::to_string(::getpid());
+  errno = 0;
+  stream_.open(t.stream ? resolved_ : temporary_, std::ios::binary | std::ios::trunc);
   if (!stream_) {
-    throw std::ios_base::failure("cannot write " + target_.string() + " (creating " +
-                                 temporary_.string() + " failed)");
+    fail("cannot write " + target_.string() +
+             (t.stream ? std::string() : " (creating " + temporary_.string() + " failed)"),
+         errno);
   }
   stream_.precision(17);
 }
@@ -21,16 +35,24 @@ AtomicOutput::AtomicOutput(std::filesystem::path target)
 AtomicOutput::~AtomicOutput() {
   if (!committed_) {
     stream_.close();
-    std::error_code ignored;
-    std::filesystem::remove(temporary_, ignored);
+    if (!temporary_.empty()) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary_, ignored);
+    }
   }
 }
 
 void AtomicOutput::commit() {
+  // A write that failed in operator<< left its errno (nothing since touched the stream).
+  if (!stream_) fail("writing " + target_.string() + " failed", errno);
+  errno = 0;
   stream_.flush();
-  if (!stream_) throw std::ios_base::failure("writing " + temporary_.string() + " failed");
+  if (!stream_) fail("writing " + target_.string() + " failed", errno);
   stream_.close();
-  std::filesystem::rename(temporary_, target_);  // throws filesystem_error naming both paths
+  if (!stream_) fail("writing " + target_.string() + " failed", errno);
+  if (!temporary_.empty()) {
+    std::filesystem::rename(temporary_, resolved_);  // throws filesystem_error naming both
+  }
   committed_ = true;
 }
 

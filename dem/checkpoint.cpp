@@ -16,8 +16,9 @@ namespace {
 
 constexpr char kMagic[8] = {'A', 'N', 'D', 'M', 'C', 'K', 'P', 'T'};
 // 2: exit ids, exits.csv, sample displacements, pile rows; 3: reinsertion on the free surface
-// (grains in flight, landing speed), surface.csv and its extremes.
-constexpr std::uint32_t kVersion = 4;
+// (grains in flight, landing speed), surface.csv and its extremes; 4: the follow-time tracks;
+// 5: the checksum of each output stream (a resume verifies what it continues).
+constexpr std::uint32_t kVersion = 5;
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -125,6 +126,7 @@ std::string serialize(const Checkpoint& c) {
   w.put_vector(o.field_sum_vy);
   w.put_vector(o.field_count);
   w.put_vector(o.file_sizes);
+  w.put_vector(o.file_hashes);
   w.put(o.exits_written);
   w.put_vector(o.prev_x);
   w.put_vector(o.prev_y);
@@ -170,12 +172,12 @@ std::optional<Checkpoint> deserialize(const std::string& bytes) {
       r.get_vector(s.walls.group) && r.get_vector(s.exit_times) && r.get_vector(s.exit_ids) &&
       r.get(o.window_x0) && r.get(o.window_y0) && r.get(o.field_nx) && r.get(o.field_ny) &&
       r.get(o.field_y_top) && r.get_vector(o.field_sum_vy) && r.get_vector(o.field_count) &&
-      r.get_vector(o.file_sizes) && r.get(o.exits_written) && r.get_vector(o.prev_x) &&
-      r.get_vector(o.prev_y) && r.get_vector(o.prev_id) && r.get_vector(o.follow_id) &&
-      r.get_vector(o.follow_seen) && r.get(o.disp_sum_all) && r.get(o.disp_sum_stationary) &&
-      r.get(o.disp_pairs_all) && r.get(o.disp_pairs_stationary) && r.get(o.surface) &&
-      r.get_string(c.energy_rows) && r.get(c.wall_seconds) && r.get(c.discharge_wall_steps) &&
-      r.get(c.discharge_wall_seconds);
+      r.get_vector(o.file_sizes) && r.get_vector(o.file_hashes) && r.get(o.exits_written) &&
+      r.get_vector(o.prev_x) && r.get_vector(o.prev_y) && r.get_vector(o.prev_id) &&
+      r.get_vector(o.follow_id) && r.get_vector(o.follow_seen) && r.get(o.disp_sum_all) &&
+      r.get(o.disp_sum_stationary) && r.get(o.disp_pairs_all) && r.get(o.disp_pairs_stationary) &&
+      r.get(o.surface) && r.get_string(c.energy_rows) && r.get(c.wall_seconds) &&
+      r.get(c.discharge_wall_steps) && r.get(c.discharge_wall_seconds);
   if (!ok) return std::nullopt;
   s.settled = settled != 0;
   return c;
@@ -192,15 +194,20 @@ std::optional<Checkpoint> read_checkpoint_file(const std::filesystem::path& file
   return deserialize(bytes);
 }
 
-Checkpoint read_checkpoint(const std::filesystem::path& dir) {
+std::vector<std::pair<std::string, Checkpoint>> read_checkpoints(const std::filesystem::path& dir) {
+  std::vector<std::pair<std::string, Checkpoint>> found;
   for (const char* name : {"checkpoint.bin", "checkpoint.prev.bin"}) {
-    std::ifstream in(dir / name, std::ios::binary);
-    if (!in) continue;
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (auto c = deserialize(bytes)) return *std::move(c);
+    if (auto c = read_checkpoint_file(dir / name)) found.emplace_back(name, *std::move(c));
   }
-  throw std::invalid_argument("--resume " + dir.string() +
-                              ": no valid checkpoint (checkpoint.bin or checkpoint.prev.bin)");
+  if (found.empty()) {
+    throw std::invalid_argument("--resume " + dir.string() +
+                                ": no valid checkpoint (checkpoint.bin or checkpoint.prev.bin)");
+  }
+  return found;
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& dir) {
+  return std::move(read_checkpoints(dir).front().second);
 }
 
 }  // namespace anomdiff::dem

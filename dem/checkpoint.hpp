@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "dem/silo_outputs.hpp"
 #include "dem/simulation.hpp"
@@ -35,5 +37,9 @@ void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& c);
 // The newest valid checkpoint in dir (checkpoint.bin, else checkpoint.prev.bin); throws
 // std::invalid_argument naming the directory if there is none.
 [[nodiscard]] Checkpoint read_checkpoint(const std::filesystem::path& dir);
+// Every valid checkpoint in dir, newest first (checkpoint.bin, checkpoint.prev.bin), each with
+// its file name; throws std::invalid_argument naming the directory if there is none.
+[[nodiscard]] std::vector<std::pair<std::string, Checkpoint>> read_checkpoints(
+    const std::filesystem::path& dir);
 
 }  // namespace anomdiff::dem

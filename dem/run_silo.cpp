@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <utility>
 #include <vector>
 
 #include "dem/atomic_file.hpp"
@@ -165,6 +167,48 @@ nlohmann::json summary_settings(const nlohmann::json& config_json) {
   return s;
 }
 
+// The streams a resume continues must be what the checkpoint wrote (SiloOutputs::resume
+// verifies length and checksum). The newest checkpoint whose streams match is used: a stream
+// cut back after checkpoint.bin may still hold all that checkpoint.prev.bin wrote.
+Checkpoint resume_outputs(const std::filesystem::path& dir,
+                          const nlohmann::json& config_json,
+                          const std::string& config_text,
+                          SiloOutputs& outputs,
+                          bool quiet) {
+  std::vector<std::pair<std::string, Checkpoint>> found = read_checkpoints(dir);
+  if (found.front().second.config_json != config_text) {
+    const nlohmann::json old = nlohmann::json::parse(found.front().second.config_json);
+    throw std::invalid_argument("--resume " + dir.string() + ": settings differ from the run's:" +
+                                describe_difference(old, config_json));
+  }
+  std::string first_reason;
+  for (auto& [name, c] : found) {
+    if (c.config_json != config_text) continue;
+    try {
+      outputs.resume(c.outputs);
+    } catch (const std::invalid_argument& e) {
+      if (first_reason.empty()) first_reason = e.what();
+      continue;
+    }
+    if (!quiet && name != found.front().first) {
+      std::fprintf(stderr, "silo: warning: %s; resumed from %s instead\n", first_reason.c_str(),
+                   name.c_str());
+    }
+    return std::move(c);
+  }
+  throw std::invalid_argument(first_reason);
+}
+
+// What a fresh run writes before its first checkpoint: config.json and the .part streams.
+void remove_unstarted_run(const std::filesystem::path& dir) {
+  std::error_code ignored;
+  std::filesystem::remove(dir / "config.json", ignored);
+  std::filesystem::remove(dir / "checkpoint.bin.tmp", ignored);
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ignored)) {
+    if (entry.path().extension() == ".part") std::filesystem::remove(entry.path(), ignored);
+  }
+}
+
 }  // namespace
 
 FlowRate flow_rate(const std::vector<double>& exit_times, double t0, double t1, int blocks) {
@@ -212,14 +256,8 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
       if (!quiet) std::fprintf(stderr, "silo: %s is already complete\n", dir.c_str());
       return done;
     }
-    ck = read_checkpoint(dir);
-    if (ck.config_json != config_text) {
-      const nlohmann::json old = nlohmann::json::parse(ck.config_json);
-      throw std::invalid_argument("--resume " + dir.string() + ": settings differ from the run's:" +
-                                  describe_difference(old, config_json));
-    }
+    ck = resume_outputs(dir, config_json, config_text, outputs, quiet);
     sim.restore(ck.simulation);
-    outputs.resume(ck.outputs);
     if (!quiet) {
       std::fprintf(stderr, "silo: resumed %s at t = %.4f tau\n", dir.c_str(), sim.time());
     }
@@ -232,22 +270,33 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
     Checkpoint pile;
     if (!options.from_pile.empty()) pile = read_pile(options.from_pile, config);  // or throws
     std::filesystem::create_directories(dir);
-    write_file_atomically(dir / "config.json", config_text);
-    outputs.start();
-    ck.config_json = config_text;
-    if (options.from_pile.empty()) {
-      outputs.observe(sim);  // t = 0 of the kinetic-energy series
-    } else {
-      // Exactly where a run that prepared the pile itself stands after its settling step,
-      // before that step's observe(): its earlier energy rows, its state, the opening.
-      outputs.append_energy_rows(pile.energy_rows);
-      sim.restore(pile.simulation);
-      sim.open_outlet();
-      outputs.observe(sim);
-      if (!quiet) {
-        std::fprintf(stderr, "silo: opened the pile %s (prepared for %.2f tau)\n",
-                     options.from_pile.c_str(), sim.open_time());
+    // Until its first checkpoint exists the directory holds no run that --resume could
+    // continue: a failure before then (a full disk) removes what was written, so that --out
+    // can use the directory again (issue 14, item 11).
+    try {
+      write_file_atomically(dir / "config.json", config_text);
+      outputs.start();
+      ck.config_json = config_text;
+      if (options.from_pile.empty()) {
+        outputs.observe(sim);  // t = 0 of the kinetic-energy series
+      } else {
+        // Exactly where a run that prepared the pile itself stands after its settling step,
+        // before that step's observe(): its earlier energy rows, its state, the opening.
+        outputs.append_energy_rows(pile.energy_rows);
+        sim.restore(pile.simulation);
+        sim.open_outlet();
+        outputs.observe(sim);
+        if (!quiet) {
+          std::fprintf(stderr, "silo: opened the pile %s (prepared for %.2f tau)\n",
+                       options.from_pile.c_str(), sim.open_time());
+        }
       }
+      ck.simulation = sim.state();
+      ck.outputs = outputs.checkpoint_state();
+      write_checkpoint(dir, ck);  // from here on the run is resumable
+    } catch (...) {
+      remove_unstarted_run(dir);
+      throw;
     }
   }
 

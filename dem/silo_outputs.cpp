@@ -1,5 +1,7 @@
 #include "dem/silo_outputs.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <ios>
+#include <stdexcept>
 #include <system_error>
 
 #include "dem/free_surface.hpp"
@@ -29,9 +32,45 @@ const char* const kNames[kStreams] = {"trajectories.csv",   "trajectories.lammps
                                       "exits.csv",          "surface.csv"};
 constexpr double kPackingMargin = 5.0;  // [d] the bulk is this far from walls, floor and surface
 
-[[noreturn]] void io_fail(const std::filesystem::path& p, const char* what) {
-  throw std::ios_base::failure(std::string(what) + " '" + p.string() + "': " + std::strerror(errno),
-                               std::error_code(errno, std::generic_category()));
+// std::ios_base::failure's what() appends the error code's text: the system's reason.
+[[noreturn]] void io_fail(const std::filesystem::path& p, const char* what, int error = errno) {
+  throw std::ios_base::failure(std::string(what) + " '" + p.string() + "'",
+                               std::error_code(error, std::generic_category()));
+}
+
+// stdio keeps only a flag, not the errno, of a write that failed before.
+[[noreturn]] void earlier_write_failed(const std::filesystem::path& p) {
+  throw std::ios_base::failure("cannot write '" + p.string() +
+                               "': a write to it failed (a full disk or a file size limit)");
+}
+
+constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis
+constexpr std::uint64_t kFnvPrime = 0x100000001b3ULL;
+constexpr std::size_t kHashChunk = std::size_t{1} << 20;  // [bytes] read at a time
+
+// Extends the FNV-1a checksum h by bytes [from, to) of the file at p (already flushed).
+std::uint64_t extend_checksum(const std::filesystem::path& p, long from, long to, std::uint64_t h) {
+  if (to <= from) return h;
+  const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) io_fail(p, "cannot read");
+  std::vector<unsigned char> buf(std::min<std::size_t>(kHashChunk, to - from));
+  long at = from;
+  while (at < to) {
+    const ssize_t n = ::pread(fd, buf.data(), std::min<std::size_t>(buf.size(), to - at), at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : EIO;
+      ::close(fd);
+      io_fail(p, "cannot read", error);
+    }
+    for (ssize_t k = 0; k < n; ++k) {
+      h ^= buf[k];
+      h *= kFnvPrime;
+    }
+    at += n;
+  }
+  ::close(fd);
+  return h;
 }
 
 }  // namespace
@@ -51,11 +90,15 @@ SiloOutputs::~SiloOutputs() {
   }
 }
 
+std::filesystem::path SiloOutputs::part_path(int stream) const {
+  return dir_ / (names_[stream] + ".part");
+}
+
 void SiloOutputs::open_all(const char* mode) {
   files_.assign(kStreams, nullptr);
   for (int k = 0; k < kStreams; ++k) {
     if (k == kDump && !config_.output.lammps_dump) continue;
-    const std::filesystem::path p = dir_ / (names_[k] + ".part");
+    const std::filesystem::path p = part_path(k);
     files_[k] = std::fopen(p.c_str(), mode);
     if (!files_[k]) io_fail(p, "cannot open");
     std::fseek(files_[k], 0, SEEK_END);  // append mode's initial position is unspecified
@@ -63,6 +106,8 @@ void SiloOutputs::open_all(const char* mode) {
 }
 
 void SiloOutputs::start() {
+  hash_.assign(kStreams, kFnvOffset);
+  hashed_.assign(kStreams, 0);
   open_all("wb");
   std::fputs("id,t,x,y\n", files_[kCsv]);
   std::fputs("t,phase,ke_per_grain\n", files_[kEnergy]);
@@ -84,12 +129,44 @@ std::string SiloOutputs::energy_row(const SiloSimulation& sim, long energy_steps
   return row;
 }
 
-void SiloOutputs::resume(const State& s) {
-  state_ = s;
+std::string SiloOutputs::verify_streams(const State& s) const {
+  if (s.file_sizes.size() != kStreams || s.file_hashes.size() != kStreams) {
+    return "the checkpoint records " + std::to_string(s.file_sizes.size()) + " streams, not " +
+           std::to_string(kStreams);
+  }
   for (int k = 0; k < kStreams; ++k) {
     if (k == kDump && !config_.output.lammps_dump) continue;
-    const std::filesystem::path p = dir_ / (names_[k] + ".part");
-    if (::truncate(p.c_str(), s.file_sizes.at(k)) != 0) io_fail(p, "cannot truncate");
+    const std::filesystem::path p = part_path(k);
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0) io_fail(p, "cannot read");
+    const long want = s.file_sizes[k];
+    if (want < 0 || st.st_size < want) {
+      return p.string() + " holds " + std::to_string(st.st_size) + " bytes, the checkpoint wrote " +
+             std::to_string(want) +
+             ": the stream was cut short after the checkpoint and cannot be continued";
+    }
+    if (extend_checksum(p, 0, want, kFnvOffset) != s.file_hashes[k]) {
+      return p.string() + ": its first " + std::to_string(want) +
+             " bytes differ from what the checkpoint wrote (checksum): the stream was changed "
+             "and cannot be continued";
+    }
+  }
+  return {};
+}
+
+void SiloOutputs::resume(const State& s) {
+  if (const std::string why = verify_streams(s); !why.empty()) {
+    throw std::invalid_argument("--resume " + dir_.string() + ": " + why);
+  }
+  state_ = s;
+  hash_.assign(kStreams, kFnvOffset);
+  hashed_.assign(kStreams, 0);
+  for (int k = 0; k < kStreams; ++k) {
+    if (k == kDump && !config_.output.lammps_dump) continue;
+    const std::filesystem::path p = part_path(k);
+    if (::truncate(p.c_str(), s.file_sizes[k]) != 0) io_fail(p, "cannot truncate");
+    hash_[k] = s.file_hashes[k];
+    hashed_[k] = s.file_sizes[k];
   }
   open_all("ab");
 }
@@ -291,11 +368,20 @@ void SiloOutputs::write_field_window(long window, double t0, double t1) {
 
 SiloOutputs::State SiloOutputs::checkpoint_state() {
   state_.file_sizes.assign(kStreams, 0);
+  state_.file_hashes.assign(kStreams, kFnvOffset);
   for (int k = 0; k < kStreams; ++k) {
     if (!files_[k]) continue;
-    if (std::fflush(files_[k]) != 0) io_fail(dir_ / names_[k], "cannot write");
-    state_.file_sizes[k] = std::ftell(files_[k]);
-    ::fsync(::fileno(files_[k]));
+    // A failed write (a full disk) sets the error flag and may drop its bytes: a checkpoint
+    // of that stream would record a hole.
+    if (std::ferror(files_[k])) earlier_write_failed(part_path(k));
+    if (std::fflush(files_[k]) != 0) io_fail(part_path(k), "cannot write");
+    const long size = std::ftell(files_[k]);
+    if (size < 0) io_fail(part_path(k), "cannot write");
+    hash_[k] = extend_checksum(part_path(k), hashed_[k], size, hash_[k]);
+    hashed_[k] = size;
+    if (::fsync(::fileno(files_[k])) != 0) io_fail(part_path(k), "cannot flush");
+    state_.file_sizes[k] = size;
+    state_.file_hashes[k] = hash_[k];
   }
   return state_;
 }
@@ -303,12 +389,14 @@ SiloOutputs::State SiloOutputs::checkpoint_state() {
 void SiloOutputs::finish() {
   for (int k = 0; k < kStreams; ++k) {
     if (!files_[k]) continue;
-    if (std::fclose(files_[k]) != 0) {
+    const bool failed = std::ferror(files_[k]) != 0;  // fclose would not report an old failure
+    if (std::fclose(files_[k]) != 0 || failed) {
       files_[k] = nullptr;
-      io_fail(dir_ / names_[k], "cannot write");
+      if (failed) earlier_write_failed(part_path(k));
+      io_fail(part_path(k), "cannot write");
     }
     files_[k] = nullptr;
-    const std::filesystem::path part = dir_ / (names_[k] + ".part");
+    const std::filesystem::path part = part_path(k);
     std::filesystem::rename(part, dir_ / names_[k]);
   }
 }

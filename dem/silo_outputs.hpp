@@ -1,7 +1,9 @@
 // Streaming outputs of a silo run (formats in docs/dem_output_format.md). Every file is written
 // as "<name>.part" while the run goes on and renamed to <name> when the run completes. A
-// checkpoint records each file's length; a resumed run truncates the files back to those
-// lengths and appends, which makes the finished files byte-identical to an uninterrupted run's.
+// checkpoint records each file's length and the FNV-1a checksum of those bytes; a resumed run
+// first verifies both (verify_streams: a stream cut shorter or changed is refused, never padded
+// or continued), then truncates the files back to those lengths and appends, which makes the
+// finished files byte-identical to an uninterrupted run's.
 //
 //   trajectories.csv       id,t,x,y of the grains inside the window, every sample_dt, and of
 //                          the grains followed for follow_time after they left it
@@ -55,7 +57,9 @@ class SiloOutputs {
     std::vector<double> field_sum_vy;
     std::vector<long> field_count;
     std::vector<long> file_sizes;  // one per stream, in open order
-    long exits_written = 0;        // rows in exits.csv
+    // FNV-1a 64 of each stream's first file_sizes[k] bytes.
+    std::vector<std::uint64_t> file_hashes;
+    long exits_written = 0;  // rows in exits.csv
     // Previous sample, per particle slot (id -1: not in the window then), and the sums of
     // |r(t + sample_dt) - r(t)| over grains in the window at both samples: all samples, and
     // the stationary part.
@@ -77,7 +81,12 @@ class SiloOutputs {
 
   // Fresh run: creates (truncates) the .part files and writes the headers.
   void start();
-  // Resume: truncates the .part files to s.file_sizes and reopens them for appending.
+  // "" when every .part file holds at least s.file_sizes bytes whose checksum is
+  // s.file_hashes; otherwise why not, naming the file. Throws std::ios_base::failure when a
+  // .part file cannot be read (deleted: exit 4).
+  [[nodiscard]] std::string verify_streams(const State& s) const;
+  // Resume: verifies the streams (throws std::invalid_argument with verify_streams' reason),
+  // truncates the .part files to s.file_sizes and reopens them for appending.
   void resume(const State& s);
   // Called after every step.
   void observe(const SiloSimulation& sim);
@@ -85,7 +94,8 @@ class SiloOutputs {
   void append_energy_rows(const std::string& rows);
   // The kinetic_energy.csv row that observe() writes now, or "" (shared with dem/pile.cpp).
   [[nodiscard]] static std::string energy_row(const SiloSimulation& sim, long energy_steps);
-  // Flushes the streams; the returned state has their current lengths.
+  // Flushes the streams; the returned state has their current lengths and checksums. Throws
+  // std::ios_base::failure if any write to a stream failed since it was opened (a full disk).
   [[nodiscard]] State checkpoint_state();
   // Flushes, closes and renames every .part file to its final name.
   void finish();
@@ -94,6 +104,7 @@ class SiloOutputs {
 
  private:
   void open_all(const char* mode);
+  [[nodiscard]] std::filesystem::path part_path(int stream) const;
   void sample_trajectories(const SiloSimulation& sim);
   void measure_displacements(const SiloSimulation& sim);
   void write_exits(const SiloSimulation& sim);
@@ -107,6 +118,10 @@ class SiloOutputs {
   State state_;
   std::vector<std::string> names_;
   std::vector<std::FILE*> files_;
+  // Running checksum of each stream and how many of its bytes it covers: a checkpoint reads
+  // only what was written since the last one.
+  std::vector<std::uint64_t> hash_;
+  std::vector<long> hashed_;
   long sample_steps_ = 1, energy_steps_ = 1, window_steps_ = 1;
   std::vector<int> in_window_;  // reused buffers: no allocation per sample after warm-up
   std::vector<int> written_;    // in_window_ and the grains followed beyond it

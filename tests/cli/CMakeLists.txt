@@ -48,7 +48,7 @@ anomdiff_cli_test(nlde_bad_times 2 nlde --t 5 --times 3,2)
 anomdiff_cli_test(nlde_profile_negative 2 nlde --profile ${_nlde_data}/profile_negative.txt)
 anomdiff_cli_test(nlde_profile_nan 2 nlde --profile ${_nlde_data}/profile_nan.txt)
 anomdiff_cli_test(nlde_profile_not_increasing 2 nlde --profile ${_nlde_data}/profile_not_increasing.txt)
-anomdiff_cli_test(nlde_profile_missing 2 nlde --profile ${_nlde_data}/no_such_file.txt)
+anomdiff_cli_test(nlde_profile_missing 4 nlde --profile ${_nlde_data}/no_such_file.txt)
 anomdiff_cli_test(nlde_unwritable_csv 4 nlde --csv /nonexistent-dir/out.csv)
 
 # anomdiff validate --campaign on a directory without the silo runs of claims 6-14 (empty, or

@@ -12,6 +12,8 @@ anomdiff_test_suite(dem
     pair_kernel_test.cpp
     flow_intermittency_test.cpp
     pile_test.cpp
+    silo_outputs_resume_test.cpp
+    atomic_file_test.cpp
   DEPENDS anomdiff::dem anomdiff::validation OpenMP::OpenMP_CXX)
 
 # Checkpoint/restart through the CLI, with kill -9 of a real process (bash + coreutils).
@@ -34,3 +36,8 @@ add_test(NAME dem.lammps_whole_run
 $<TARGET_FILE:dem_silo_compare> ${PROJECT_SOURCE_DIR}/bench/peers $work 5000 40 1 3.8,11,16 \
 --lammps-from-pile")
 set_tests_properties(dem.lammps_whole_run PROPERTIES LABELS long TIMEOUT 5400)
+
+# A full disk (a file size limit) before and after the first checkpoint, and a cut stream.
+add_test(NAME dem.disk_full_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh $<TARGET_FILE:anomdiff>)
+set_tests_properties(dem.disk_full_resume PROPERTIES LABELS unit TIMEOUT 300)
