@@ -129,7 +129,13 @@ std::vector<double> absolute_tolerances(const Setup& s,
   constexpr double kFloor = 1e-300;
   if (problem.nu >= 1.0) return atol;
   if (options.accuracy > 0.0) {
-    // Relative in the tails from the initial data themselves (no exact solution needed).
+    // The absolute atol already bounds the L1 of atol-size errors by accuracy/10 (L1
+    // contraction: the equation does not amplify them). For source-type data the tails are
+    // algebraic at every time and are integrated relative to their size (from the initial
+    // data themselves, as solve() does from the exact solution without accuracy); other data
+    // (a Gaussian's 1e-300 tails) would demand a relative accuracy on values that fast
+    // diffusion is about to overwrite (CVODE then fails with h ~ 1e-73).
+    if (problem.initial != InitialKind::exact) return atol;
     for (int i = 0; i < grid.cells(); ++i) {
       if (p0[i] > 0.0) atol[i] = std::max(kFloor, std::min(options.atol, options.rtol * p0[i]));
     }
@@ -269,12 +275,51 @@ bool failed(const Level& level, NldeResult& result) {
   return true;
 }
 
+// The powers of the cell size that the extrapolation removes, in order: nu <= 1, the h^2 of
+// the scheme (-> fourth order); nu > 1, also the front's h^(1 + 1/(nu-1)) (nu = 2: the same
+// power, one step), smaller first.
+std::vector<double> extrapolation_powers(double nu) {
+  if (nu <= 1.0) return {2.0};
+  const double front = 1.0 + 1.0 / (nu - 1.0);
+  if (std::abs(front - 2.0) < 0.05) return {2.0};
+  return {std::min(front, 2.0), std::max(front, 2.0)};
+}
+
+// The profiles extrapolated from levels j-m .. j (m = powers.size()) by repeated Richardson
+// steps (a Neville table), on mesh j-m, at every output time.
+std::vector<std::vector<double>> extrapolate_levels(const std::map<int, Level>& levels,
+                                                    int j,
+                                                    const std::vector<double>& powers) {
+  const int m = static_cast<int>(powers.size());
+  std::size_t outputs = levels.at(j).solution.profiles.size();
+  for (int l = j - m; l < j; ++l) {
+    outputs = std::min(outputs, levels.at(l).solution.profiles.size());
+  }
+  std::vector<std::vector<double>> result;
+  for (std::size_t t = 0; t < outputs; ++t) {
+    // column[i]: level j-m+i's profile, then extrapolated in place, each step one mesh coarser.
+    std::vector<std::vector<double>> column;
+    for (int l = j - m; l <= j; ++l) column.push_back(levels.at(l).solution.profiles[t]);
+    for (int step = 0; step < m; ++step) {
+      for (int i = m; i > step; --i) {
+        const Grid& fine = levels.at(j - m + i - step).grid;  // the mesh column[i] lives on
+        column[i] = richardson_extrapolate(column[i - 1], restrict_to_coarse(fine, column[i]),
+                                           powers[step]);
+      }
+    }
+    result.push_back(std::move(column[m]));
+  }
+  return result;
+}
+
 // The controller of the header comment (options.accuracy > 0).
 void solve_to_accuracy(NldeResult& result, Setup& s, const SolverOptions& options) {
   const NldeProblem& problem = *s.problem;
   const double eps = options.accuracy;
-  const bool extrapolate = problem.nu <= 1.0;
-  result.order = extrapolate ? 4 : 2;
+  const std::vector<double> powers = extrapolation_powers(problem.nu);
+  const int m = static_cast<int>(powers.size());
+  result.order = problem.nu <= 1.0 ? 4 : 2;
+  result.extrapolation_powers = powers;
   NldeProblem base = problem;
   base.cells = problem.half_line ? 16 : 32;
   if (problem.nu <= 1.0) base.tail_fraction = 1e-2 * eps;
@@ -285,6 +330,11 @@ void solve_to_accuracy(NldeResult& result, Setup& s, const SolverOptions& option
   opts.atol = 0.1 * eps / length;
   opts.atol_vector.clear();
   result.rtol = opts.rtol;
+  // The rate at which the extrapolated error falls per level: 16 for fourth order; with a front,
+  // the front's power (measured 2^1.45 for nu = 3), at most 4 (a slower assumed rate makes the
+  // estimate larger, i.e. safer).
+  const double rate =
+      problem.nu <= 1.0 ? 16.0 : std::exp2(std::min(2.0, 1.0 + 1.0 / (problem.nu - 1.0)));
 
   std::map<int, Level> levels;
   auto level = [&](int k) -> const Level& {
@@ -299,64 +349,46 @@ void solve_to_accuracy(NldeResult& result, Setup& s, const SolverOptions& option
     }
     return it->second;
   };
-  // The last-time profile of level k (extrapolated from k-1, k when order 4) on mesh k-1 or k.
-  auto last = [](const Level& l) -> const std::vector<double>& {
-    return l.solution.profiles.back();
-  };
-  const double p_nominal = extrapolate ? 4.0 : std::min(2.0, 1.0 + 1.0 / (problem.nu - 1.0));
-  int k = 2;
-  double estimate = std::numeric_limits<double>::infinity();
+  int k = m + 1;
   for (;;) {
-    const Level& l2 = level(k - 2);
-    const Level& l1 = level(k - 1);
-    const Level& l0 = level(k);
-    for (const Level* l : {&l2, &l1, &l0}) {
-      if (failed(*l, result)) {
-        fill_outputs(result, s, l->grid, l->p0, l->solution.profiles);
+    for (int l = k - m - 1; l <= k; ++l) {
+      const Level& lv = level(l);
+      if (failed(lv, result)) {
+        fill_outputs(result, s, lv.grid, lv.p0, lv.solution.profiles);
         return;
       }
     }
-    double rate = 0.0;
-    if (extrapolate) {
-      const std::vector<double> r1 = richardson_extrapolate(
-          last(l2), restrict_to_coarse(l1.grid, last(l1)), 2.0);  // on mesh k-2
-      const std::vector<double> r0 = richardson_extrapolate(
-          last(l1), restrict_to_coarse(l0.grid, last(l0)), 2.0);  // on mesh k-1
-      estimate = l1_distance(l2.grid, restrict_to_coarse(l1.grid, r0), r1) / 15.0;
-      rate = 16.0;
-      result.error_estimate_basis = "|R_k - R_(k-1)|/15: the extrapolated solutions of meshes " +
-                                    std::to_string(l2.grid.cells()) + "/" +
-                                    std::to_string(l1.grid.cells()) + " and " +
-                                    std::to_string(l1.grid.cells()) + "/" +
-                                    std::to_string(l0.grid.cells()) + " (fourth order)";
+    // E_k on mesh k-m and E_(k-1) on mesh k-1-m, compared at the last time on the coarser.
+    const std::vector<std::vector<double>> now = extrapolate_levels(levels, k, powers);
+    const std::vector<std::vector<double>> before = extrapolate_levels(levels, k - 1, powers);
+    const Level& home = levels.at(k - m);
+    const Level& coarser = levels.at(k - m - 1);
+    const double estimate =
+        l1_distance(coarser.grid, restrict_to_coarse(home.grid, now.back()), before.back()) /
+        (rate - 1.0);
+    char powers_text[64];
+    if (m > 1) {
+      std::snprintf(powers_text, sizeof powers_text, "%g, %g", powers[0], powers[1]);
     } else {
-      const double d1 = l1_distance(l2.grid, restrict_to_coarse(l1.grid, last(l1)), last(l2));
-      const double d0 = l1_distance(l1.grid, restrict_to_coarse(l0.grid, last(l0)), last(l1));
-      const double observed = d0 > 0.0 && d1 > 0.0 ? std::log2(d1 / d0) : p_nominal;
-      const double p = std::clamp(observed, 1.0, p_nominal);
-      rate = std::exp2(p);
-      estimate = d0 / (rate - 1.0);
-      char basis[200];
-      std::snprintf(basis, sizeof basis,
-                    "|P_k - P_(k-1)|/(2^p - 1), meshes %d and %d, p = %.2f (observed %.2f, "
-                    "clamped to [1, %.2f])",
-                    l1.grid.cells(), l0.grid.cells(), p, observed, p_nominal);
-      result.error_estimate_basis = basis;
+      std::snprintf(powers_text, sizeof powers_text, "%g", powers[0]);
     }
+    char basis[240];
+    std::snprintf(basis, sizeof basis,
+                  "|E_k - E_(k-1)|/(%.3g - 1): extrapolated (powers of h: %s) from meshes %d..%d "
+                  "and %d..%d",
+                  rate, powers_text, coarser.grid.cells(), levels.at(k - 1).grid.cells(),
+                  home.grid.cells(), levels.at(k).grid.cells());
+    result.error_estimate_basis = basis;
     result.error_estimate = estimate;
-    if (estimate <= eps || (l0.grid.cells() * 2 > options.max_cells)) {
-      const Level& home = extrapolate ? l1 : l0;
+    if (estimate <= eps || levels.at(k).grid.cells() * 2 > options.max_cells) {
       result.mesh = home.spec;
-      if (extrapolate) {
-        fill_outputs(result, s, l1.grid, l1.p0, extrapolated(l1, l0));
-      } else {
-        fill_outputs(result, s, l0.grid, l0.p0, l0.solution.profiles);
-      }
+      fill_outputs(result, s, home.grid, home.p0, now);
       if (estimate > eps) {
         char message[200];
         std::snprintf(message, sizeof message,
-                      "accuracy %.3g not reached within max_cells = %d: estimate %.3g on %d cells",
-                      eps, options.max_cells, estimate, l0.grid.cells());
+                      "accuracy %.3g not reached within max_cells = %d: estimate %.3g (finest "
+                      "mesh %d cells)",
+                      eps, options.max_cells, estimate, levels.at(k).grid.cells());
         result.status = SolveStatus::failure;
         result.message = message;
       } else {
@@ -413,6 +445,7 @@ NldeResult solve(const NldeProblem& problem, const SolverOptions& options) {
     result.status = coarse.solution.status;
     result.message = coarse.solution.message;
     if (problem.order == 4 && !failed(coarse, result)) {
+      result.extrapolation_powers = {2.0};
       MeshSpec fine_spec = result.mesh;
       fine_spec.cells *= 2;
       const Level fine = run_level(s, fine_spec, options);

@@ -9,20 +9,21 @@
 //    an upper bound for the extrapolated one's (which is O(N^-4)).
 //  * options.accuracy = EPS > 0: the accuracy controller. It solves nested meshes
 //    n_k = n_0 2^k (n_0 = 16 on a half line, 32 on the full line), in the mode of
-//    problem.mode, with
-//      - order 4 for nu <= 1 (R_k from meshes k-1, k), estimate_k = |R_k - R_(k-1)|/15 (the
-//        extrapolated error falls 16x per level), returned on mesh k-1;
-//      - order 2 for nu > 1 (the finest mesh k), estimate_k = |P_k - P_(k-1)|/(2^p - 1) with p
-//        the order observed on meshes k-2..k, clamped to [1, min(2, 1 + 1/(nu-1))] (the front's
-//        limit, docs/nlde.md);
-//    each L1 distance taken on the coarser mesh at the last time. It stops at the first level
-//    with estimate <= EPS; from the estimate at level 2 it jumps to the level that the rate
-//    predicts (the estimate needs levels j-2..j only). Time tolerances follow EPS: rtol =
-//    EPS/10 and atol = EPS/(20 L) (atol-size noise over the whole domain [-L, L] adds at most
-//    EPS/10 to the L1), for nu < 1 also at most rtol times the initial data in each cell (the
-//    tails relative); for nu <= 1 the domain leaves out at most EPS/100 of the mass.
-//    A controller that reaches max_cells without the estimate below EPS returns status failure
-//    with the best profile and its estimate.
+//    problem.mode, and extrapolates the profiles of levels k-m..k onto mesh k-m by m Richardson
+//    steps (a Neville table), E_k, removing the powers of h
+//      - nu <= 1: h^2 (m = 1): fourth order;
+//      - nu > 1: h^2 and the front's h^(1 + 1/(nu-1)) (m = 2; one step at nu = 2). On
+//        front-aligned faces the front sits on a face of every level, so its error expands in
+//        powers of h too; for nu = 3 the two steps cut the L1 error at 32 cells from 8e-4 to
+//        1e-7, though the order stays ~1.45 (docs/nlde.md).
+//    estimate_k = |E_k - E_(k-1)|/(rate - 1), at the last time on the coarser mesh, with rate 16
+//    (nu <= 1) or 2^min(2, 1 + 1/(nu-1)) (with a front; measured 2^1.45 for nu = 3). It stops
+//    at the first level with estimate <= EPS, jumping to the level the rate predicts. Time
+//    tolerances follow EPS: rtol = EPS/10 and atol = EPS/(20 L) (atol-size noise over the whole
+//    domain [-L, L] adds at most EPS/10 to the L1), for nu < 1 also at most rtol times the
+//    initial data in each cell (the tails relative); for nu <= 1 the domain leaves out
+//    EPS/100 of the mass. A controller that reaches max_cells without the estimate below EPS
+//    returns status failure with the best profile and its estimate.
 #pragma once
 
 #include <limits>
@@ -75,7 +76,9 @@ struct NldeResult {
   // and how it was formed.
   double error_estimate = std::numeric_limits<double>::quiet_NaN();
   std::string error_estimate_basis = "none: one mesh";
-  double accuracy = 0.0;        // options.accuracy as asked (0: none)
+  double accuracy = 0.0;  // options.accuracy as asked (0: none)
+  // The powers of the cell size removed by Richardson extrapolation (empty: none).
+  std::vector<double> extrapolation_powers;
   std::vector<int> mesh_cells;  // cells of every mesh solved, in order
   double rtol = 0.0;            // the time tolerances used (atol: the largest entry)
   double atol = 0.0;

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-"""Independent peer for bench/nlde_bench.cpp: the same finite-volume semi-discretisation of
-dp/dt = D (p^nu)_xx (nlde/mol_rhs.hpp, difference flux, zero-flux boundaries, half line with
-symmetry at 0), integrated by scipy.integrate.solve_ivp with LSODA (banded Jacobian, lband =
-uband = 1) or BDF (sparse tridiagonal Jacobian), same rtol and vector atol.
+"""Independent peer for bench/nlde_bench.cpp: what a user writes with scipy for
+dp/dt = D (p^nu)_xx in physical variables: cell-centred finite volumes (difference flux,
+zero-flux boundaries, half line with symmetry at 0, the mesh the benchmark gives), integrated by
+scipy.integrate.solve_ivp with LSODA (banded Jacobian, lband = uband = 1), BDF or Radau (sparse
+tridiagonal Jacobian), with the rtol and vector atol the benchmark gives. Run it with Debian's
+/usr/bin/python3 (numpy 1.24, scipy 1.10), not the first python3 on PATH.
 
 Input file (written by nlde_bench): line 1 "nu D t0 T rtol method", line 2 N, then N+1 faces,
 N initial values, N atol values, one per line. The final profile goes to OUT, one value a
@@ -69,11 +71,14 @@ def main(path_in, path_out):
             banded[2, :-1] = lower[1:]
             return banded
         kwargs = dict(jac=jac, lband=1, uband=1)
-    else:
+    elif method in ("BDF", "Radau"):
         def jac(_t, p):
             lower, diag, upper = tridiagonal(p)
             return sparse.diags([lower[1:], diag, upper[:-1]], [-1, 0, 1], format="csc")
         kwargs = dict(jac=jac)
+    else:
+        print("FAILED unknown method", method)
+        sys.exit(2)
 
     start = time.perf_counter()
     cpu_start = time.process_time()

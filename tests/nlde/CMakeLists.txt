@@ -15,6 +15,7 @@ anomdiff_test_suite(nlde
     nlde_shape_test.cpp
     self_similar_test.cpp
     richardson_test.cpp
+    accuracy_test.cpp
   DEPENDS anomdiff::nlde anomdiff::stats GSL::gsl Boost::headers)
 
 # Heavier convergence sweeps (minutes): `ctest -L long`.
