@@ -2,7 +2,8 @@
 // (bench/peers/nlde_scipy.py: solve_ivp LSODA, BDF and Radau with the banded / sparse
 // tridiagonal Jacobian), and the cost growth of one integration with N.
 //
-//   nlde_bench workprecision [--quick] [--python /usr/bin/python3] [--peer PATH] [--plot PNG]
+//   nlde_bench workprecision [--quick] [--nu 0.5,1,2,3] [--python /usr/bin/python3]
+//                            [--peer PATH] [--plot PNG]
 //   nlde_bench scaling [--max-cells N]
 //
 // workprecision: nu = 0.5, 1, 2, 3; D = 1, t0 = 1, T = 1000, exact initial data, half line
@@ -276,7 +277,8 @@ void write_plot(const std::vector<Point>& points, const std::string& png) {
 int workprecision(bool quick,
                   const std::string& python,
                   const std::string& peer,
-                  const std::string& png) {
+                  const std::string& png,
+                  const std::vector<double>& nus) {
   constexpr double kT = 1000.0;
   const std::vector<double> epsilons =
       quick ? std::vector<double>{1e-4, 1e-6}
@@ -297,7 +299,7 @@ int workprecision(bool quick,
     std::string scipy_run;
   };
   std::vector<Goal> goals;
-  for (double nu : {0.5, 1.0, 2.0, 3.0}) {
+  for (double nu : nus) {
     std::vector<Point> ours;
     std::printf("%4s %-9s %9s %9s %10s %10s %7s  %s\n", "nu", "who", "setting", "cells", "cpu_s",
                 "L1", "steps", "meshes");
@@ -400,6 +402,7 @@ int main(int argc, char** argv) {
   std::string peer = "bench/peers/nlde_scipy.py";
   int max_cells = 1000000;
   std::string png = "nlde_workprecision.png";
+  std::vector<double> nus = {0.5, 1.0, 2.0, 3.0};
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") {
@@ -408,6 +411,14 @@ int main(int argc, char** argv) {
       python = argv[++i];
     } else if (a == "--peer" && i + 1 < argc) {
       peer = argv[++i];
+    } else if (a == "--nu" && i + 1 < argc) {
+      nus.clear();
+      const std::string list = argv[++i];
+      for (std::size_t at = 0; at < list.size();) {
+        const std::size_t comma = std::min(list.find(',', at), list.size());
+        nus.push_back(std::atof(list.substr(at, comma - at).c_str()));
+        at = comma + 1;
+      }
     } else if (a == "--plot" && i + 1 < argc) {
       png = argv[++i];
     } else if (a == "--max-cells" && i + 1 < argc) {
@@ -417,7 +428,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (mode == "workprecision") return workprecision(quick, python, peer, png);
+  if (mode == "workprecision") return workprecision(quick, python, peer, png, nus);
   if (mode == "scaling") return scaling(max_cells);
   std::fprintf(stderr, "nlde_bench: mode must be workprecision or scaling, not '%s'\n",
                mode.c_str());

@@ -38,7 +38,9 @@ struct NldeArgs {
   std::string mesh;           // "", "uniform", "sinh"
   bool self_similar = false;  // --self-similar: the same as --mode self-similar
   std::string mode = "auto";  // auto, physical, self-similar
-  double accuracy = 0.0;      // --accuracy: target L1 error at t (0: off)
+  // --accuracy: target L1 error at t. Unset, it is kDefaultAccuracy unless --cells, --rtol,
+  // --atol or --order fix the discretisation (then 0: off, that mesh and those tolerances).
+  double accuracy = -1.0;
   int order = 2;
   bool gamma = false;  // --gamma: the domain also bounds the <x^2> truncation (moment_bias)
   bool half_line = false;
@@ -53,6 +55,10 @@ struct NldeArgs {
 };
 
 constexpr const char* kWhere = "nlde";
+
+// The default L1 target at t: below the plot's resolution and the statistics' errors by far,
+// and reached in milliseconds for nu = 0.5 ... 3 (docs/nlde.md, work-precision table).
+constexpr double kDefaultAccuracy = 1e-6;
 
 // Parses one number, all of the token, or throws naming where it came from.
 double parse_number(const std::string& token, const std::string& where) {
@@ -329,6 +335,7 @@ void run_nlde(const NldeArgs& args) {
   options.rtol = args.rtol;
   options.atol = args.atol;
   options.accuracy = args.accuracy;
+  if (options.accuracy < 0.0) throw std::invalid_argument("nlde: --accuracy must be >= 0 (0: off)");
   nlde::validate(options, problem.cells);
   // Output files are opened (as temporaries) before the solve, so an unwritable path fails fast.
   std::optional<AtomicOutput> csv, json;
@@ -435,7 +442,8 @@ void add_nlde_command(CLI::App& app) {
   cmd->add_flag("--self-similar", a->self_similar, "the same as --mode self-similar");
   cmd->add_option("--accuracy", a->accuracy,
                   "target L1 error at t: the solver picks meshes, order, domain and tolerances "
-                  "and reports its error estimate (rtol, atol and cells are then ignored)");
+                  "and reports its error estimate (rtol, atol and cells are then ignored); "
+                  "default 1e-6 unless --cells, --rtol, --atol or --order is given");
   cmd->add_option("--order", a->order,
                   "spatial order 2, or 4 (Richardson on cells and 2 cells; nu <= 1)")
       ->capture_default_str();
@@ -450,7 +458,13 @@ void add_nlde_command(CLI::App& app) {
   cmd->add_option("--csv", a->csv_path, "write t,x,p,p_exact to this CSV file");
   cmd->add_option("--json", a->json_path, "write the summary as JSON to this file");
   cmd->add_option("--plot", a->plot_path, "render numerical vs exact (semi-log) to this PNG");
-  cmd->callback([a] { run_nlde(*a); });
+  cmd->callback([a, cmd] {
+    const bool fixed = cmd->count("--cells") + cmd->count("--rtol") + cmd->count("--atol") +
+                           cmd->count("--order") >
+                       0;
+    if (cmd->count("--accuracy") == 0) a->accuracy = fixed ? 0.0 : kDefaultAccuracy;
+    run_nlde(*a);
+  });
 }
 
 }  // namespace anomdiff::cli

@@ -33,10 +33,17 @@ def main(path_in, path_out):
     c = 0.5 * (faces[1:] + faces[:-1])
     dc = np.diff(c)
 
+    # [p]_+^nu keeps p^nu defined under undershoots, as in nlde/mol_rhs.hpp; for the heat
+    # equation a user writes u = p (the clamp would make it nonlinear at p = 0, and the loose
+    # atol of the benchmark then costs Newton failures: BDF took 11 s at N = 800).
     def u_of(p):
+        if nu == 1.0:
+            return p
         return np.where(p > 0.0, np.abs(p) ** nu, 0.0)
 
     def du_of(p):
+        if nu == 1.0:
+            return np.ones_like(p)
         return np.where(p > 0.0, nu * np.abs(p) ** (nu - 1.0), 0.0)
 
     flux = np.zeros(n + 1)  # zero flux at both ends (symmetry at 0, wall at L)

@@ -37,3 +37,28 @@ foreach(key nu q D t0 t cells mass_initial mass_final error_l1 error_linf gamma_
     message(FATAL_ERROR "JSON lacks '${key}'")
   endif()
 endforeach()
+
+# --accuracy (issue 12): the JSON reports the estimate, the achieved error (the exact solution is
+# known for exact initial data) and the meshes solved; both errors are <= the accuracy asked.
+execute_process(COMMAND ${PROGRAM} nlde --nu 0.5 --t 100 --half-line --accuracy 1e-5 --json
+                        ${WORKDIR}/a.json RESULT_VARIABLE code OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "--accuracy run failed with ${code}: ${err}")
+endif()
+file(READ "${WORKDIR}/a.json" json)
+foreach(key error_estimate error_achieved)
+  string(JSON value GET "${json}" ${key})
+  if(NOT value LESS_EQUAL 1e-5)
+    message(FATAL_ERROR "--accuracy 1e-5: ${key} = ${value}")
+  endif()
+endforeach()
+foreach(key mode order mesh_cells rtol atol exact_known error_estimate_basis)
+  string(JSON value ERROR_VARIABLE missing GET "${json}" ${key})
+  if(missing)
+    message(FATAL_ERROR "JSON lacks '${key}'")
+  endif()
+endforeach()
+string(JSON mode GET "${json}" mode)
+if(NOT mode STREQUAL "self_similar")
+  message(FATAL_ERROR "exact initial data: expected the self-similar mode, got ${mode}")
+endif()
