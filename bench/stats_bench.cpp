@@ -6,9 +6,21 @@
 //                                            N_USE tracks x T_USE frames, lags 1..T_USE-1 -> OUT
 //   stats_bench q-generate FILE N Q SEED     N q-Gaussian samples (location 0, scale 1)
 //   stats_bench qfit FILE                    maximum-likelihood q fit
+//   stats_bench fit FILE KIND [THREADS]       the whole fit (stats::analyse_trajectories, what
+//                                            `anomdiff fit` runs) with the MSD KIND (aging or
+//                                            time-averaged): gamma and q per axis
+//   stats_bench fit-generate FILE N T SEED FORMAT [PRECISION]
+//                                            N particles x T frames, frame-major, as our CSV
+//                                            (FORMAT csv) or a LAMMPS dump (lammps, columns
+//                                            id type xu yu zu, rows in reverse id order):
+//                                            Brownian steps N(0, 0.1^2) per axis plus a drift
+//                                            of -0.02 per frame in y (the silo's flow); numbers
+//                                            with PRECISION significant digits (default: the
+//                                            shortest round trip), streamed frame by frame
 // Each prints its wall time and the process's peak resident memory (getrusage ru_maxrss).
 #include <sys/resource.h>
 
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,8 +30,10 @@
 #include <string>
 #include <vector>
 
+#include "nlde/portable_random.hpp"
 #include "nlde/qgaussian.hpp"
 #include "nlde/qgaussian_sampling.hpp"
+#include "stats/fit_analysis.hpp"
 #include "stats/msd.hpp"
 #include "stats/qgaussian_fit.hpp"
 #include "stats/synthetic_tracks.hpp"
@@ -131,6 +145,97 @@ int qfit(const std::string& file) {
   return 0;
 }
 
+int fit(const std::string& file, const std::string& kind, int threads) {
+  anomdiff::stats::FitSettings settings;
+  settings.kind =
+      kind == "aging" ? anomdiff::stats::MsdKind::kAging : anomdiff::stats::MsdKind::kTimeAveraged;
+  settings.threads = threads;
+  settings.read.threads = threads;
+  const auto start = Clock::now();
+  anomdiff::stats::ReadSummary summary;
+  anomdiff::stats::TrackSet tracks =
+      anomdiff::stats::read_trajectories(file, settings.read, &summary);
+  const double read_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const anomdiff::stats::FitAnalysis a =
+      anomdiff::stats::analyse_tracks(std::move(tracks), settings);
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  std::printf("ours fit %s (%s, read %.3f s): ", file.c_str(), kind.c_str(), read_seconds);
+  for (const auto& r : a.axes) {
+    std::printf("%s: gamma = %.15g, q = %.15g, q_err = %.6g, KS p = %.15g; ",
+                anomdiff::stats::axis_name(r.axis), r.exponent.gamma, r.q_fit.q, r.q_fit.q_err,
+                r.q_fit.ks.p_value);
+  }
+  std::printf("%.3f s, peak memory %.0f MiB\n", seconds, peak_mib());
+  return 0;
+}
+
+// One frame at a time: memory is O(N) however many frames are written.
+int fit_generate(const std::string& file,
+                 long n,
+                 long t,
+                 std::uint64_t seed,
+                 const std::string& format,
+                 int precision) {
+  const bool lammps = format == "lammps";
+  if (!lammps && format != "csv") throw std::invalid_argument("FORMAT must be csv or lammps");
+  std::FILE* f = std::fopen(file.c_str(), "wb");
+  if (f == nullptr) throw std::runtime_error("cannot write " + file);
+  std::mt19937_64 rng(seed);
+  constexpr double kStep = 0.1;     // sd of one step per axis
+  constexpr double kDrift = -0.02;  // mean y step per frame
+  constexpr double kBox = 100.0;
+  std::vector<double> x(static_cast<std::size_t>(n)), y(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) {
+    x[static_cast<std::size_t>(i)] = kBox * anomdiff::nlde::uniform_open01(rng);
+    y[static_cast<std::size_t>(i)] = kBox * anomdiff::nlde::uniform_open01(rng);
+  }
+  std::string out;
+  char num[64];
+  auto put = [&](double v) {
+    const auto r = precision > 0 ? std::to_chars(num, num + sizeof num, v,
+                                                 std::chars_format::general, precision)
+                                 : std::to_chars(num, num + sizeof num, v);
+    out.append(num, r.ptr);
+  };
+  if (!lammps) out += "id,t,x,y\n";
+  for (long k = 0; k < t; ++k) {
+    if (k > 0) {
+      for (long i = 0; i < n; ++i) {
+        x[static_cast<std::size_t>(i)] += kStep * anomdiff::nlde::standard_normal(rng);
+        y[static_cast<std::size_t>(i)] += kDrift + kStep * anomdiff::nlde::standard_normal(rng);
+      }
+    }
+    if (lammps) {
+      out += "ITEM: TIMESTEP\n" + std::to_string(k) + "\nITEM: NUMBER OF ATOMS\n" +
+             std::to_string(n) + "\nITEM: BOX BOUNDS ff ff pp\n-1000 1000\n-1000 1000\n-0.5 0.5\n" +
+             "ITEM: ATOMS id type xu yu zu\n";
+    }
+    for (long j = 0; j < n; ++j) {
+      const long i = lammps ? n - 1 - j : j;
+      if (lammps) {
+        out += std::to_string(i + 1) + " 1 ";
+        put(x[static_cast<std::size_t>(i)]);
+        out += ' ';
+        put(y[static_cast<std::size_t>(i)]);
+        out += " 0\n";
+      } else {
+        out += std::to_string(i + 1) + ',' + std::to_string(k) + ',';
+        put(x[static_cast<std::size_t>(i)]);
+        out += ',';
+        put(y[static_cast<std::size_t>(i)]);
+        out += '\n';
+      }
+      if (out.size() > (std::size_t{1} << 20)) {
+        std::fwrite(out.data(), 1, out.size(), f);
+        out.clear();
+      }
+    }
+  }
+  std::fwrite(out.data(), 1, out.size(), f);
+  if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + file);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -146,6 +251,11 @@ int main(int argc, char** argv) {
     if (a.size() == 5 && a[0] == "q-generate")
       return q_generate(a[1], std::stol(a[2]), std::stod(a[3]), std::stoull(a[4]));
     if (a.size() == 2 && a[0] == "qfit") return qfit(a[1]);
+    if ((a.size() == 3 || a.size() == 4) && a[0] == "fit")
+      return fit(a[1], a[2], a.size() == 4 ? std::stoi(a[3]) : 0);
+    if ((a.size() == 6 || a.size() == 7) && a[0] == "fit-generate")
+      return fit_generate(a[1], std::stol(a[2]), std::stol(a[3]), std::stoull(a[4]), a[5],
+                          a.size() == 7 ? std::stoi(a[6]) : 0);
     std::fprintf(stderr, "usage: see the header of bench/stats_bench.cpp\n");
     return 2;
   } catch (const std::exception& e) {

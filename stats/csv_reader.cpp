@@ -81,72 +81,166 @@ CsvColumns parse_header(ParseContext& ctx, TrajectoryFormat format, std::string_
 
 }  // namespace
 
+namespace {
+
+// The row checks and messages, one line at a time: the reference behaviour, used for every row
+// the fast path below does not accept (bad fields, a cut last line). Returns false when the
+// row was a truncated last record (reading stops there).
+bool read_row_checked(ParseContext& ctx,
+                      const CsvColumns& c,
+                      bool ours,
+                      std::string_view line,
+                      long n,
+                      bool cut,
+                      std::vector<std::string_view>& fields) {
+  if (trim(line).empty() || line.front() == '#') return true;
+  split_fields(line, ',', fields);
+  if (fields.size() != c.count) {
+    const std::string what = "wrong column count: " + std::to_string(fields.size()) +
+                             " fields, the header has " + std::to_string(c.count);
+    if (cut) {
+      truncated_record(ctx, n, what);
+      return false;
+    }
+    throw TrajectoryInputError(ctx.source, n, what);
+  }
+  auto number = [&](int column, const char* name) {
+    const ParsedNumber p = parse_finite_double(fields[static_cast<std::size_t>(column)]);
+    if (p.error != nullptr) {
+      const std::string what = std::string("column '") + name + "' = '" +
+                               std::string(fields[static_cast<std::size_t>(column)]) +
+                               "': " + p.error;
+      if (cut) return std::pair<bool, double>{false, 0.0};
+      throw TrajectoryInputError(ctx.source, n, what);
+    }
+    return std::pair<bool, double>{true, p.value};
+  };
+  const auto id = parse_integer(fields[static_cast<std::size_t>(c.id)]);
+  const auto [ok_x, x] = number(c.x, "x");
+  const auto [ok_y, y] = number(c.y, "y");
+  bool ok_z = true;
+  if (c.z != kMissing) ok_z = number(c.z, "z").first;
+  double t = 0.0;
+  bool ok_t = true;
+  if (ours) {
+    const auto parsed = number(c.time, "t");
+    ok_t = parsed.first;
+    t = parsed.second;
+  } else {
+    const auto frame = parse_integer(fields[static_cast<std::size_t>(c.time)]);
+    if (!frame) {
+      if (!cut) {
+        throw TrajectoryInputError(ctx.source, n,
+                                   "column 'frame' = '" +
+                                       std::string(fields[static_cast<std::size_t>(c.time)]) +
+                                       "' is not an integer frame number");
+      }
+      ok_t = false;
+    } else {
+      t = static_cast<double>(*frame) * ctx.options.dt;
+    }
+  }
+  if (!id && !cut) {
+    throw TrajectoryInputError(ctx.source, n,
+                               std::string("column '") + (ours ? "id" : "particle") + "' = '" +
+                                   std::string(fields[static_cast<std::size_t>(c.id)]) +
+                                   "' is not an integer id");
+  }
+  if (!(id && ok_x && ok_y && ok_z && ok_t)) {
+    truncated_record(ctx, n, "unparsable fields");
+    return false;
+  }
+  ctx.collector.add(*id, t, x, y, n);
+  return true;
+}
+
+// One row as the fast path parsed it: kOk (values valid), kSkip (blank or comment), or kCheck
+// (anything else: read_row_checked decides, with its message).
+struct FastRow {
+  enum Kind : unsigned char { kOk, kSkip, kCheck } kind = kCheck;
+  long id = 0;
+  double t = 0.0, x = 0.0, y = 0.0;
+};
+
+bool integer_field(std::string_view f, long& v) noexcept {
+  const auto p = parse_integer(f);
+  if (p) v = *p;
+  return p.has_value();
+}
+
+bool double_field(std::string_view f, double& v) noexcept {
+  const ParsedNumber p = parse_finite_double(f);
+  v = p.value;
+  return p.error == nullptr;
+}
+
+void parse_fast(const CsvColumns& c,
+                bool ours,
+                double dt,
+                std::string_view line,
+                std::vector<std::string_view>& fields,
+                FastRow& row) {
+  row.kind = FastRow::kCheck;
+  if (trim(line).empty() || line.front() == '#') {
+    row.kind = FastRow::kSkip;
+    return;
+  }
+  split_fields(line, ',', fields);
+  if (fields.size() != c.count) return;
+  auto field = [&](int column) { return fields[static_cast<std::size_t>(column)]; };
+  double z = 0.0;
+  if (!integer_field(field(c.id), row.id) || !double_field(field(c.x), row.x) ||
+      !double_field(field(c.y), row.y) || (c.z != kMissing && !double_field(field(c.z), z))) {
+    return;
+  }
+  if (ours) {
+    if (!double_field(field(c.time), row.t)) return;
+  } else {
+    long frame = 0;
+    if (!integer_field(field(c.time), frame)) return;
+    row.t = static_cast<double>(frame) * dt;
+  }
+  row.kind = FastRow::kOk;
+}
+
+}  // namespace
+
 void parse_csv(ParseContext& ctx, TrajectoryFormat format, std::string_view header) {
   const CsvColumns c = parse_header(ctx, format, header);
   const bool ours = format == TrajectoryFormat::kCsv;
-  std::vector<std::string_view> fields;
-  std::string_view line;
-  while (ctx.lines.next(line)) {
-    const long n = ctx.lines.line_number();
-    if (trim(line).empty() || line.front() == '#') continue;
-    split_fields(line, ',', fields);
+  // Rows are parsed in batches, in parallel, into FastRow; the collector then takes them in
+  // file order, so that every check and message is the same as for one row at a time.
+  constexpr std::size_t kBatch = std::size_t{1} << 14;
+  WorkerPool& pool = ctx.pool;
+  const std::size_t parts = static_cast<std::size_t>(pool.threads());
+  std::vector<std::vector<std::string_view>> fields(parts);
+  std::vector<std::string_view> batch;
+  std::vector<FastRow> rows;
+  for (;;) {
+    batch.clear();
+    if (!ctx.lines.next_batch(kBatch, batch)) break;
+    const long last = ctx.lines.line_number();
+    const long first = last - static_cast<long>(batch.size()) + 1;
     const bool cut = ctx.lines.last_line_unterminated();
-    if (fields.size() != c.count) {
-      const std::string what = "wrong column count: " + std::to_string(fields.size()) +
-                               " fields, the header has " + std::to_string(c.count);
-      if (cut) {
-        truncated_record(ctx, n, what);
-        break;
+    rows.resize(batch.size());
+    const std::size_t used = batch.size() < 1024 ? 1 : parts;
+    pool.run(used, [&](std::size_t part) {
+      const std::size_t begin = batch.size() * part / used, end = batch.size() * (part + 1) / used;
+      for (std::size_t i = begin; i < end; ++i) {
+        parse_fast(c, ours, ctx.options.dt, batch[i], fields[part], rows[i]);
       }
-      throw TrajectoryInputError(ctx.source, n, what);
-    }
-    auto number = [&](int column, const char* name) {
-      const ParsedNumber p = parse_finite_double(fields[static_cast<std::size_t>(column)]);
-      if (p.error != nullptr) {
-        const std::string what = std::string("column '") + name + "' = '" +
-                                 std::string(fields[static_cast<std::size_t>(column)]) +
-                                 "': " + p.error;
-        if (cut) return std::pair<bool, double>{false, 0.0};
-        throw TrajectoryInputError(ctx.source, n, what);
-      }
-      return std::pair<bool, double>{true, p.value};
-    };
-    const auto id = parse_integer(fields[static_cast<std::size_t>(c.id)]);
-    const auto [ok_x, x] = number(c.x, "x");
-    const auto [ok_y, y] = number(c.y, "y");
-    bool ok_z = true;
-    if (c.z != kMissing) ok_z = number(c.z, "z").first;
-    double t = 0.0;
-    bool ok_t = true;
-    if (ours) {
-      const auto parsed = number(c.time, "t");
-      ok_t = parsed.first;
-      t = parsed.second;
-    } else {
-      const auto frame = parse_integer(fields[static_cast<std::size_t>(c.time)]);
-      if (!frame) {
-        if (!cut) {
-          throw TrajectoryInputError(ctx.source, n,
-                                     "column 'frame' = '" +
-                                         std::string(fields[static_cast<std::size_t>(c.time)]) +
-                                         "' is not an integer frame number");
-        }
-        ok_t = false;
-      } else {
-        t = static_cast<double>(*frame) * ctx.options.dt;
+    });
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const FastRow& r = rows[i];
+      const long n = first + static_cast<long>(i);
+      const bool cut_here = cut && i + 1 == batch.size();
+      if (r.kind == FastRow::kSkip) continue;
+      if (r.kind == FastRow::kOk && !cut_here) {
+        ctx.collector.add(r.id, r.t, r.x, r.y, n);
+      } else if (!read_row_checked(ctx, c, ours, batch[i], n, cut_here, fields[0])) {
+        return;
       }
     }
-    if (!id && !cut) {
-      throw TrajectoryInputError(ctx.source, n,
-                                 std::string("column '") + (ours ? "id" : "particle") + "' = '" +
-                                     std::string(fields[static_cast<std::size_t>(c.id)]) +
-                                     "' is not an integer id");
-    }
-    if (!(id && ok_x && ok_y && ok_z && ok_t)) {
-      truncated_record(ctx, n, "unparsable fields");
-      break;
-    }
-    ctx.collector.add(*id, t, x, y, n);
   }
 }
 

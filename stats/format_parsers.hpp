@@ -8,6 +8,7 @@
 #include "stats/line_reader.hpp"
 #include "stats/sample_collector.hpp"
 #include "stats/trajectory_reader.hpp"
+#include "stats/worker_pool.hpp"
 
 namespace anomdiff::stats::detail {
 
@@ -17,6 +18,7 @@ struct ParseContext {
   const ReadOptions& options;
   SampleCollector& collector;
   ReadSummary& summary;
+  WorkerPool& pool;  // for parsing rows in parallel
 };
 
 // `format` is kCsv or kTrackpy; `header` is the first non-empty line.

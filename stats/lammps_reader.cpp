@@ -113,6 +113,128 @@ class DumpParser {
   }
 
  private:
+  struct Pending {
+    long id = 0;
+    double x = 0.0, y = 0.0;
+    long line = 0;
+  };
+
+  // x and y of a row from its position (and image) columns: shared by both paths below.
+  void position(const AtomColumns& c,
+                bool scaled,
+                bool images,
+                double px,
+                double py,
+                double pz,
+                double ix,
+                double iy,
+                double iz,
+                double& x,
+                double& y) const noexcept {
+    (void)c;
+    const double lx = box_.xhi - box_.xlo, ly = box_.yhi - box_.ylo;
+    x = px;
+    y = py;
+    if (scaled) {
+      x = box_.xlo + px * lx + py * box_.xy + pz * box_.xz;
+      y = box_.ylo + py * ly + pz * box_.yz;
+    }
+    if (images) {
+      x += ix * lx + iy * box_.xy + iz * box_.xz;
+      y += iy * ly + iz * box_.yz;
+    }
+  }
+
+  // The fast path: true with `out` filled when every field parses; false leaves the row to
+  // read_row_checked. Pure (runs on the pool's threads).
+  bool parse_fast(const AtomColumns& c,
+                  bool scaled,
+                  bool images,
+                  std::string_view row,
+                  std::vector<std::string_view>& fields,
+                  Pending& out) const {
+    split_whitespace(row, fields);
+    if (fields.size() != c.count) return false;
+    const std::string_view id_field = fields[static_cast<std::size_t>(c.id)];
+    const auto parsed = parse_integer(id_field);
+    if (!parsed) return false;
+    const long id = *parsed;
+    auto get = [&](int column, double& v) {
+      const ParsedNumber p = parse_finite_double(fields[static_cast<std::size_t>(column)]);
+      v = p.value;
+      return p.error == nullptr;
+    };
+    double px = 0, py = 0, pz = 0, ix = 0, iy = 0, iz = 0;
+    if (!get(c.px, px) || !get(c.py, py)) return false;
+    if (c.pz >= 0 && !get(c.pz, pz)) return false;
+    if (images) {
+      if (!get(c.ix, ix) || !get(c.iy, iy)) return false;
+      if (c.iz >= 0 && !get(c.iz, iz)) return false;
+    }
+    out.id = id;
+    position(c, scaled, images, px, py, pz, ix, iy, iz, out.x, out.y);
+    return true;
+  }
+
+  // One row with every check and message; false for a truncated last row (reported).
+  bool read_row_checked(const AtomColumns& c,
+                        bool scaled,
+                        bool images,
+                        std::string_view row,
+                        long n,
+                        bool cut,
+                        Pending& out) {
+    split_whitespace(row, fields_);
+    if (fields_.size() != c.count) {
+      if (cut) {
+        truncated("last row cut short");
+        return false;
+      }
+      fail(n, "wrong column count: " + std::to_string(fields_.size()) +
+                  " fields, ITEM: ATOMS names " + std::to_string(c.count));
+    }
+    const auto id = parse_integer(fields_[static_cast<std::size_t>(c.id)]);
+    if (!id) {
+      if (cut) {
+        truncated("last row cut short");
+        return false;
+      }
+      fail(n,
+           "atom id '" + shorten(fields_[static_cast<std::size_t>(c.id)]) + "' is not an integer");
+    }
+    auto get = [&](int column, const char* name) {
+      const ParsedNumber p = parse_finite_double(fields_[static_cast<std::size_t>(column)]);
+      if (p.error != nullptr) {
+        if (cut) return std::optional<double>{};
+        fail(n, std::string("column '") + name + "' = '" +
+                    shorten(fields_[static_cast<std::size_t>(column)]) + "': " + p.error);
+      }
+      return std::optional<double>{p.value};
+    };
+    auto px = get(c.px, "x"), py = get(c.py, "y");
+    std::optional<double> pz = c.pz >= 0 ? get(c.pz, "z") : std::optional<double>{0.0};
+    double ix = 0, iy = 0, iz = 0;
+    bool ok = px && py && pz;
+    if (ok && images) {
+      auto fx = get(c.ix, "ix"), fy = get(c.iy, "iy");
+      auto fz = c.iz >= 0 ? get(c.iz, "iz") : std::optional<double>{0.0};
+      ok = fx && fy && fz;
+      if (ok) {
+        ix = *fx;
+        iy = *fy;
+        iz = *fz;
+      }
+    }
+    if (!ok) {
+      truncated("last row cut short");
+      return false;
+    }
+    out.id = *id;
+    out.line = n;
+    position(c, scaled, images, *px, *py, *pz, ix, iy, iz, out.x, out.y);
+    return true;
+  }
+
   [[noreturn]] void fail(long line, const std::string& what) {
     throw TrajectoryInputError(ctx_.source, line, what);
   }
@@ -247,94 +369,72 @@ class DumpParser {
                ": t = " + format_double(time) + " after t = " + format_double(*previous_time_) +
                " in the frame before");
     }
-    const double lx = box_.xhi - box_.xlo, ly = box_.yhi - box_.ylo, lz = box_.zhi - box_.zlo;
-    pending_.clear();
-    for (long a = 0; a < *frame_.atoms; ++a) {
-      std::string_view row;
-      if (!ctx_.lines.next(row)) {
-        truncated("end of file after " + std::to_string(a) + " of " +
+    const std::size_t atoms = static_cast<std::size_t>(*frame_.atoms);
+    pending_.resize(atoms);
+    // Rows are parsed in batches, in parallel (parse_fast); a row it refuses, and a cut last
+    // row, goes through read_row_checked, one at a time, for the reference checks and messages.
+    const std::size_t parts = static_cast<std::size_t>(ctx_.pool.threads());
+    if (part_fields_.size() < parts) part_fields_.resize(parts);
+    std::size_t done = 0;
+    while (done < atoms) {
+      batch_.clear();
+      if (!ctx_.lines.next_batch(atoms - done, batch_)) {
+        truncated("end of file after " + std::to_string(done) + " of " +
                   std::to_string(*frame_.atoms) + " atoms");
         return false;
       }
-      const long n = ctx_.lines.line_number();
-      split_whitespace(row, fields_);
+      const long first = ctx_.lines.line_number() - static_cast<long>(batch_.size()) + 1;
       const bool cut = ctx_.lines.last_line_unterminated();
-      if (fields_.size() != c.count) {
-        if (cut) {
-          truncated("last row cut short");
+      ok_.assign(batch_.size(), 0);
+      const std::size_t used = batch_.size() < 1024 ? 1 : parts;
+      ctx_.pool.run(used, [&](std::size_t part) {
+        const std::size_t begin = batch_.size() * part / used;
+        const std::size_t end = batch_.size() * (part + 1) / used;
+        for (std::size_t i = begin; i < end; ++i) {
+          ok_[i] = parse_fast(c, scaled, images, batch_[i], part_fields_[part], pending_[done + i])
+                       ? 1
+                       : 0;
+        }
+      });
+      for (std::size_t i = 0; i < batch_.size(); ++i) {
+        const long n = first + static_cast<long>(i);
+        pending_[done + i].line = n;
+        const bool cut_here = cut && i + 1 == batch_.size();
+        if (ok_[i] && !cut_here) continue;
+        if (!read_row_checked(c, scaled, images, batch_[i], n, cut_here, pending_[done + i])) {
           return false;
         }
-        fail(n, "wrong column count: " + std::to_string(fields_.size()) +
-                    " fields, ITEM: ATOMS names " + std::to_string(c.count));
       }
-      const auto id = parse_integer(fields_[static_cast<std::size_t>(c.id)]);
-      if (!id) {
-        if (cut) {
-          truncated("last row cut short");
-          return false;
-        }
-        fail(n, "atom id '" + shorten(fields_[static_cast<std::size_t>(c.id)]) +
-                    "' is not an integer");
-      }
-      auto get = [&](int column, const char* name) {
-        const ParsedNumber p = parse_finite_double(fields_[static_cast<std::size_t>(column)]);
-        if (p.error != nullptr) {
-          if (cut) return std::optional<double>{};
-          fail(n, std::string("column '") + name + "' = '" +
-                      shorten(fields_[static_cast<std::size_t>(column)]) + "': " + p.error);
-        }
-        return std::optional<double>{p.value};
-      };
-      auto px = get(c.px, "x"), py = get(c.py, "y");
-      std::optional<double> pz = c.pz >= 0 ? get(c.pz, "z") : std::optional<double>{0.0};
-      double ix = 0, iy = 0, iz = 0;
-      bool ok = px && py && pz;
-      if (ok && images) {
-        auto fx = get(c.ix, "ix"), fy = get(c.iy, "iy");
-        auto fz = c.iz >= 0 ? get(c.iz, "iz") : std::optional<double>{0.0};
-        ok = fx && fy && fz;
-        if (ok) {
-          ix = *fx;
-          iy = *fy;
-          iz = *fz;
-        }
-      }
-      if (!ok) {
-        truncated("last row cut short");
-        return false;
-      }
-      double x = *px, y = *py;
-      if (scaled) {
-        x = box_.xlo + *px * lx + *py * box_.xy + *pz * box_.xz;
-        y = box_.ylo + *py * ly + *pz * box_.yz;
-      }
-      if (images) {
-        x += ix * lx + iy * box_.xy + iz * box_.xz;
-        y += iy * ly + iz * box_.yz;
-      }
-      (void)lz;
-      pending_.push_back({*id, x, y, n});
+      done += batch_.size();
     }
     // The frame is complete: only now do its atoms reach the collector, so that a truncated
     // last frame contributes nothing.
     for (const Pending& p : pending_) ctx_.collector.add(p.id, time, p.x, p.y, p.line);
     previous_time_ = time;
+    ++frames_read_;
+    // Frames still to come, from the bytes left and the mean frame so far (0.5 % spare): the
+    // collector sizes each particle's arrays once instead of growing them.
+    const std::size_t size = ctx_.lines.input_size(), used = ctx_.lines.bytes_consumed();
+    if (size > used && used > 0) {
+      const double per_frame = static_cast<double>(used) / static_cast<double>(frames_read_);
+      const double left = static_cast<double>(size - used) / per_frame;
+      ctx_.collector.expect_samples_per_particle(frames_read_ +
+                                                 static_cast<std::size_t>(1.005 * left) + 1);
+    }
     return true;
   }
 
-  struct Pending {
-    long id;
-    double x, y;
-    long line;
-  };
-
   ParseContext& ctx_;
+  std::vector<std::string_view> batch_;
+  std::vector<std::vector<std::string_view>> part_fields_;
+  std::vector<unsigned char> ok_;
   Frame frame_;
   Box box_;
   std::optional<double> previous_time_;
   std::vector<std::string_view> fields_;
   std::vector<Pending> pending_;
   bool warned_wrapped_ = false;
+  std::size_t frames_read_ = 0;
 };
 
 }  // namespace

@@ -7,12 +7,26 @@ namespace anomdiff::stats {
 LineReader::LineReader(std::istream& in, std::size_t chunk_bytes)
     : in_(in),
       chunk_bytes_(chunk_bytes == 0 ? 1 : chunk_bytes),
-      next_chunk_(std::min<std::size_t>(chunk_bytes_, kFirstChunk)) {}
+      next_chunk_(std::min<std::size_t>(chunk_bytes_, kFirstChunk)) {
+  // The size, for readers that size their arrays from it; a stream that cannot seek (a pipe)
+  // reports -1 and is left as it was.
+  const std::istream::pos_type here = in_.tellg();
+  if (here != std::istream::pos_type(-1)) {
+    in_.seekg(0, std::ios::end);
+    const std::istream::pos_type end = in_.tellg();
+    if (end != std::istream::pos_type(-1) && end >= here) {
+      input_size_ = static_cast<std::size_t>(end - here);
+    }
+    in_.clear();
+    in_.seekg(here);
+  }
+}
 
 bool LineReader::refill() {
   if (eof_) return false;
   // Keep the unread tail, then append one chunk.
   buffer_.erase(0, begin_);
+  consumed_before_ += begin_;
   begin_ = 0;
   const std::size_t old_size = buffer_.size();
   const std::size_t chunk = next_chunk_;
@@ -53,6 +67,25 @@ bool LineReader::next(std::string_view& line) {
     }
     scan_from = begin_ + scanned;  // refill() moved the unread data to the front
   }
+}
+
+bool LineReader::next_batch(std::size_t max_lines, std::vector<std::string_view>& out) {
+  if (max_lines == 0) return true;
+  std::string_view line;
+  if (!next(line)) return false;
+  out.push_back(line);
+  if (unterminated_) return true;  // the last line of the input
+  const std::string_view buffered(buffer_);
+  for (std::size_t k = 1; k < max_lines; ++k) {
+    const std::size_t newline = buffered.find('\n', begin_);
+    if (newline == std::string_view::npos) break;
+    std::size_t end = newline;
+    if (end > begin_ && buffered[end - 1] == '\r') --end;
+    out.push_back(buffered.substr(begin_, end - begin_));
+    begin_ = newline + 1;
+    ++line_number_;
+  }
+  return true;
 }
 
 }  // namespace anomdiff::stats

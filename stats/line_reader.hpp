@@ -7,6 +7,7 @@
 #include <istream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace anomdiff::stats {
 
@@ -16,11 +17,20 @@ class LineReader {
 
   // The next line, or false at the end of the input. The view is valid until the next call.
   bool next(std::string_view& line);
+  // Appends to `out` the next lines, at most max_lines of them: the first as next() would return
+  // it, then those already in the buffer (no refill). False at the end of the input. The views
+  // are valid until the next call of next() or next_batch(); line_number() is then that of the
+  // last line appended. For parsing many rows at once (in parallel).
+  bool next_batch(std::size_t max_lines, std::vector<std::string_view>& out);
   // 1-based number of the line last returned by next().
   [[nodiscard]] long line_number() const noexcept { return line_number_; }
   // True when the line last returned was the last of the input and had no final newline:
   // the mark of a file cut off mid-write.
   [[nodiscard]] bool last_line_unterminated() const noexcept { return unterminated_; }
+  // The size of the whole input when the stream can tell it (files, string streams), else 0.
+  [[nodiscard]] std::size_t input_size() const noexcept { return input_size_; }
+  // Bytes handed out so far (lines and their line ends).
+  [[nodiscard]] std::size_t bytes_consumed() const noexcept { return consumed_before_ + begin_; }
 
  private:
   bool refill();
@@ -30,7 +40,9 @@ class LineReader {
   std::size_t chunk_bytes_;  // the largest chunk
   std::size_t next_chunk_;
   std::string buffer_;
-  std::size_t begin_ = 0;  // start of unread data in buffer_
+  std::size_t begin_ = 0;            // start of unread data in buffer_
+  std::size_t consumed_before_ = 0;  // bytes erased from the front of buffer_
+  std::size_t input_size_ = 0;
   bool eof_ = false;
   long line_number_ = 0;
   bool unterminated_ = false;

@@ -54,7 +54,8 @@ int thread_count(int requested) {
   return hw == 0 ? 1 : static_cast<int>(hw);
 }
 
-MsdCurve time_averaged(const TrackSet& set, Axis axis, const MsdOptions& options) {
+// squares = false: only the pairs and the mean displacement (no FFT), as mean_displacement().
+MsdCurve time_averaged(const TrackSet& set, Axis axis, const MsdOptions& options, bool squares) {
   long longest = 0;
   for (const Track& t : set.tracks) longest = std::max(longest, t.size());
   long max_lag = longest - 1;
@@ -77,11 +78,13 @@ MsdCurve time_averaged(const TrackSet& set, Axis axis, const MsdOptions& options
       for (std::size_t i = begin; i < end; ++i) {
         const std::vector<double>& x = set.tracks[i].component(axis);
         const std::vector<double> a = centred(x);
-        const std::size_t nfft = detail::padded_length(a.size());
-        auto& power = p.power[nfft];
-        if (power.empty()) power.assign(nfft / 2 + 1, 0.0);
-        fft.add_power_spectrum(a, nfft, power);
-        add_s1(a, max_lag, p.s1);
+        if (squares) {
+          const std::size_t nfft = detail::padded_length(a.size());
+          auto& power = p.power[nfft];
+          if (power.empty()) power.assign(nfft / 2 + 1, 0.0);
+          fft.add_power_spectrum(a, nfft, power);
+          add_s1(a, max_lag, p.s1);
+        }
         // sum_{k<N-m} (x_{k+m} - x_k) = sum_{k>=m} a_k - sum_{k<N-m} a_k, from prefix sums.
         const long n = static_cast<long>(a.size());
         std::vector<double> prefix(a.size() + 1, 0.0);
@@ -128,14 +131,14 @@ MsdCurve time_averaged(const TrackSet& set, Axis axis, const MsdOptions& options
     if (pairs[m] <= 0.0) continue;
     c.lags.push_back(static_cast<long>(m));
     c.tau.push_back(static_cast<double>(m) * set.frame_dt);
-    c.msd.push_back((s1[m] - 2.0 * corr[m]) / pairs[m]);
+    if (squares) c.msd.push_back((s1[m] - 2.0 * corr[m]) / pairs[m]);
     c.pairs.push_back(pairs[m]);
     c.mean_displacement.push_back(displacement[m] / pairs[m]);
   }
   return c;
 }
 
-MsdCurve aging(const TrackSet& set, Axis axis, const MsdOptions& options) {
+MsdCurve aging(const TrackSet& set, Axis axis, const MsdOptions& options, bool squares) {
   const long r = options.reference_frame;
   long max_lag = 0;
   for (const Track& t : set.tracks) {
@@ -169,7 +172,7 @@ MsdCurve aging(const TrackSet& set, Axis axis, const MsdOptions& options) {
     if (count[m] <= 0.0) continue;
     c.lags.push_back(static_cast<long>(m));
     c.tau.push_back(static_cast<double>(m) * set.frame_dt);
-    c.msd.push_back(sq[m] / count[m]);
+    if (squares) c.msd.push_back(sq[m] / count[m]);
     c.pairs.push_back(count[m]);
     c.mean_displacement.push_back(sum[m] / count[m]);
   }
@@ -179,8 +182,13 @@ MsdCurve aging(const TrackSet& set, Axis axis, const MsdOptions& options) {
 }  // namespace
 
 MsdCurve compute_msd(const TrackSet& tracks, Axis axis, const MsdOptions& options) {
-  return options.kind == MsdKind::kAging ? aging(tracks, axis, options)
-                                         : time_averaged(tracks, axis, options);
+  return options.kind == MsdKind::kAging ? aging(tracks, axis, options, true)
+                                         : time_averaged(tracks, axis, options, true);
+}
+
+MsdCurve mean_displacement(const TrackSet& tracks, Axis axis, const MsdOptions& options) {
+  return options.kind == MsdKind::kAging ? aging(tracks, axis, options, false)
+                                         : time_averaged(tracks, axis, options, false);
 }
 
 std::vector<double> squared_displacement_sums_fft(std::span<const double> x, long max_lag) {

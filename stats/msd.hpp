@@ -54,6 +54,11 @@ struct MsdCurve {
 
 // Throws InvalidParameter when no lag can be formed (e.g. t_ref after every track's end).
 [[nodiscard]] MsdCurve compute_msd(const TrackSet& tracks, Axis axis, const MsdOptions& options);
+// compute_msd(...) without the squares: its lags, tau, pairs and mean_displacement (the same
+// values, digit for digit), msd left empty. O(samples), no FFT: for the mean flow.
+[[nodiscard]] MsdCurve mean_displacement(const TrackSet& tracks,
+                                         Axis axis,
+                                         const MsdOptions& options);
 
 // S(m) = sum_{k<N-m} (x_{k+m} - x_k)^2 for m = 0..max_lag (<= N-1), by FFT (FFTW, estimate
 // plans: deterministic) and by the direct double sum; exposed for tests and benchmarks.

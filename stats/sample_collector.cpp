@@ -10,15 +10,101 @@
 
 namespace anomdiff::stats::detail {
 
+namespace {
+
+// Ids below this many table entries beyond 16 per particle use the table (4 bytes an entry:
+// at most a few MiB wasted on sparse ids before the hash map takes over).
+constexpr std::size_t kDenseSlack = std::size_t{1} << 20;
+// Two steps belong to one run when they differ by at most this fraction: far below the grid
+// tolerance (1e-6 of a frame), so every step of a run rounds to the same number of frames.
+constexpr double kRunTolerance = 1e-9;
+
+}  // namespace
+
 SampleCollector::SampleCollector(std::string source, const ReadOptions& options)
     : source_(std::move(source)), options_(options) {}
 
+SampleCollector::Particle& SampleCollector::particle(long id) {
+  if (id >= 0) {
+    const auto index = static_cast<std::size_t>(id);
+    if (index < dense_slot_.size() && dense_slot_[index] != 0) {
+      return particles_[dense_slot_[index] - 1];
+    }
+  }
+  if (!sparse_slot_.empty()) {
+    const auto it = sparse_slot_.find(id);
+    if (it != sparse_slot_.end()) return particles_[it->second];
+  }
+  // A new particle.
+  const auto slot = static_cast<std::uint32_t>(particles_.size());
+  Particle& p = particles_.emplace_back();
+  p.id = id;
+  const auto index = static_cast<std::size_t>(id);
+  if (id >= 0 && index >= dense_slot_.size() &&
+      index < 16 * (particles_.size() + 1) + kDenseSlack) {
+    dense_slot_.resize(std::max(index + 1, 2 * dense_slot_.size()), 0);
+    // Ids that had to go to the map before the table reached them move into it.
+    for (auto it = sparse_slot_.begin(); it != sparse_slot_.end();) {
+      if (it->first >= 0 && static_cast<std::size_t>(it->first) < dense_slot_.size()) {
+        dense_slot_[static_cast<std::size_t>(it->first)] = it->second + 1;
+        it = sparse_slot_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+  if (id >= 0 && index < dense_slot_.size()) {
+    dense_slot_[index] = slot + 1;
+  } else {
+    sparse_slot_.emplace(id, slot);
+  }
+  return p;
+}
+
+void SampleCollector::keep(Particle& p, double t, double x, double y) {
+  const std::size_t k = p.x.size();
+  if (k == p.x.capacity()) {
+    // Sized once from the reader's hint; without one, doubled while the data are small, then
+    // grown by a quarter so that large inputs waste at most that on spare capacity.
+    constexpr std::size_t kSmall = std::size_t{1} << 24;
+    std::size_t capacity = 0;
+    if (k < expected_per_particle_) {
+      capacity = expected_per_particle_;
+    } else if (expected_per_particle_ > 0) {
+      capacity = k + std::max<std::size_t>(16, k / 16);  // the hint fell short: a little more
+    } else if (static_cast<std::size_t>(samples_kept_) < kSmall) {
+      capacity = std::max<std::size_t>(16, 2 * k);
+    } else {
+      capacity = k + std::max<std::size_t>(16, k / 4);
+    }
+    p.x.reserve(capacity);
+    p.y.reserve(capacity);
+  }
+  if (k == 0) {
+    p.runs.push_back(Run{0, t, 0.0, 0.0});
+  } else {
+    const double step = t - p.last_kept_t;
+    Run& r = p.runs.back();
+    if (r.step == 0.0 && k - r.begin == 1) {
+      r.step = step;
+    } else if (!(std::abs(step - r.step) <= kRunTolerance * r.step)) {
+      p.runs.push_back(Run{k, t, 0.0, step});
+    }
+  }
+  p.last_kept_t = t;
+  p.x.push_back(x);
+  p.y.push_back(y);
+}
+
 void SampleCollector::add(long id, double t, double x, double y, long line) {
   ++samples_read_;
-  first_line_of_time_.try_emplace(t, line);
-  auto [it, inserted] = particles_.try_emplace(id);
-  Particle& p = it->second;
-  if (!inserted) {
+  if (!any_time_ || t != last_time_) {
+    first_line_of_time_.try_emplace(t, line);
+    last_time_ = t;
+    any_time_ = true;
+  }
+  Particle& p = particle(id);
+  if (p.seen) {
     if (t == p.last_t) {
       throw TrajectoryInputError(source_, line,
                                  "duplicated (id, t) = (" + std::to_string(id) + ", " +
@@ -32,13 +118,12 @@ void SampleCollector::add(long id, double t, double x, double y, long line) {
               " after t = " + format_double(p.last_t) + " at line " + std::to_string(p.last_line));
     }
   }
+  p.seen = true;
   p.last_t = t;
   p.last_line = line;
   if (options_.window && !options_.window->contains(x, y)) return;
   ++samples_kept_;
-  p.t.push_back(t);
-  p.x.push_back(x);
-  p.y.push_back(y);
+  keep(p, t, x, y);
 }
 
 TrackSet SampleCollector::finish(ReadSummary& summary, long last_line) {
@@ -77,17 +162,20 @@ TrackSet SampleCollector::finish(ReadSummary& summary, long last_line) {
         source_, last_line,
         "empty window: none of the " + std::to_string(samples_read_) + " samples lies inside it");
   }
+  first_line_of_time_ = {};
+  dense_slot_ = {};
+  sparse_slot_ = {};
 
-  std::vector<long> ids;
-  ids.reserve(particles_.size());
-  for (const auto& [id, p] : particles_) {
-    if (!p.t.empty()) ids.push_back(id);
+  std::vector<std::pair<long, std::uint32_t>> order;  // (id, slot) of particles with samples
+  order.reserve(particles_.size());
+  for (std::size_t s = 0; s < particles_.size(); ++s) {
+    if (!particles_[s].x.empty()) order.emplace_back(particles_[s].id, s);
   }
-  std::sort(ids.begin(), ids.end());
-  summary.particles = static_cast<long>(ids.size());
-  if (ids.size() < 2) {
+  std::sort(order.begin(), order.end());
+  summary.particles = static_cast<long>(order.size());
+  if (order.size() < 2) {
     throw TrajectoryInputError(source_, last_line,
-                               "a single particle (id " + std::to_string(ids.front()) +
+                               "a single particle (id " + std::to_string(order.front().first) +
                                    "): the ensemble averages need at least two");
   }
 
@@ -96,40 +184,63 @@ TrackSet SampleCollector::finish(ReadSummary& summary, long last_line) {
   set.t0 = t0;
   set.frame_dt = spacing;
   set.n_frames = std::lround((times.back().first - t0) / spacing) + 1;
+  set.tracks.reserve(order.size());
   const double max_jump_sq = options_.max_jump * options_.max_jump;
-  for (long id : ids) {
-    Particle& p = particles_[id];
-    const std::size_t n = p.t.size();
-    std::size_t start = 0;
-    auto emit = [&](std::size_t end) {  // samples [start, end)
-      if (end - start < 2) {
-        ++summary.dropped_short_tracks;
-        return;
-      }
-      Track track;
-      track.id = id;
-      track.first_frame = std::lround((p.t[start] - t0) / spacing);
-      track.x.assign(p.x.begin() + static_cast<long>(start), p.x.begin() + static_cast<long>(end));
-      track.y.assign(p.y.begin() + static_cast<long>(start), p.y.begin() + static_cast<long>(end));
-      set.tracks.push_back(std::move(track));
-    };
-    for (std::size_t i = 1; i < n; ++i) {
-      const long step = std::lround((p.t[i] - p.t[i - 1]) / spacing);
-      const double dx = p.x[i] - p.x[i - 1];
-      const double dy = p.y[i] - p.y[i - 1];
-      if (step != 1) {
+  const bool check_jumps = std::isfinite(options_.max_jump);
+  std::vector<std::size_t> starts;
+  for (const auto& [id, slot] : order) {
+    Particle& p = particles_[slot];
+    const std::size_t n = p.x.size();
+    // Where tracks start: at sample 0 and at every gap or jump, in the order of the samples.
+    starts.assign(1, 0);
+    auto split_at = [&](std::size_t i, double step) {
+      if (std::lround(step / spacing) != 1) {
         ++summary.splits_at_gaps;
-      } else if (dx * dx + dy * dy > max_jump_sq) {
+      } else if (check_jumps) {
+        const double dx = p.x[i] - p.x[i - 1];
+        const double dy = p.y[i] - p.y[i - 1];
+        if (!(dx * dx + dy * dy > max_jump_sq)) return;
         ++summary.splits_at_jumps;
       } else {
+        return;
+      }
+      starts.push_back(i);
+    };
+    for (std::size_t r = 0; r < p.runs.size(); ++r) {
+      const Run& run = p.runs[r];
+      const std::size_t end = r + 1 < p.runs.size() ? p.runs[r + 1].begin : n;
+      if (run.begin > 0) split_at(run.begin, run.step_in);
+      if (end - run.begin < 2 || (std::lround(run.step / spacing) == 1 && !check_jumps)) continue;
+      for (std::size_t i = run.begin + 1; i < end; ++i) split_at(i, run.step);
+    }
+    starts.push_back(n);
+    std::size_t run = 0;
+    for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
+      const std::size_t begin = starts[k], end = starts[k + 1];
+      if (end - begin < 2) {
+        ++summary.dropped_short_tracks;
         continue;
       }
-      emit(i);
-      start = i;
+      while (run + 1 < p.runs.size() && p.runs[run + 1].begin <= begin) ++run;
+      const Run& r = p.runs[run];
+      const double t_begin = r.t_begin + static_cast<double>(begin - r.begin) * r.step;
+      Track track;
+      track.id = id;
+      track.first_frame = std::lround((t_begin - t0) / spacing);
+      if (begin == 0 && end == n) {
+        track.x = std::move(p.x);  // the usual case: the whole particle, without a copy
+        track.y = std::move(p.y);
+      } else {
+        track.x.assign(p.x.begin() + static_cast<long>(begin),
+                       p.x.begin() + static_cast<long>(end));
+        track.y.assign(p.y.begin() + static_cast<long>(begin),
+                       p.y.begin() + static_cast<long>(end));
+      }
+      set.tracks.push_back(std::move(track));
     }
-    emit(n);
     p = Particle{};  // release the memory as we go
   }
+  particles_ = {};
   if (set.tracks.size() < 2) {
     throw TrajectoryInputError(source_, last_line,
                                "fewer than two tracks of at least two consecutive frames");

@@ -122,7 +122,8 @@ TrackSet read_trajectories(std::istream& in,
   }
   s.format = format;
   detail::SampleCollector collector(source, options);
-  detail::ParseContext ctx{lines, source, options, collector, s};
+  detail::WorkerPool pool(detail::resolve_thread_count(options.threads));
+  detail::ParseContext ctx{lines, source, options, collector, s, pool};
   if (format == TrajectoryFormat::kLammps) {
     detail::parse_lammps_dump(ctx, first);
   } else {

@@ -7,10 +7,11 @@
 //            present, else x y (+ image flags ix iy when present), else scaled xsu ysu / xs ys
 //            converted with the box; time = TIME if present, else step * dt.
 //
-// The file is streamed line by line; memory is bounded by the kept samples (about 24 bytes
-// each while reading, plus a few words per particle id and per frame), never by the file
-// size. Every bad-input condition throws TrajectoryInputError naming file and line;
-// recoverable oddities go to ReadSummary::warnings.
+// The file is streamed in blocks of lines, parsed in parallel and taken in file order; memory
+// is bounded by the kept samples (16 bytes each: x and y; see stats/sample_collector.hpp), plus
+// a few words per particle id and per frame, never by the file size. Every bad-input condition
+// throws TrajectoryInputError naming file and line; recoverable oddities go to
+// ReadSummary::warnings.
 #pragma once
 
 #include <filesystem>
@@ -49,6 +50,7 @@ struct ReadOptions {
   std::optional<Window> window;
   double max_jump = std::numeric_limits<double>::infinity();  // split tracks at longer steps
   bool strict = false;  // a truncated last frame is an error rather than a warning
+  int threads = 0;      // for parsing rows (0: all cores); the result does not depend on it
 };
 // Throws InvalidParameter for dt <= 0 or non-finite, max_jump <= 0 or NaN, an empty window.
 void validate(const ReadOptions& options);

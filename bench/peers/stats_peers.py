@@ -8,6 +8,16 @@
       N_USE tracks x T_USE frames; compares with ours (max relative difference) and prints times.
   stats_peers.py qfit FILE
       scipy.stats.t.fit, converted to q = (df + 3)/(df + 1), scale_q = scale_t sqrt(3 - q).
+  stats_peers.py fit FILE KIND [OURS_JSON]
+      the whole `anomdiff fit` of a complete CSV (id,t,x,y, every particle in every frame) in
+      numpy/scipy, step for step: read (numpy.loadtxt), global drift removal, the MSD of KIND
+      (aging from the first frame, or time-averaged by FFT) on both axes, automatic lags, gamma
+      by weighted least squares with the sandwich error, local slope and the two-regime fit,
+      displacements at the middle lag, the q-Gaussian maximum-likelihood fit (analytic
+      gradient, L-BFGS-B from the same starts, Hessian by central differences of the
+      gradient), Kolmogorov-Smirnov and Anderson-Darling, the likelihood ratio against the
+      Gaussian, both histograms and the histogram least-squares fit; prints gamma and q per
+      axis and, given our --json output, the largest differences to ours.
 Each prints its wall time and peak resident memory (resource.getrusage ru_maxrss)."""
 import resource
 import sys
@@ -92,5 +102,252 @@ def qfit(args):
           f"log L = {loglik:.10f}, {seconds:.3f} s, peak memory {peak_mib():.0f} MiB")
 
 
+# ---- the whole fit ---------------------------------------------------------------------------
+
+def log_cq(q):
+    """log C_q, C_q = integral of e_q(-u^2) du (nlde/qgaussian.hpp)."""
+    from scipy.special import gammaln
+    if abs(q - 1.0) < 1e-12:
+        return 0.5 * np.log(np.pi)
+    if q < 1.0:
+        b = 1.0 / (1.0 - q)
+        return (np.log(2.0) + 0.5 * np.log(np.pi) + 0.5 * np.log(b) + gammaln(b) - gammaln(b + 0.5)
+                - np.log(3.0 - q))
+    a = 1.0 / (q - 1.0)
+    return 0.5 * np.log(np.pi) + 0.5 * np.log(a) + gammaln(a - 0.5) - gammaln(a)
+
+
+def q_nll(theta, x, q_min=-5.0, q_max=2.99):
+    """-log L of the q-Gaussian and its gradient in (q, mu, log s); inf outside the support."""
+    q, mu, log_s = theta
+    if not (q_min <= q <= q_max):
+        return np.inf, np.zeros(3)
+    eps = 1.0 - q
+    u = (x - mu) * np.exp(-log_s)
+    w = u * u
+    a = eps * w
+    if np.any(a >= 1.0):
+        return np.inf, np.zeros(3)
+    if abs(eps) < 1e-8:
+        L = -w
+        dL_deps = -0.5 * w * w
+    else:
+        l1p = np.log1p(-a)
+        L = l1p / eps
+        dL_deps = (-a / (1.0 - a) - l1p) / (eps * eps)
+    dL_dw = -1.0 / (1.0 - a)
+    n = x.size
+    h = 1e-6
+    dlogc = (log_cq(min(q + h, 3.0 - 1e-9)) - log_cq(q - h)) / (min(q + h, 3.0 - 1e-9) - q + h)
+    f = n * (log_cq(q) + log_s) - L.sum()
+    g = np.array([n * dlogc + dL_deps.sum(), 2.0 * np.exp(-log_s) * np.dot(u, dL_dw),
+                  n + 2.0 * np.dot(w, dL_dw)])
+    return f, g
+
+
+def q_cdf(q, u):
+    from scipy import special, stats
+    if q == 1.0:
+        return stats.norm.cdf(u * np.sqrt(2.0))
+    if q > 1.0:
+        return stats.t.cdf(u * np.sqrt(3.0 - q), (3.0 - q) / (q - 1.0))
+    z = np.clip(u * np.sqrt(1.0 - q), -1.0, 1.0)
+    a = (2.0 - q) / (1.0 - q)
+    return special.betainc(a, a, 0.5 * (z + 1.0))
+
+
+def fit_q(x):
+    from scipy import optimize, stats
+    k = max(1, -(-x.size // 100000))
+    sub = x[::k]
+    mu0 = np.median(sub)
+    iqr = np.quantile(sub, 0.75) - np.quantile(sub, 0.25)
+    starts = []
+    for q0 in (0.5, 1.0, 1.5, 2.0, 2.5):
+        u3 = stats.t.ppf(0.75, (3 - q0) / (q0 - 1)) / np.sqrt(3 - q0) if q0 > 1 else (
+            stats.norm.ppf(0.75) / np.sqrt(2) if q0 == 1 else
+            (2 * stats.beta.ppf(0.75, (2 - q0) / (1 - q0), (2 - q0) / (1 - q0)) - 1) / np.sqrt(1 - q0))
+        log_s = np.log(iqr / (2 * u3))
+        if q0 < 1:
+            log_s = max(log_s, np.log(1.01 * np.sqrt(1 - q0) * np.max(np.abs(sub - mu0))))
+        starts.append((q_nll((q0, mu0, log_s), sub)[0], np.array([q0, mu0, log_s])))
+    starts.sort(key=lambda s: s[0])
+    bounds = [(-5.0, 2.99), (None, None), (None, None)]
+    best = None
+    for _, t0 in starts[:2]:
+        r = optimize.minimize(q_nll, t0, args=(sub,), jac=True, method="L-BFGS-B", bounds=bounds,
+                              options={"ftol": 1e-15, "gtol": 1e-9, "maxiter": 1000})
+        if best is None or r.fun < best.fun:
+            best = r
+    theta = best.x
+    if k > 1:
+        r = optimize.minimize(q_nll, theta, args=(x,), jac=True, method="L-BFGS-B", bounds=bounds,
+                              options={"ftol": 1e-15, "gtol": 1e-9, "maxiter": 1000})
+        theta = r.x
+    H = np.zeros((3, 3))
+    for j in range(3):
+        h = 1e-5 * (np.exp(theta[2]) if j == 1 else 1.0)
+        up, down = theta.copy(), theta.copy()
+        up[j] += h
+        down[j] -= h
+        H[:, j] = (q_nll(up, x)[1] - q_nll(down, x)[1]) / (2 * h)
+    H = 0.5 * (H + H.T)
+    cov = np.linalg.inv(H)
+    f = q_nll(theta, x)[0]
+    # Goodness of fit on at most 1e5 values, the likelihood ratio against the Gaussian.
+    t = np.sort(x[::max(1, -(-x.size // 100000))])
+    u = (t - theta[1]) * np.exp(-theta[2])
+    F = q_cdf(theta[0], u)
+    S = q_cdf(theta[0], -u)
+    n = t.size
+    i = np.arange(n)
+    ks = max(np.max(F - i / n), np.max((i + 1) / n - F))
+    ks_p = stats.kstwobign.sf((np.sqrt(n) + 0.12 + 0.11 / np.sqrt(n)) * ks)
+    lf = np.log(np.maximum(F, 1e-300))
+    ls = np.log(np.maximum(S, 1e-300))
+    ad = -n - np.sum((2 * i + 1) * (lf + ls[::-1])) / n
+    var = np.var(x)
+    ll_gauss = -0.5 * x.size * np.log(2 * np.pi * var) - 0.5 * x.size
+    lr = max(0.0, 2 * (-f - ll_gauss))
+    return {"q": theta[0], "q_err": np.sqrt(cov[0, 0]), "ks": ks, "ks_p": ks_p, "ad": ad,
+            "lr_p": stats.chi2.sf(lr, 1)}
+
+
+def histogram_fit(u):
+    from scipy import optimize
+    rng = max(1.0, np.ceil(np.max(np.abs(u))))
+    counts, edges = np.histogram(u, bins=60, range=(-rng, rng))
+    np.histogram(np.abs(u), bins=np.geomspace(1e-2, rng, 31))
+    width = edges[1] - edges[0]
+    centre = 0.5 * (edges[1:] + edges[:-1])
+    keep = counts > 0
+    h = counts[keep] / (u.size * width)
+    sigma = np.sqrt(counts[keep]) / (u.size * width)
+    xc = centre[keep]
+
+    def chi2(p):
+        q, mu, log_s = p
+        if not (q < 2.999) or abs(log_s) > 50:
+            return 1e300
+        v = (xc - mu) * np.exp(-log_s)
+        a = (1 - q) * v * v
+        with np.errstate(invalid="ignore", divide="ignore"):
+            dens = np.where(a < 1, np.exp((-v * v if abs(1 - q) < 1e-12 else np.log1p(-a) / (1 - q))
+                                          - log_cq(q) - log_s), 0.0)
+        return np.sum(((h - dens) / sigma) ** 2)
+
+    r = optimize.minimize(chi2, [1.2, np.average(xc, weights=counts[keep]), 0.5 * np.log(1.4)],
+                          method="Nelder-Mead", options={"xatol": 1e-9, "fatol": 1e-12,
+                                                         "maxiter": 5000})
+    return r.x[0]
+
+
+def automatic_lags(max_lag, count=12):
+    lags = []
+    for i in range(count):
+        lag = int(np.floor(max_lag ** (i / (count - 1)) + 0.5))
+        if not lags or lag > lags[-1]:
+            lags.append(lag)
+    return lags
+
+
+def two_regimes(tau, msd):
+    from scipy.optimize import minimize_scalar
+    ok = (tau > 0) & (msd > 0)
+    l, z = np.log(tau[ok]), np.log(msd[ok])
+
+    def rss(c):
+        A = np.column_stack([np.ones_like(l), np.minimum(l - c, 0), np.maximum(l - c, 0)])
+        p, *_ = np.linalg.lstsq(A, z, rcond=None)
+        return np.sum((A @ p - z) ** 2)
+
+    grid = np.linspace(l[1], l[-2], 201)
+    best = grid[np.argmin([rss(c) for c in grid])]
+    cell = (l[-2] - l[1]) / 200
+    return minimize_scalar(rss, bounds=(max(l[1], best - cell), min(l[-2], best + cell)),
+                           method="bounded").x
+
+
+def fit(args):
+    import json
+    from scipy import stats
+    path, kind = args[0], args[1]
+    start = time.perf_counter()
+    data = np.loadtxt(path, delimiter=",", skiprows=1)
+    read_seconds = time.perf_counter() - start
+    order = np.lexsort((data[:, 1], data[:, 0]))
+    data = data[order]
+    ids = np.unique(data[:, 0])
+    n = ids.size
+    t_all = np.unique(data[:, 1])
+    T = t_all.size
+    if n * T != data.shape[0]:
+        raise SystemExit("fit peer: needs every particle in every frame")
+    dt = np.min(np.diff(t_all))
+    tt = t_all - t_all[0]
+    pos = {"x": data[:, 2].reshape(n, T), "y": data[:, 3].reshape(n, T)}
+    results = {}
+    for name in ("x", "y"):
+        X = pos[name]
+        v = np.sum(X[:, -1] - X[:, 0]) / (n * (T - 1) * dt)
+        if kind == "aging":
+            flow = np.mean(X[:, 1:] - X[:, :1], axis=0)  # fig. 4 axis, before drift removal
+        X = X - v * tt
+        if kind == "aging":
+            d = X[:, 1:] - X[:, :1]
+            msd = np.mean(d * d, axis=0)
+            lags = automatic_lags(T - 1)
+            y = d[:, np.array(lags) - 1] ** 2
+        else:
+            a = X - X.mean(axis=1, keepdims=True)
+            nfft = 1 << int(np.ceil(np.log2(2 * T)))
+            f = np.fft.rfft(a, nfft, axis=1)
+            ac = np.fft.irfft(np.sum(f * np.conj(f), axis=0), nfft)[:T]
+            sq = a * a
+            s1 = 2 * sq.sum() - np.concatenate(([0.0], np.cumsum(np.sum(sq[:, :-1] + sq[:, ::-1][:, :-1], axis=0))))
+            msd = ((s1 - 2 * ac) / (n * (T - np.arange(T))))[1:]
+            prefix = np.concatenate((np.zeros((n, 1)), np.cumsum(a, axis=1)), axis=1)
+            m = np.arange(1, T)
+            flow = np.mean((prefix[:, -1:] - prefix[:, m]) - prefix[:, T - m], axis=0) / (T - m)
+            lags = automatic_lags((T - 1) // 4)
+            y = np.column_stack([np.mean((X[:, m:] - X[:, :-m]) ** 2, axis=1) for m in lags])
+        results.setdefault("flow", []).append(flow)
+        # gamma: WLS of log mean on log tau, sandwich covariance.
+        mean = y.mean(axis=0)
+        c = y - mean
+        V = (c.T @ c) / ((n - 1) * n) / np.outer(mean, mean)
+        Xd = np.column_stack([np.ones(len(lags)), np.log(np.array(lags) * dt)])
+        XtW = Xd.T / np.diag(V)
+        bread = np.linalg.inv(XtW @ Xd)
+        beta = bread @ (XtW @ np.log(mean))
+        sandwich = bread @ (XtW @ V @ XtW.T) @ bread
+        gamma, gamma_err = beta[1], np.sqrt(sandwich[1, 1])
+        stats.t.ppf(0.975, n - 1)
+        tau = np.arange(1, T) * dt
+        lt = np.log10(tau)
+        idx = np.unique(np.searchsorted(tau, 10 ** np.linspace(lt[0], lt[-1], int(round((lt[-1] - lt[0]) * 8)) + 1) * (1 - 1e-12)))
+        np.log(msd[idx[2:]] / msd[idx[:-2]]) / np.log(tau[idx[2:]] / tau[idx[:-2]])
+        two_regimes(tau, msd)
+        lag = max(1, int(np.floor(np.sqrt(lags[0] * lags[-1]) + 0.5)))
+        if kind == "aging":
+            disp = X[:, lag] - X[:, 0]
+        else:
+            disp = (X[:, lag:] - X[:, :-lag]).ravel()
+        u = (disp - disp.mean()) / disp.std(ddof=1)
+        q = fit_q(u)
+        q["histogram_q"] = histogram_fit(u)
+        results[name] = {"gamma": gamma, "gamma_err": gamma_err, **q}
+    seconds = time.perf_counter() - start
+    line = f"numpy/scipy fit {n} particles x {T} frames ({kind}): "
+    line += ", ".join(f"{a}: gamma = {results[a]['gamma']:.6f}, q = {results[a]['q']:.6f}" for a in ("x", "y"))
+    line += f"; {seconds:.3f} s (read {read_seconds:.3f} s), peak memory {peak_mib():.0f} MiB"
+    if len(args) > 2:
+        ours = json.load(open(args[2]))["axes"]
+        dg = max(abs(ours[a]["gamma"] - results[a]["gamma"]) for a in ("x", "y"))
+        dq = max(abs(ours[a]["q"] - results[a]["q"]) for a in ("x", "y"))
+        line += f"; |gamma - ours| <= {dg:.1e}, |q - ours| <= {dq:.1e}"
+    print(line)
+
+
 if __name__ == "__main__":
-    {"msd": msd, "qfit": qfit}[sys.argv[1]](sys.argv[2:])
+    {"msd": msd, "qfit": qfit, "fit": fit}[sys.argv[1]](sys.argv[2:])

@@ -54,3 +54,32 @@ TEST(LineReader, StreamsALongInputAcrossGrowingChunks) {
 
 }  // namespace
 }  // namespace anomdiff::stats
+
+namespace anomdiff::stats {
+namespace {
+
+TEST(LineReader, NextBatchGivesTheLinesNextGivesWithTheirNumbers) {
+  std::string text;
+  for (int i = 0; i < 500; ++i) text += "row " + std::to_string(i) + (i % 7 == 0 ? "\r\n" : "\n");
+  text += "cut";
+  for (std::size_t chunk : {std::size_t{5}, std::size_t{64}, std::size_t{1} << 20}) {
+    std::istringstream in(text);
+    LineReader r(in, chunk);
+    EXPECT_EQ(r.input_size(), text.size());
+    std::vector<std::string> got;
+    std::vector<std::string_view> batch;
+    for (;;) {
+      batch.clear();
+      if (!r.next_batch(37, batch)) break;
+      ASSERT_LE(batch.size(), 37u);
+      for (std::string_view v : batch) got.emplace_back(v);
+      EXPECT_EQ(r.line_number(), static_cast<long>(got.size()));
+      EXPECT_EQ(r.last_line_unterminated(), got.back() == "cut");
+    }
+    EXPECT_EQ(got, lines_of(text, chunk)) << "chunk " << chunk;
+    EXPECT_EQ(r.bytes_consumed(), text.size());
+  }
+}
+
+}  // namespace
+}  // namespace anomdiff::stats

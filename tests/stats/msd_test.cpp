@@ -97,6 +97,26 @@ TEST(ComputeMsd, IsIndependentOfTheThreadCount) {
   EXPECT_EQ(compute_msd(s, Axis::kX, one).msd, compute_msd(s, Axis::kX, many).msd);
 }
 
+TEST(MeanDisplacement, IsComputeMsdsMeanDisplacementDigitForDigit) {
+  TrackSet s = brownian_tracks(30, 120, 1.0, 0.5, 12);
+  for (std::size_t i = 0; i < s.tracks.size(); ++i) {  // unequal lengths and starts
+    s.tracks[i].x.resize(120 - 3 * i);
+    s.tracks[i].y.resize(120 - 3 * i);
+    s.tracks[i].first_frame = static_cast<long>(i % 4);
+  }
+  for (MsdKind kind : {MsdKind::kAging, MsdKind::kTimeAveraged}) {
+    MsdOptions o;
+    o.kind = kind;
+    o.reference_frame = 2;
+    const MsdCurve full = compute_msd(s, Axis::kX, o);
+    const MsdCurve mean = mean_displacement(s, Axis::kX, o);
+    EXPECT_EQ(mean.lags, full.lags);
+    EXPECT_EQ(mean.pairs, full.pairs);
+    EXPECT_EQ(mean.mean_displacement, full.mean_displacement);
+    EXPECT_TRUE(mean.msd.empty());
+  }
+}
+
 TEST(ComputeMsd, AgingMsdOfBallisticMotionIsExactlyQuadratic) {
   const TrackSet s = ballistic_tracks(50, 40, 2.0, 0.5, 4);
   double v2 = 0.0;

@@ -111,6 +111,37 @@ TEST(FitQGaussianMl, BootstrapErrorAgreesWithTheObservedInformation) {
   EXPECT_LE(testing::relative_error(f.q_err_bootstrap, f.q_err), kAgreement);
 }
 
+TEST(FitQGaussianMl, GivesTheSameDigitsForEveryThreadCount) {
+  // 25000 values: the likelihood's blocks run on the pool; 2 bootstrap resamples run one per
+  // thread. The goodness-of-fit tables equal the tests run on nlde::cdf and cdf_complement.
+  for (double q : {0.7, 1.5}) {
+    const std::vector<double> x = draw(q, 0.3, 2.0, 25000, 31);
+    QFitOptions o;
+    o.bootstrap = 2;
+    o.threads = 1;
+    const QGaussianFit a = fit_qgaussian_ml(x, o);
+    o.threads = 3;
+    const QGaussianFit b = fit_qgaussian_ml(x, o);
+    EXPECT_EQ(a.q, b.q);
+    EXPECT_EQ(a.location, b.location);
+    EXPECT_EQ(a.scale, b.scale);
+    EXPECT_EQ(a.q_err, b.q_err);
+    EXPECT_EQ(a.q_err_bootstrap, b.q_err_bootstrap);
+    EXPECT_GT(a.q_err_bootstrap, 0.0);
+    EXPECT_EQ(a.ks.statistic, b.ks.statistic);
+    EXPECT_EQ(a.ad.statistic, b.ad.statistic);
+    const nlde::QGaussian g(a.q, a.location, a.scale);
+    const KsResult ks = kolmogorov_smirnov_test(x, [&g](double v) { return nlde::cdf(g, v); });
+    const AdResult ad = anderson_darling_test(
+        x, [&g](double v) { return nlde::cdf(g, v); },
+        [&g](double v) { return nlde::cdf_complement(g, v); });
+    EXPECT_EQ(a.ks.statistic, ks.statistic) << "q = " << q;
+    EXPECT_EQ(a.ad.statistic, ad.statistic) << "q = " << q;
+    EXPECT_EQ(a.log_likelihood, -qgaussian_negative_log_likelihood(
+                                    x, Eigen::Vector3d(a.q, a.location, std::log(a.scale))));
+  }
+}
+
 TEST(FitQGaussianMl, RefusesDegenerateSamples) {
   EXPECT_THROW((void)fit_qgaussian_ml(std::vector<double>(5, 1.0)), std::invalid_argument);
   EXPECT_THROW((void)fit_qgaussian_ml(std::vector<double>(50, 1.0)), std::invalid_argument);

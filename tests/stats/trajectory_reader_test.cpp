@@ -2,7 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -344,6 +351,165 @@ TEST(TrajectoryReader, TheCliTestFilesInCsvAndDumpFormAreTheSameData) {
     EXPECT_EQ(csv.tracks[i].x, dump.tracks[i].x);
     EXPECT_EQ(csv.tracks[i].y, dump.tracks[i].y);
   }
+}
+
+}  // namespace
+}  // namespace anomdiff::stats
+
+// --- the collector against a one-sample-at-a-time reference -----------------------------------
+
+namespace anomdiff::stats {
+namespace {
+
+struct Sample {
+  long id;
+  long frame;
+  double x, y;
+};
+
+// The tracks as the reader built them before it stored runs instead of per-sample times: every
+// sample's time kept, tracks split where the step is not one frame or longer than max_jump.
+// Independent of stats/sample_collector.cpp; times t = 0.1 frame (not exact in binary).
+TrackSet reference_tracks(const std::vector<Sample>& samples, const ReadOptions& o) {
+  std::map<long, std::vector<std::array<double, 3>>> by_id;
+  std::set<double> times;
+  for (const Sample& s : samples) {
+    const double t = 0.1 * static_cast<double>(s.frame);
+    times.insert(t);
+    if (o.window && !o.window->contains(s.x, s.y)) continue;
+    by_id[s.id].push_back({t, s.x, s.y});
+  }
+  double spacing = 1e300;
+  for (auto it = std::next(times.begin()); it != times.end(); ++it) {
+    spacing = std::min(spacing, *it - *std::prev(it));
+  }
+  const double t0 = *times.begin();
+  TrackSet set;
+  for (auto& [id, v] : by_id) {
+    std::sort(v.begin(), v.end());
+    std::size_t start = 0;
+    auto emit = [&](std::size_t end) {
+      if (end - start < 2) return;
+      Track t;
+      t.id = id;
+      t.first_frame = std::lround((v[start][0] - t0) / spacing);
+      for (std::size_t i = start; i < end; ++i) {
+        t.x.push_back(v[i][1]);
+        t.y.push_back(v[i][2]);
+      }
+      set.tracks.push_back(std::move(t));
+    };
+    for (std::size_t i = 1; i < v.size(); ++i) {
+      const double dx = v[i][1] - v[i - 1][1], dy = v[i][2] - v[i - 1][2];
+      if (std::lround((v[i][0] - v[i - 1][0]) / spacing) != 1 ||
+          dx * dx + dy * dy > o.max_jump * o.max_jump) {
+        emit(i);
+        start = i;
+      }
+    }
+    emit(v.size());
+  }
+  set.frame_dt = spacing;
+  return set;
+}
+
+// Random particles (ids small, negative or huge), frames missing at random, a few long jumps;
+// written frame-major with the rows of each frame shuffled, or particle-major.
+std::vector<Sample> random_samples(std::uint64_t seed, int particles, int frames) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<long> ids;
+  for (int i = 0; i < particles; ++i) {
+    const double r = u(rng);
+    ids.push_back(r < 0.6 ? i + 1 : (r < 0.8 ? -7 - 3 * i : 1000000000000L + 11 * i));
+  }
+  std::vector<Sample> out;
+  std::vector<double> x(particles, 0.0), y(particles, 0.0);
+  for (int k = 0; k < frames; ++k) {
+    std::vector<Sample> frame;
+    for (int i = 0; i < particles; ++i) {
+      x[static_cast<std::size_t>(i)] += u(rng) - 0.5 + (u(rng) < 0.01 ? 30.0 : 0.0);
+      y[static_cast<std::size_t>(i)] += u(rng) - 0.5;
+      if (u(rng) < 0.9) frame.push_back({ids[static_cast<std::size_t>(i)], k, x[i], y[i]});
+    }
+    std::shuffle(frame.begin(), frame.end(), rng);
+    out.insert(out.end(), frame.begin(), frame.end());
+  }
+  if (seed % 2 == 1) {
+    std::stable_sort(out.begin(), out.end(),
+                     [](const Sample& a, const Sample& b) { return a.id < b.id; });
+  }
+  return out;
+}
+
+std::string as_csv(const std::vector<Sample>& samples) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "id,t,x,y\n";
+  for (const Sample& v : samples) {
+    s << v.id << ',' << 0.1 * static_cast<double>(v.frame) << ',' << v.x << ',' << v.y << '\n';
+  }
+  return s.str();
+}
+
+void expect_same_tracks(const TrackSet& got, const TrackSet& want) {
+  ASSERT_EQ(got.tracks.size(), want.tracks.size());
+  EXPECT_EQ(got.frame_dt, want.frame_dt);
+  for (std::size_t i = 0; i < got.tracks.size(); ++i) {
+    EXPECT_EQ(got.tracks[i].id, want.tracks[i].id) << "track " << i;
+    EXPECT_EQ(got.tracks[i].first_frame, want.tracks[i].first_frame) << "track " << i;
+    EXPECT_EQ(got.tracks[i].x, want.tracks[i].x) << "track " << i;
+    EXPECT_EQ(got.tracks[i].y, want.tracks[i].y) << "track " << i;
+  }
+}
+
+TEST(TrajectoryReader, BuildsTheTracksAOneSampleAtATimeReferenceBuilds) {
+  // 80 particles x 40 frames: batches of more than 1024 rows, so the parallel path runs.
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const std::vector<Sample> samples = random_samples(seed, 80, 40);
+    ReadOptions o;
+    o.max_jump = seed <= 2 ? 10.0 : std::numeric_limits<double>::infinity();
+    if (seed == 2) o.window = parse_window("-4:4,-100:100");
+    const TrackSet want = reference_tracks(samples, o);
+    for (int threads : {1, 3}) {
+      o.threads = threads;
+      expect_same_tracks(read(as_csv(samples), o), want);
+    }
+  }
+}
+
+TEST(TrajectoryReader, ReadsLargeDumpFramesInParallelWithTheSameResultAndMessages) {
+  // Frames of 1500 atoms (parsed in parallel), rows in reverse order.
+  auto dump = [](int frames, int bad_frame, int bad_row) {
+    std::ostringstream s;
+    s.precision(17);
+    for (int k = 0; k < frames; ++k) {
+      s << "ITEM: TIMESTEP\n"
+        << k << "\nITEM: NUMBER OF ATOMS\n1500\n"
+        << "ITEM: BOX BOUNDS ff ff pp\n-1e4 1e4\n-1e4 1e4\n-0.5 0.5\nITEM: ATOMS id type xu yu "
+           "zu\n";
+      for (int j = 0; j < 1500; ++j) {
+        const int id = 1500 - j;
+        s << id << " 1 " << (k == bad_frame && j == bad_row ? "x" : std::to_string(0.25 * k + id))
+          << ' ' << -0.5 * k * id << " 0\n";
+      }
+    }
+    return s.str();
+  };
+  ReadOptions one, many;
+  one.threads = 1;
+  many.threads = 4;
+  const TrackSet a = read(dump(5, -1, 0), one), b = read(dump(5, -1, 0), many);
+  ASSERT_EQ(a.tracks.size(), 1500u);
+  expect_same_tracks(b, a);
+  EXPECT_EQ(a.tracks[9].x[3], 0.75 + 10);
+  EXPECT_EQ(a.tracks[9].y[2], -10.0);
+  // Frame 3, row 1200: line 3 * 1509 + 9 + 1201.
+  const std::string message = error_of(dump(5, 3, 1200), many);
+  EXPECT_NE(message.find("test.dat:" + std::to_string(3 * 1509 + 9 + 1201) + ":"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("column 'x'"), std::string::npos) << message;
 }
 
 }  // namespace
