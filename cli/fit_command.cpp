@@ -12,10 +12,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 #include "cli/atomic_output.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "nlde/errors.hpp"
 #include "nlde/qgaussian.hpp"
 #include "stats/fit_analysis.hpp"
@@ -232,7 +234,9 @@ void print_table(const FitArgs& args, const stats::FitAnalysis& a) {
 // Writes the plot data and a gnuplot script into a fresh temporary folder beside DIR, runs
 // gnuplot there, and only then moves the files into DIR, so a failure leaves DIR untouched.
 // The fitted curves are tabulated here (nlde::pdf), not re-typed as gnuplot formulas.
-void write_plots(const std::string& dir, const stats::FitAnalysis& a) {
+// On a full disk the folder is not written (exit 4): each data file is unbuffered and throws
+// on a failed write, and every PNG must exist and be non-empty (issue 14, item 3).
+void write_plots(const std::string& dir, const stats::FitAnalysis& a) try {
   namespace fs = std::filesystem;
   const fs::path target(dir);
   const fs::path temp = target.string() + ".tmp." + std::to_string(::getpid());
@@ -245,8 +249,11 @@ void write_plots(const std::string& dir, const stats::FitAnalysis& a) {
   } cleanup{temp};
   fs::create_directories(temp);
   auto open = [&](const std::string& name) {
-    std::ofstream f(temp / name);
+    std::ofstream f;
+    f.rdbuf()->pubsetbuf(nullptr, 0);  // a failed write fails at once, not in the destructor
+    f.open(temp / name);
     if (!f) throw std::ios_base::failure("cannot write " + (temp / name).string());
+    f.exceptions(std::ios::badbit | std::ios::failbit);
     f.precision(17);
     return f;
   };
@@ -311,15 +318,36 @@ void write_plots(const std::string& dir, const stats::FitAnalysis& a) {
   }
   script.close();
   const std::string command = "cd '" + temp.string() + "' && gnuplot plots.gp 2>gnuplot.log";
-  if (std::system(command.c_str()) != 0) {
-    throw std::ios_base::failure("gnuplot failed (see its messages in " +
-                                 (temp / "gnuplot.log").string() + ")");
+  const int gnuplot = std::system(command.c_str());
+  std::string log_line;  // gnuplot's first message: the folder with its log is removed
+  std::getline(std::ifstream(temp / "gnuplot.log"), log_line);
+  if (gnuplot != 0) {
+    throw std::ios_base::failure("--plots " + dir + ": gnuplot failed: " + log_line);
+  }
+  for (const stats::AxisAnalysis& r : a.axes) {
+    for (const char* kind : {"msd_", "pdf_"}) {
+      const fs::path png = temp / (kind + std::string(stats::axis_name(r.axis)) + ".png");
+      std::error_code ec;
+      if (fs::file_size(png, ec) == 0 || ec) {
+        throw std::ios_base::failure("--plots " + dir + ": gnuplot wrote no " +
+                                     png.filename().string() + " (a full disk?) " + log_line);
+      }
+    }
   }
   fs::create_directories(target);
   for (const auto& entry : fs::directory_iterator(temp)) {
     if (entry.path().filename() == "gnuplot.log") continue;
     fs::rename(entry.path(), target / entry.path().filename());
   }
+} catch (const std::ios_base::failure& e) {
+  // A failed write throws basic_ios's own "basic_ios::clear: iostream error" (its errno is
+  // gone: removing the temporary folder ran since): say which folder.
+  if (std::string_view(e.what()).starts_with("basic_ios::clear")) {
+    throw std::ios_base::failure("--plots " + dir +
+                                 ": writing the plot data failed (a full disk or a file size "
+                                 "limit?)");
+  }
+  throw;
 }
 
 void run_fit(const FitArgs& args) {
@@ -350,12 +378,14 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("--window", args->window,
                   "keep samples in x0:x1,y0:y1 (tracks split where they leave)");
   cmd->add_option("--t-ref", args->t_ref,
-                  "reference time of the aging MSD (default: the first frame)");
+                  "reference time of the aging MSD (default: the first frame)")
+      ->check(finite_number());
   cmd->add_option("--msd", args->msd, "MSD kind: aging or time-averaged")->capture_default_str();
   cmd->add_option("--lags", args->lags,
                   "fit lags in frames: A:B (12 log-spaced) or 1,2,4,8 (default: automatic)");
   cmd->add_option("--lag", args->lag,
-                  "displacement lag (frames) of the fitted PDF (default: middle of the fit lags)");
+                  "displacement lag (frames) of the fitted PDF (default: middle of the fit lags)")
+      ->check(integer_in(1, std::numeric_limits<long>::max()));
   cmd->add_option("--json", args->json_path, "write every result and setting as JSON to this file");
   cmd->add_option("--plots", args->plots_dir,
                   "write gnuplot PNGs (MSD, local slope, PDFs) into this folder");
@@ -367,12 +397,15 @@ void add_fit_command(CLI::App& app) {
   cmd->add_flag("--strict", args->strict, "a truncated last frame is an error, not a warning");
   cmd->add_flag("--no-drift", args->no_drift, "do not subtract the mean velocity");
   cmd->add_option(
-      "--local-flow", args->local_flow,
-      "subtract the local mean flow on square cells of this side instead of the global drift");
+         "--local-flow", args->local_flow,
+         "subtract the local mean flow on square cells of this side instead of the global drift")
+      ->check(finite_positive());
   cmd->add_option("--level", args->level,
                   "confidence level of the gamma interval and the link verdict")
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "threads (0: all cores)")
+      ->capture_default_str()
+      ->check(integer_in(0, kMaxThreads));
   cmd->callback([args] { run_fit(*args); });
 }
 

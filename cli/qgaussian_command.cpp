@@ -19,6 +19,9 @@ namespace anomdiff::cli {
 
 namespace {
 
+// A longer table is a typing error (1e7 rows took over a minute): refused, exit 2.
+constexpr int kMaxPoints = 10'000'000;
+
 struct QGaussianArgs {
   double q = 1.5;
   double location = 0.0;
@@ -37,6 +40,9 @@ nlohmann::json number_or_null(double value) {
 void run_qgaussian(const QGaussianArgs& args) {
   if (args.points < 2) {
     throw InvalidParameter("qgaussian", "--points", args.points, "must be >= 2");
+  }
+  if (args.points > kMaxPoints) {
+    throw InvalidParameter("qgaussian", "--points", args.points, "must be <= 10000000");
   }
   require_finite("qgaussian", "--x-min", args.x_min);
   require_finite("qgaussian", "--x-max", args.x_max);
@@ -69,20 +75,28 @@ void run_qgaussian(const QGaussianArgs& args) {
   std::printf("  nu = 2 - q        = %.17g\n", nlde::nu_from_q(g.q()));
   std::printf("  gamma = 2/(3 - q) = %.17g\n", nlde::msd_exponent_from_q(g.q()));
   std::printf("%24s %24s %24s\n", "x", "pdf", "cdf");
-  nlohmann::json table = nlohmann::json::array();
+  // The table is streamed into the JSON as it is printed: memory does not grow with --points.
+  std::optional<AtomicOutput> file;
+  if (!args.json_path.empty()) {
+    file.emplace(args.json_path);
+    std::string head = out.dump(2);  // "{\n  ...\n}": reopened to append "table"
+    head.resize(head.size() - 2);
+    file->stream() << head << ",\n  \"table\": [";
+  }
   for (int i = 0; i < args.points; ++i) {
     const double x = args.x_min + (args.x_max - args.x_min) * i / (args.points - 1);
     const double p = nlde::pdf(g, x);
     const double c = nlde::cdf(g, x);
     std::printf("%24.17g %24.17g %24.17g\n", x, p, c);
-    table.push_back({{"x", x}, {"pdf", number_or_null(p)}, {"cdf", number_or_null(c)}});
+    if (file) {
+      file->stream() << (i ? ",\n" : "\n") << "    {\"cdf\": " << number_or_null(c).dump()
+                     << ", \"pdf\": " << number_or_null(p).dump()
+                     << ", \"x\": " << nlohmann::json(x).dump() << '}';
+    }
   }
-  out["table"] = table;
-
-  if (!args.json_path.empty()) {
-    AtomicOutput file(args.json_path);
-    file.stream() << out.dump(2) << '\n';
-    file.commit();
+  if (file) {
+    file->stream() << "\n  ]\n}\n";
+    file->commit();
   }
 }
 

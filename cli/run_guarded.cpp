@@ -44,6 +44,14 @@ int run(CLI::App& app, int argc, char** argv) {
     return kSuccess;
   } catch (const CLI::ParseError& e) {
     if (is_request(e)) return app.exit(e) == 0 ? kSuccess : kUsageError;
+    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
+      // CLI11 reports a mistyped subcommand as "A subcommand is required".
+      std::string known;
+      for (const CLI::App* sub : app.get_subcommands({})) known += " " + sub->get_name();
+      return report("usage error",
+                    std::string("unknown subcommand '") + argv[1] + "' (one of:" + known + ")",
+                    kUsageError);
+    }
     std::string where;
     for (const CLI::App* sub : app.get_subcommands()) where = " " + sub->get_name();
     return report("usage error", std::string(e.what()) + " (see anomdiff" + where + " --help)",

@@ -20,6 +20,7 @@ anomdiff_module(dem
     run_silo.cpp
     flow_intermittency.cpp
     pile.cpp
+    memory_estimate.cpp
     velocity_field_plot.cpp
     velocity_field_average.cpp
   DEPENDS OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

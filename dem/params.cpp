@@ -98,6 +98,9 @@ void validate(const OutputParams& p) {
   positive("OutputParams", "field_window", p.field_window);
   non_negative("OutputParams", "checkpoint_every", p.checkpoint_every);
   if (p.threads < 1) fail("OutputParams", "threads", p.threads, "must be >= 1");
+  if (p.threads > kMaxThreads) {
+    fail("OutputParams", "threads", p.threads, "must be <= 1024 (kMaxThreads)");
+  }
 }
 
 void validate(const SiloConfig& c) {
@@ -106,6 +109,20 @@ void validate(const SiloConfig& c) {
   validate(c.silo);
   validate(c.protocol);
   validate(c.output);
+  // Sampling faster than the time step would write the same state again and again (and a
+  // sample_dt of 1e-6 wrote 625 MB for 400 grains x 2 tau).
+  const double dt = c.integrator.dt;
+  auto at_least_dt = [&](const char* name, double v) {
+    if (v < dt * (1.0 - 1e-9)) {
+      std::ostringstream rule;
+      rule.precision(17);
+      rule << "must be >= IntegratorParams.dt = " << dt << " (at most one sample per step)";
+      fail("OutputParams", name, v, rule.str().c_str());
+    }
+  };
+  at_least_dt("sample_dt", c.output.sample_dt);
+  at_least_dt("energy_dt", c.output.energy_dt);
+  at_least_dt("field_window", c.output.field_window);
 }
 
 std::string to_string(LeverArm arm) {

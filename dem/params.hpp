@@ -91,8 +91,11 @@ struct OutputParams {
   bool lammps_dump = true;
   bool png = true;
   bool quiet = false;
-  int threads = 1;
+  int threads = 1;  // OpenMP threads, 1 to kMaxThreads
 };
+
+// More threads than this is a typing error, not a machine (OpenMP would start them all).
+inline constexpr int kMaxThreads = 1024;
 
 struct SiloConfig {
   ContactParams contact;

@@ -11,6 +11,7 @@
 #include "dem/atomic_file.hpp"
 #include "dem/config_json.hpp"
 #include "dem/floor.hpp"
+#include "dem/memory_estimate.hpp"
 #include "dem/run_silo.hpp"
 #include "dem/silo_outputs.hpp"
 #include "dem/simulation.hpp"
@@ -69,6 +70,7 @@ Checkpoint read_pile(const std::filesystem::path& pile, const SiloConfig& config
 
 nlohmann::json prepare_pile(const SiloConfig& config, const std::filesystem::path& pile) {
   validate(config);
+  check_memory(config);  // before the simulation allocates anything
   if (!config.protocol.open_outlet) {
     throw std::invalid_argument(
         "ProtocolParams.open_outlet = false: a pile is the state at the opening");

@@ -21,6 +21,7 @@
 #include "dem/checkpoint.hpp"
 #include "dem/config_json.hpp"
 #include "dem/flow_intermittency.hpp"
+#include "dem/memory_estimate.hpp"
 #include "dem/pile.hpp"
 #include "dem/silo_outputs.hpp"
 #include "dem/simulation.hpp"
@@ -230,6 +231,7 @@ FlowRate flow_rate(const std::vector<double>& exit_times, double t0, double t1, 
 
 RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) {
   validate(config);
+  check_memory(config);  // before the simulation allocates anything
   const std::filesystem::path& dir = options.out_dir;
   const nlohmann::json config_json = to_json(config);
   const std::string config_text = config_json.dump(2) + "\n";

@@ -59,3 +59,18 @@ anomdiff_cli_test(validate_empty_campaign 2 validate
   --out ${CMAKE_CURRENT_BINARY_DIR}/validate_empty_report)
 anomdiff_cli_test(validate_foreign_campaign 2 validate --campaign ${PROJECT_SOURCE_DIR}/docs
   --out ${CMAKE_CURRENT_BINARY_DIR}/validate_foreign_report)
+
+# The bad-input suite (issue 14): one test per row of bad_input_cases.txt (command, exit code,
+# a fragment of the one-line message, paths that must not exist afterwards), each in its own
+# empty folder; bad_input_case.sh says what it checks.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cases.txt)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cases.txt _bad_input_rows REGEX "^[a-z0-9_]+ *[|]")
+foreach(_row IN LISTS _bad_input_rows)
+  string(REGEX REPLACE " *[|].*" "" _case "${_row}")
+  add_test(NAME cli.bad_input.${_case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_case.sh $<TARGET_FILE:anomdiff>
+      ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cases.txt ${_case} ${PROJECT_SOURCE_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+  set_tests_properties(cli.bad_input.${_case} PROPERTIES LABELS unit TIMEOUT 120)
+endforeach()

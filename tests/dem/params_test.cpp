@@ -47,6 +47,21 @@ TEST(Params, ErrorsNameTheFieldAndTheValue) {
   EXPECT_NE(message_of([&] { validate(i); }).find("IntegratorParams.dt"), std::string::npos);
 }
 
+// Issue 14, item 8: a sampling interval below the time step (which wrote 625 MB for 400 grains
+// x 2 tau) and a thread count no machine has are refused, naming the field.
+TEST(Params, SamplingBelowTheTimeStepAndAbsurdThreadCountsAreRefused) {
+  SiloConfig c;
+  c.output.sample_dt = 1e-6;
+  EXPECT_NE(message_of([&] { validate(c); }).find("OutputParams.sample_dt"), std::string::npos);
+  c.output.sample_dt = c.integrator.dt;  // one sample per step is the finest allowed
+  EXPECT_NO_THROW(validate(c));
+  c.output.threads = 100000;
+  EXPECT_NE(message_of([&] { validate(c); }).find("OutputParams.threads = 100000"),
+            std::string::npos);
+  c.output.threads = -2;
+  EXPECT_NE(message_of([&] { validate(c); }).find("OutputParams.threads = -2"), std::string::npos);
+}
+
 // Reference: t_c = (4/5) B(2/5, 1/2) (5 m*/(4 k))^{2/5} v^{-1/5}, B(2/5,1/2) = 3.6790 (from
 // Gamma(0.4) = 2.21816, Gamma(0.5) = 1.77245, Gamma(0.9) = 1.06863, 6 digits) -> the
 // collision test's GSL value t_c = 0.0212313 tau at v = 2, m* = 1/2, damping off.
