@@ -37,7 +37,7 @@ struct FitArgs {
   long lag = 0;
   std::string json_path;
   std::string plots_dir;
-  int bootstrap = 0;
+  int bootstrap = 200;
   std::uint64_t seed = 1;
   double max_jump = std::numeric_limits<double>::infinity();
   bool strict = false;
@@ -127,18 +127,40 @@ nlohmann::json to_json(const FitArgs& args, const stats::FitAnalysis& a) {
     const stats::QGaussianFit& q = r.q_fit;
     nlohmann::json x;
     x["gamma"] = e.gamma;
-    x["gamma_err"] = e.gamma_err;
-    x["gamma_ci"] = {e.ci_low, e.ci_high};
+    x["gamma_err"] = number(r.gamma_err);
+    x["gamma_ci"] = {number(r.gamma_ci_low), number(r.gamma_ci_high)};
+    x["error_method"] = r.error_method;
+    x["gamma_err_sandwich"] = e.gamma_err;
+    x["gamma_ci_sandwich"] = {e.ci_low, e.ci_high};
     x["gamma_naive_err"] = e.naive_gamma_err;
     x["gamma_lags"] = e.lags;
     x["gamma_tau_range"] = {e.tau_min, e.tau_max};
     x["gamma_tracks_used"] = e.tracks_used;
     x["prefactor"] = e.prefactor;
     x["q"] = q.q;
-    x["q_err"] = r.link.q_err;
+    x["q_err"] = number(r.q_err);
     x["q_err_observed_information"] = number(q.q_err);
-    x["q_err_bootstrap"] =
-        q.bootstrap_resamples > 0 ? nlohmann::json(q.q_err_bootstrap) : nlohmann::json(nullptr);
+    x["q_regular"] = r.q_regular;
+    x["gamma_q_correlation"] = r.link.gamma_q_correlation;
+    if (args.bootstrap > 0) {
+      const stats::TrackBootstrap& b = r.bootstrap;
+      x["track_bootstrap"] = {{"gamma_ci", {b.gamma_low, b.gamma_high}},
+                              {"gamma_err", b.gamma_err},
+                              {"gamma_valid", b.gamma_valid},
+                              {"tail_index", number(b.tail_index)},
+                              {"rate", b.rate},
+                              {"gamma_subsample", b.gamma_subsample},
+                              {"gamma_resamples", b.gamma_resamples},
+                              {"q_err", b.q_err},
+                              {"q_valid", b.q_valid},
+                              {"q_subsample", b.q_subsample},
+                              {"q_resamples", b.q_resamples},
+                              {"q_failed", b.q_failed},
+                              {"gamma_q_correlation", b.gamma_q_correlation},
+                              {"message", b.message}};
+    } else {
+      x["track_bootstrap"] = nullptr;
+    }
     x["location"] = q.location;
     x["scale"] = q.scale;
     x["q_fit_status"] = q.message;
@@ -167,6 +189,10 @@ nlohmann::json to_json(const FitArgs& args, const stats::FitAnalysis& a) {
                         {"gamma_long", r.crossover->gamma_long},
                         {"tau_crossover", r.crossover->tau_crossover}};
     }
+    std::vector<double> fitted_tau;
+    for (long lag : e.lags) fitted_tau.push_back(static_cast<double>(lag) * a.frame_dt);
+    x["fitted_msd"] = {
+        {"lags", e.lags}, {"tau", fitted_tau}, {"msd", r.fitted_msd}, {"tracks", e.tracks_used}};
     x["msd"] = {{"kind", stats::msd_kind_name(r.msd.kind)},
                 {"tau", r.msd.tau},
                 {"msd", r.msd.msd},
@@ -196,10 +222,17 @@ void print_table(const FitArgs& args, const stats::FitAnalysis& a) {
     std::printf("; no drift removal\n");
   }
   std::printf(
-      "gamma over lags %ld..%ld frames (tau %.4g..%.4g, %ld tracks); q from %ld displacements at "
-      "lag %ld\n",
+      "gamma over lags %ld..%ld frames (tau %.4g..%.4g) from the %ld of %ld tracks that cover "
+      "every one; q from %ld displacements at lag %ld\n",
       r0.exponent.lags.front(), r0.exponent.lags.back(), r0.exponent.tau_min, r0.exponent.tau_max,
-      r0.exponent.tracks_used, r0.displacement_count, a.displacement_lag);
+      r0.exponent.tracks_used, a.tracks, r0.displacement_count, a.displacement_lag);
+  std::printf("errors: %s", r0.error_method.c_str());
+  if (args.bootstrap > 0) {
+    std::printf(" (%d resamples of tracks for q, %d of %ld tracks for gamma; seed %llu)",
+                args.bootstrap, r0.bootstrap.gamma_resamples, r0.bootstrap.gamma_subsample,
+                static_cast<unsigned long long>(args.seed));
+  }
+  std::printf("\n");
   std::printf("%-4s %8s %7s %19s %8s %7s %8s %7s %7s  %s\n", "axis", "gamma", "err",
               (std::to_string(static_cast<int>(std::lround(args.level * 100))) + "% CI").c_str(),
               "q", "err", "2/(3-q)", "err", "z", "gamma = 2/(3-q)");
@@ -209,8 +242,8 @@ void print_table(const FitArgs& args, const stats::FitAnalysis& a) {
       std::snprintf(z, sizeof z, "%7.2f", r.link.z_score);
     }
     std::printf("%-4s %8.4f %7.4f [%8.4f, %8.4f] %8.4f %7.4f %8.4f %7.4f %s  %s\n",
-                stats::axis_name(r.axis), r.exponent.gamma, r.exponent.gamma_err, r.exponent.ci_low,
-                r.exponent.ci_high, r.q_fit.q, r.link.q_err, r.link.gamma_predicted,
+                stats::axis_name(r.axis), r.exponent.gamma, r.gamma_err, r.gamma_ci_low,
+                r.gamma_ci_high, r.q_fit.q, r.q_err, r.link.gamma_predicted,
                 r.link.gamma_predicted_err, z, stats::link_verdict_name(r.link.verdict));
   }
   for (const stats::AxisAnalysis& r : a.axes) {
@@ -264,18 +297,18 @@ void write_plots(const std::string& dir, const stats::FitAnalysis& a) try {
     const stats::ExponentFit& e = r.exponent;
     {
       std::ofstream d = open("msd_" + ax + ".dat");
-      d << "# tau msd fitted_power_law mean_flow_displacement\n";
+      // Every track present at each lag (their number in column 3); the fit's own data, the
+      // tracks that cover every fitted lag, go to fitted_msd_*.dat with the power law.
+      d << "# tau msd tracks_or_pairs mean_flow_displacement\n";
       for (std::size_t i = 0; i < r.msd.tau.size(); ++i) {
-        const double t = r.msd.tau[i];
-        const bool in_range = t >= e.tau_min && t <= e.tau_max;
-        d << t << ' ' << r.msd.msd[i] << ' ';
-        if (in_range) {
-          d << e.prefactor * std::pow(t, e.gamma);
-        } else {
-          d << "NaN";
-        }
-        d << ' ' << (i < r.mean_flow_displacement.size() ? r.mean_flow_displacement[i] : 0.0)
-          << '\n';
+        d << r.msd.tau[i] << ' ' << r.msd.msd[i] << ' ' << r.msd.pairs[i] << ' '
+          << (i < r.mean_flow_displacement.size() ? r.mean_flow_displacement[i] : 0.0) << '\n';
+      }
+      std::ofstream f = open("fitted_msd_" + ax + ".dat");
+      f << "# tau fitted_msd(" << e.tracks_used << " tracks) power_law\n";
+      for (std::size_t j = 0; j < e.lags.size(); ++j) {
+        const double t = static_cast<double>(e.lags[j]) * a.frame_dt;
+        f << t << ' ' << r.fitted_msd[j] << ' ' << e.prefactor * std::pow(t, e.gamma) << '\n';
       }
       std::ofstream s = open("slope_" + ax + ".dat");
       for (std::size_t i = 0; i < r.slope.tau.size(); ++i)
@@ -304,7 +337,9 @@ void write_plots(const std::string& dir, const stats::FitAnalysis& a) try {
            << "set y2label 'local slope d log MSD / d log tau'\nset y2tics\nset y2range [0:3]\n"
            << "set key top left\n"
            << "plot 'msd_" << ax
-           << ".dat' u 1:2 w p pt 7 ps 0.6 t 'MSD', '' u 1:3 w l lw 2 t sprintf('gamma = %.3f', "
+           << ".dat' u 1:2 w p pt 7 ps 0.6 t 'MSD (all tracks at each lag)', 'fitted_msd_" << ax
+           << ".dat' u 1:2 w p pt 6 ps 1.2 t 'fitted MSD (" << e.tracks_used
+           << " tracks covering every lag)', '' u 1:3 w l lw 2 t sprintf('gamma = %.3f', "
            << e.gamma << "), 'slope_" << ax
            << ".dat' u 1:2 axes x1y2 w lp pt 5 ps 0.5 t 'local slope'\n"
            << "unset y2tics\nunset y2label\nunset logscale\n";
@@ -390,7 +425,8 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("--plots", args->plots_dir,
                   "write gnuplot PNGs (MSD, local slope, PDFs) into this folder");
   cmd->add_option("--bootstrap", args->bootstrap,
-                  "bootstrap resamples for the error of q (0: observed information)")
+                  "track resamples for the errors of gamma and q and their correlation (0: the "
+                  "sandwich and the observed information)")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the bootstrap")->capture_default_str();
   cmd->add_option("--max-jump", args->max_jump, "split tracks at one-frame jumps longer than this");

@@ -21,6 +21,7 @@ anomdiff_module(stats
     displacement_pdf.cpp
     qgaussian_fit.cpp
     q_gamma_link.cpp
+    track_bootstrap.cpp
     fit_analysis.cpp
     interval_coverage.cpp
   DEPENDS anomdiff::nlde Eigen3::Eigen Boost::headers GSL::gsl PkgConfig::FFTW3 Threads::Threads)

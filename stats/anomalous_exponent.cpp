@@ -22,6 +22,28 @@ std::vector<long> log_spaced(long max_lag, long count) {
   return lags;
 }
 
+// The power law mu_j = exp(x_j' beta) through the mean MSDs m_j by the estimating equation
+// sum_j (m_j/mu_j - 1) x_j = 0 (a Gamma GLM with log link). It is linear in the means, so,
+// unlike least squares on log m_j, it has no Jensen bias E log m < log E m, which is large
+// at short lags when the squared displacements are heavy-tailed. Newton from the log fit;
+// NaN when it does not converge.
+Eigen::Vector2d solve_power_law(const Eigen::VectorXd& m, const Eigen::MatrixXd& X) {
+  Eigen::Vector2d beta =
+      X.colPivHouseholderQr().solve(m.array().log().matrix());  // the log-scale start
+  for (int it = 0; it < 100; ++it) {
+    const Eigen::VectorXd ratio = m.cwiseQuotient((X * beta).array().exp().matrix());
+    const Eigen::Vector2d U = X.transpose() * (ratio.array() - 1.0).matrix();
+    const Eigen::Matrix2d J = X.transpose() * ratio.asDiagonal() * X;
+    const Eigen::Vector2d step = J.ldlt().solve(U);
+    beta += step;
+    // 1e-12 in log MSD and gamma: near the rounding level of the sums above.
+    if (!step.allFinite()) break;
+    if (step.cwiseAbs().maxCoeff() < 1e-12) return beta;
+  }
+  if (beta.allFinite()) return beta;  // slow final digits only
+  return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+}
+
 }  // namespace
 
 std::vector<long> automatic_lags(const TrackSet& tracks, const MsdOptions& msd, long count) {
@@ -68,25 +90,28 @@ ExponentFit fit_exponent(const TrackSet& tracks,
     throw InvalidParameter("fit_exponent", "MSD", mean.minCoeff(),
                            "must be > 0 at every fitted lag (particles do not move)");
   }
-  const Eigen::MatrixXd centred = y.rowwise() - mean.transpose();
-  const Eigen::MatrixXd cov_mean =
-      (centred.transpose() * centred) / (static_cast<double>(n - 1) * static_cast<double>(n));
-  const Eigen::VectorXd inv = mean.cwiseInverse();
-  const Eigen::MatrixXd V = inv.asDiagonal() * cov_mean * inv.asDiagonal();
   Eigen::MatrixXd X(L, 2);
-  Eigen::VectorXd z(L), w(L);
   for (Eigen::Index j = 0; j < L; ++j) {
     X(j, 0) = 1.0;
     X(j, 1) = std::log(static_cast<double>(lags[static_cast<std::size_t>(j)]) * tracks.frame_dt);
-    z(j) = std::log(mean(j));
-    // A lag with no spread (exactly deterministic data) gets the largest finite weight.
-    w(j) = V(j, j) > 0.0 ? 1.0 / V(j, j) : std::numeric_limits<double>::max() / 1e10;
   }
-  const Eigen::MatrixXd XtW = X.transpose() * w.asDiagonal();
-  const Eigen::Matrix2d bread = (XtW * X).inverse();
-  const Eigen::Vector2d beta = bread * (XtW * z);
-  const Eigen::Matrix2d sandwich = bread * (XtW * V * XtW.transpose()) * bread;
-
+  const Eigen::Vector2d beta = solve_power_law(mean, X);
+  const Eigen::VectorXd mu = (X * beta).array().exp();
+  // Per-track scores psi_i = sum_j (y_ij/mu_j - 1) x_j, independent across tracks; their mean
+  // is the estimating equation, J its Jacobian.
+  const Eigen::MatrixXd r = (y.array().rowwise() / mu.transpose().array() - 1.0).matrix();
+  const Eigen::MatrixXd psi = r * X;  // n x 2
+  const Eigen::MatrixXd psi_c = psi.rowwise() - psi.colwise().mean();
+  const Eigen::Matrix2d score_cov =
+      (psi_c.transpose() * psi_c) / (static_cast<double>(n - 1) * static_cast<double>(n));
+  const Eigen::Matrix2d J = X.transpose() * (mean.cwiseQuotient(mu)).asDiagonal() * X;
+  const Eigen::Matrix2d J_inv = J.inverse();
+  const Eigen::Matrix2d sandwich = J_inv * score_cov * J_inv.transpose();
+  // The same with the lags' covariances dropped (each lag's own variance only).
+  const Eigen::MatrixXd r_c = r.rowwise() - r.colwise().mean();
+  const Eigen::VectorXd lag_var = r_c.colwise().squaredNorm().transpose() /
+                                  (static_cast<double>(n - 1) * static_cast<double>(n));
+  const Eigen::Matrix2d naive = J_inv * (X.transpose() * lag_var.asDiagonal() * X) * J_inv;
   ExponentFit f;
   f.kind = msd.kind;
   f.axis = axis;
@@ -97,13 +122,31 @@ ExponentFit fit_exponent(const TrackSet& tracks,
   f.gamma = beta(1);
   f.prefactor = std::exp(beta(0));
   f.gamma_err = std::sqrt(std::max(sandwich(1, 1), 0.0));
-  f.naive_gamma_err = std::sqrt(std::max(bread(1, 1), 0.0));
+  f.naive_gamma_err = std::sqrt(std::max(naive(1, 1), 0.0));
   f.level = options.level;
   const boost::math::students_t t_dist(static_cast<double>(n - 1));
   const double t = boost::math::quantile(t_dist, 0.5 + 0.5 * options.level);
   f.ci_low = f.gamma - t * f.gamma_err;
   f.ci_high = f.gamma + t * f.gamma_err;
   return f;
+}
+
+double exponent_of_rows(const Eigen::MatrixXd& rows,
+                        std::span<const Eigen::Index> pick,
+                        std::span<const double> log_tau) {
+  const Eigen::Index L = rows.cols();
+  if (pick.size() < 2 || static_cast<Eigen::Index>(log_tau.size()) != L)
+    return std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(L);
+  for (Eigen::Index i : pick) mean += rows.row(i).transpose();
+  mean /= static_cast<double>(pick.size());
+  if (!(mean.array() > 0.0).all()) return std::numeric_limits<double>::quiet_NaN();
+  Eigen::MatrixXd X(L, 2);
+  for (Eigen::Index j = 0; j < L; ++j) {
+    X(j, 0) = 1.0;
+    X(j, 1) = log_tau[static_cast<std::size_t>(j)];
+  }
+  return solve_power_law(mean, X)(1);
 }
 
 LocalSlope local_slope(const MsdCurve& curve, int points_per_decade) {

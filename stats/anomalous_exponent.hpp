@@ -3,15 +3,18 @@
 //
 // The per-track MSDs y_ij (track i, lag tau_j; stats/msd.hpp per_track_msd) are independent
 // across tracks but strongly correlated across lags (the same path enters every lag). With
-// ybar_j their mean over the n tracks that cover the whole lag range and S their sample
-// covariance, z_j = log ybar_j has, by the delta method, Cov(z) = V = D S D / n with
-// D = diag(1/ybar). The fit is weighted least squares of z on [1, log tau] with the diagonal
-// weights W = diag(1/V_jj), and its covariance is the sandwich
-//   Cov(beta) = (X'WX)^-1 X'W V W X (X'WX)^-1,
-// which stays valid however the lags are correlated (the naive (X'WX)^-1, which assumes
-// independent lags, is reported too, to show how far off it is). The interval is
-// gamma +- t_{n-1}((1+level)/2) se. Coverage is checked on Brownian motion, ballistic motion
-// and fractional Brownian motion in tests/stats/anomalous_exponent_test.cpp.
+// ybar_j their mean over the n tracks that cover the whole lag range, the power law
+// mu_j = A tau_j^gamma solves the estimating equation sum_j (ybar_j/mu_j - 1) (1, log tau_j) = 0
+// (a Gamma GLM with log link). It is linear in the means, so it has none of the Jensen bias of
+// least squares on log ybar_j (E log ybar < log E ybar, worst at short lags when squared
+// displacements are heavy-tailed: +0.05 in gamma at Student-t(3) steps, 60 tracks). Its
+// covariance is the sandwich J^-1 Cov(psi) J^-1 / n over the per-track scores
+// psi_i = sum_j (y_ij/mu_j - 1) (1, log tau_j), which stays valid however the lags are
+// correlated (the naive error, which keeps each lag's own variance only, is reported too, to
+// show how far off that is). The interval is gamma +- t_{n-1}((1+level)/2) se. Coverage is
+// checked on Brownian motion, ballistic motion and fractional Brownian motion in
+// tests/stats/anomalous_exponent_test.cpp; with heavy tails the sandwich under-covers and
+// `fit` uses the track bootstrap (stats/track_bootstrap.hpp).
 // Valid when the tracks are independent of each other; tracks that move together (a
 // granular flow's collective rearrangements) make every across-track error too small.
 #pragma once
@@ -57,6 +60,14 @@ struct ExponentFit {
                                        Axis axis,
                                        const MsdOptions& msd,
                                        const ExponentOptions& options = {});
+
+// gamma alone, by fit_exponent's weighted log fit, from the rows `pick` (repeats allowed) of a
+// per_track_msd matrix at lags whose logs (log tau) are `log_tau`: the estimator the resamples
+// of stats/track_bootstrap.hpp recompute. NaN when a lag's mean MSD is not positive or fewer
+// than two rows are picked.
+[[nodiscard]] double exponent_of_rows(const Eigen::MatrixXd& rows,
+                                      std::span<const Eigen::Index> pick,
+                                      std::span<const double> log_tau);
 
 // d log MSD / d log tau by centred differences over log-spaced points of the curve (about
 // points_per_decade per decade, so that noise at long lags is not amplified).

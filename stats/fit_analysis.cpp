@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
 
 #include "nlde/errors.hpp"
 #include "stats/number_parsing.hpp"
@@ -53,6 +55,71 @@ std::vector<double> flow_distance(const MsdCurve& x, const MsdCurve& y) {
   return d;
 }
 
+// The errors of gamma and q the link is judged with (stats/track_bootstrap.hpp), and the
+// reasons for no verdict that the data give.
+void assign_errors(AxisAnalysis& r,
+                   const TrackSet& tracks,
+                   const MsdOptions& msd,
+                   const Eigen::MatrixXd& rows,
+                   std::span<const double> d,
+                   long displacement_lag,
+                   const FitSettings& s) {
+  r.gamma_err = r.exponent.gamma_err;
+  r.gamma_ci_low = r.exponent.ci_low;
+  r.gamma_ci_high = r.exponent.ci_high;
+  r.q_err = r.q_fit.q_err;
+  r.error_method = "sandwich (gamma), observed information (q)";
+  double correlation = 0.0;
+  if (s.bootstrap > 0) {
+    TrackBootstrapInput in;
+    in.tracks = &tracks;
+    in.axis = r.axis;
+    in.msd = msd;
+    in.lags = r.exponent.lags;
+    in.rows = &rows;
+    in.displacement_lag = displacement_lag;
+    in.displacements = d;
+    in.gamma = r.exponent.gamma;
+    in.q_start = Eigen::Vector3d(r.q_fit.q, r.q_fit.location, std::log(r.q_fit.scale));
+    TrackBootstrapOptions o;
+    o.q_resamples = s.bootstrap;
+    o.gamma_resamples = s.gamma_resamples;
+    o.seed = s.seed;
+    o.level = s.level;
+    o.threads = s.threads;
+    r.bootstrap = bootstrap_tracks(in, o);
+    r.error_method = "track bootstrap";
+    r.gamma_err = r.gamma_ci_low = r.gamma_ci_high = std::numeric_limits<double>::infinity();
+    if (r.bootstrap.gamma_valid) {
+      r.gamma_err = r.bootstrap.gamma_err;
+      r.gamma_ci_low = r.bootstrap.gamma_low;
+      r.gamma_ci_high = r.bootstrap.gamma_high;
+    }
+    r.q_err = r.bootstrap.q_valid ? r.bootstrap.q_err : std::numeric_limits<double>::infinity();
+    correlation = r.bootstrap.gamma_q_correlation;
+  }
+  const double q_err_for_link = std::isfinite(r.q_err) ? r.q_err : 0.0;
+  const double gamma_err_for_link = std::isfinite(r.gamma_err) ? r.gamma_err : 0.0;
+  r.link = test_q_gamma_link(r.exponent.gamma, gamma_err_for_link, r.q_fit.q, q_err_for_link,
+                             s.level, correlation);
+  if (s.bootstrap > 0 && !r.bootstrap.message.empty() &&
+      (!r.bootstrap.gamma_valid || !r.bootstrap.q_valid)) {
+    mark_undetermined(r.link, "track bootstrap: " + r.bootstrap.message);
+  }
+  if (s.bootstrap == 0 && msd.kind == MsdKind::kTimeAveraged) {
+    mark_undetermined(r.link,
+                      "the time-averaged displacements overlap, and q's observed information "
+                      "counts each window as independent: use the track bootstrap (--bootstrap)");
+  }
+  if (r.q_fit.status != FitStatus::kConverged)
+    mark_undetermined(r.link, "q fit " + r.q_fit.message);
+  if (!r.q_regular) {
+    mark_undetermined(r.link,
+                      "q <= 0: the maximum-likelihood q is not regular there (the support's edge "
+                      "moves with the parameters), so its error is unreliable");
+  }
+}
+
 }  // namespace
 
 FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
@@ -87,9 +154,10 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
   a.reference_frame = msd.reference_frame;
   a.t_ref = tracks.time_of_frame(msd.reference_frame);
 
-  // The fig. 4 axis needs the displacement with the flow in it: computed before removal.
-  const std::vector<double> flow =
-      flow_distance(compute_msd(tracks, Axis::kX, msd), compute_msd(tracks, Axis::kY, msd));
+  // The fig. 4 axis needs the displacement with the flow in it: computed before removal (the
+  // mean displacements alone, without the squares and their FFT).
+  const std::vector<double> flow = flow_distance(mean_displacement(tracks, Axis::kX, msd),
+                                                 mean_displacement(tracks, Axis::kY, msd));
   if (s.local_flow_cell > 0.0) {
     a.flow_cells = remove_local_flow(tracks, s.local_flow_cell);
   } else if (s.remove_drift) {
@@ -141,8 +209,6 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
       r.displacement_sd = std::sqrt(ss / static_cast<double>(d.size() - 1));
     }
     QFitOptions qo;
-    qo.bootstrap = s.bootstrap;
-    qo.seed = s.seed;
     qo.threads = s.threads;
     r.q_fit = fit_qgaussian_ml(u, qo);
     double umax = 0.0;
@@ -153,11 +219,12 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
     r.linear_pdf = linear_histogram(u, kLinearBins, -range, range);
     r.log_pdf = log_histogram(u, kLogBins, 1e-2, range);
     r.histogram_fit = fit_qgaussian_histogram(r.linear_pdf);
-    const double q_err = r.q_fit.q_err_bootstrap > 0.0 ? r.q_fit.q_err_bootstrap : r.q_fit.q_err;
-    r.link = test_q_gamma_link(r.exponent.gamma, r.exponent.gamma_err, r.q_fit.q, q_err, s.level);
-    if (r.q_fit.status != FitStatus::kConverged) {
-      mark_undetermined(r.link, "q fit " + r.q_fit.message);
-    }
+    const Eigen::MatrixXd rows = per_track_msd(tracks, axis, msd, r.exponent.lags);
+    r.fitted_msd.resize(static_cast<std::size_t>(rows.cols()));
+    for (Eigen::Index j = 0; j < rows.cols(); ++j)
+      r.fitted_msd[static_cast<std::size_t>(j)] = rows.col(j).mean();
+    r.q_regular = r.q_fit.q > 0.0;
+    assign_errors(r, tracks, msd, rows, d, a.displacement_lag, s);
     r.link.basis =
         std::string(msd_kind_name(s.kind)) + " MSD" +
         (s.kind == MsdKind::kAging ? " from t_ref = " + format_double(a.t_ref) : std::string()) +
@@ -171,7 +238,9 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
 
 FitAnalysis analyse_trajectories(const std::filesystem::path& file, const FitSettings& settings) {
   ReadSummary summary;
-  TrackSet tracks = read_trajectories(file, settings.read, &summary);
+  ReadOptions read = settings.read;
+  if (read.threads == 0) read.threads = settings.threads;
+  TrackSet tracks = read_trajectories(file, read, &summary);
   FitAnalysis a = analyse_tracks(std::move(tracks), settings);
   a.read = summary;
   return a;

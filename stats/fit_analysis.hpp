@@ -18,6 +18,7 @@
 #include "stats/msd.hpp"
 #include "stats/q_gamma_link.hpp"
 #include "stats/qgaussian_fit.hpp"
+#include "stats/track_bootstrap.hpp"
 #include "stats/trajectory_reader.hpp"
 
 namespace anomdiff::stats {
@@ -30,7 +31,12 @@ struct FitSettings {
   std::optional<double> t_ref;  // aging reference time; default: the first frame
   std::vector<long> lags;       // fit lags in frames; empty: automatic_lags
   long displacement_lag = 0;    // frames; 0: the geometric middle of the fitted lags
-  int bootstrap = 0;            // q-fit bootstrap resamples
+  // Track resamples (stats/track_bootstrap.hpp) for q's error and the gamma-q correlation;
+  // gamma's interval takes gamma_resamples. 0: no bootstrap, the sandwich and the observed
+  // information (independent, light-tailed data only; the time-averaged kind then gives no
+  // verdict).
+  int bootstrap = 200;
+  int gamma_resamples = 1000;
   std::uint64_t seed = 1;
   double level = 0.95;  // of the gamma interval and of the link's verdict
   int threads = 0;
@@ -43,12 +49,25 @@ struct AxisAnalysis {
   Axis axis = Axis::kX;
   MsdCurve msd;                                // after drift removal
   std::vector<double> mean_flow_displacement;  // |<dr>|(tau) before drift removal (fig. 4 axis)
-  ExponentFit exponent;
+  ExponentFit exponent;                        // its gamma_err and interval: the sandwich
+  // The MSD the exponent was fitted to: at exponent.lags, over the exponent.tracks_used tracks
+  // that cover every one of them (msd above averages all tracks present at each lag, whose
+  // number msd.pairs gives: the two differ where tracks end early).
+  std::vector<double> fitted_msd;
   LocalSlope slope;
   std::optional<CrossoverFit> crossover;
   long displacement_count = 0;
   double displacement_sd = 0.0;
   QGaussianFit q_fit;
+  // q <= 0: the support's edge moves with the parameters, the maximum-likelihood q is not
+  // regular and its standard error is unreliable (+-2 SE covers 72% at q = -3): flagged, and the
+  // link gives no verdict.
+  bool q_regular = true;
+  TrackBootstrap bootstrap;  // resamples == 0 when FitSettings::bootstrap == 0
+  // The errors the link uses: the track bootstrap's where it is valid, else the sandwich and
+  // the observed information; error_method names them.
+  double gamma_err = 0.0, gamma_ci_low = 0.0, gamma_ci_high = 0.0, q_err = 0.0;
+  std::string error_method;
   HistogramQFit histogram_fit;
   Histogram linear_pdf, log_pdf;  // of the normalised displacements
   LinkTest link;

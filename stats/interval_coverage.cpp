@@ -9,7 +9,9 @@
 #include "nlde/qgaussian.hpp"
 #include "nlde/qgaussian_sampling.hpp"
 #include "stats/anomalous_exponent.hpp"
+#include "stats/displacement_pdf.hpp"
 #include "stats/qgaussian_fit.hpp"
+#include "stats/track_bootstrap.hpp"
 
 namespace anomdiff::stats {
 
@@ -58,6 +60,100 @@ ExponentCoverage exponent_interval_coverage(const std::function<TrackSet(std::ui
     const double t = (f.ci_high - f.gamma) / f.gamma_err;  // the interval's own t quantile
     if (std::abs(f.gamma - truth) <= t * f.naive_gamma_err) ++c.naive.inside;
   }
+  return c;
+}
+
+BootstrapExponentCoverage bootstrap_exponent_coverage(
+    const std::function<TrackSet(std::uint64_t)>& make,
+    MsdKind kind,
+    double truth,
+    std::span<const long> lags,
+    int trials,
+    std::uint64_t first_seed,
+    int resamples) {
+  BootstrapExponentCoverage c;
+  c.bootstrap.trials = c.sandwich.trials = trials;
+  for (int k = 0; k < trials; ++k) {
+    const TrackSet s = make(first_seed + static_cast<std::uint64_t>(k));
+    MsdOptions m;
+    m.kind = kind;
+    m.threads = 1;
+    ExponentOptions o;
+    o.lags.assign(lags.begin(), lags.end());
+    const ExponentFit f = fit_exponent(s, Axis::kX, m, o);
+    c.bootstrap.nominal = c.sandwich.nominal = f.level;
+    c.mean_error += (f.gamma - truth) / trials;
+    if (f.ci_low <= truth && truth <= f.ci_high) ++c.sandwich.inside;
+    const Eigen::MatrixXd rows = per_track_msd(s, Axis::kX, m, f.lags);
+    const std::vector<double> d = displacements(s, Axis::kX, m, f.lags.front());
+    TrackBootstrapInput in;
+    in.tracks = &s;
+    in.msd = m;
+    in.lags = f.lags;
+    in.rows = &rows;
+    in.displacement_lag = f.lags.front();
+    in.displacements = d;
+    in.gamma = f.gamma;
+    in.fit_q = false;
+    TrackBootstrapOptions bo;
+    bo.gamma_resamples = resamples;
+    bo.seed = first_seed + static_cast<std::uint64_t>(k);
+    bo.threads = 1;
+    const TrackBootstrap b = bootstrap_tracks(in, bo);
+    if (b.gamma_valid && b.gamma_low <= truth && truth <= b.gamma_high) ++c.bootstrap.inside;
+  }
+  return c;
+}
+
+TrackQCoverage track_q_coverage(const std::function<TrackSet(std::uint64_t)>& make,
+                                MsdKind kind,
+                                long lag,
+                                double q,
+                                int trials,
+                                std::uint64_t first_seed,
+                                int resamples,
+                                double k_sigma) {
+  TrackQCoverage c;
+  c.bootstrap.trials = c.observed.trials = trials;
+  c.bootstrap.nominal = c.observed.nominal =
+      2.0 * boost::math::cdf(boost::math::normal(), k_sigma) - 1.0;
+  std::vector<double> estimates;
+  for (int k = 0; k < trials; ++k) {
+    const TrackSet s = make(first_seed + static_cast<std::uint64_t>(k));
+    MsdOptions m;
+    m.kind = kind;
+    m.threads = 1;
+    const std::vector<double> d = displacements(s, Axis::kX, m, lag);
+    QFitOptions qo;
+    qo.goodness_of_fit = false;
+    qo.threads = 1;
+    const QGaussianFit f = fit_qgaussian_ml(normalise_by_sd(d), qo);
+    estimates.push_back(f.q);
+    if (std::abs(f.q - q) <= k_sigma * f.q_err) ++c.observed.inside;
+    const std::vector<long> lags{lag, lag + 1};  // rows are needed; gamma is not used here
+    const Eigen::MatrixXd rows = per_track_msd(s, Axis::kX, m, lags);
+    TrackBootstrapInput in;
+    in.tracks = &s;
+    in.msd = m;
+    in.lags = lags;
+    in.rows = &rows;
+    in.displacement_lag = lag;
+    in.displacements = d;
+    in.q_start = Eigen::Vector3d(f.q, f.location, std::log(f.scale));
+    TrackBootstrapOptions bo;
+    bo.q_resamples = resamples;
+    bo.gamma_resamples = 0;
+    bo.seed = first_seed + static_cast<std::uint64_t>(k);
+    bo.threads = 1;
+    const TrackBootstrap b = bootstrap_tracks(in, bo);
+    if (b.q_valid && std::abs(f.q - q) <= k_sigma * b.q_err) ++c.bootstrap.inside;
+    c.mean_observed_err += f.q_err / trials;
+    c.mean_bootstrap_err += b.q_err / trials;
+  }
+  double mean = 0.0;
+  for (double v : estimates) mean += v / trials;
+  for (double v : estimates) c.q_sd += (v - mean) * (v - mean);
+  c.q_sd = std::sqrt(c.q_sd / (trials - 1));
   return c;
 }
 

@@ -1,5 +1,6 @@
 #include "stats/q_gamma_link.hpp"
 
+#include <algorithm>
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
 
@@ -26,14 +27,24 @@ void mark_undetermined(LinkTest& t, const std::string& reason) {
   t.consistent = false;
 }
 
-LinkTest test_q_gamma_link(double gamma, double gamma_err, double q, double q_err, double level) {
+LinkTest test_q_gamma_link(double gamma,
+                           double gamma_err,
+                           double q,
+                           double q_err,
+                           double level,
+                           double gamma_q_correlation) {
   require_finite("test_q_gamma_link", "gamma", gamma);
   if (!(gamma_err >= 0.0))
     throw InvalidParameter("test_q_gamma_link", "gamma_err", gamma_err, "must be >= 0");
   if (!(q_err >= 0.0)) throw InvalidParameter("test_q_gamma_link", "q_err", q_err, "must be >= 0");
   if (!(level > 0.0 && level < 1.0))
     throw InvalidParameter("test_q_gamma_link", "level", level, "must be in (0, 1)");
+  if (!(gamma_q_correlation >= -1.0 && gamma_q_correlation <= 1.0)) {
+    throw InvalidParameter("test_q_gamma_link", "gamma_q_correlation", gamma_q_correlation,
+                           "must be in [-1, 1]");
+  }
   LinkTest t;
+  t.gamma_q_correlation = gamma_q_correlation;
   t.gamma = gamma;
   t.gamma_err = gamma_err;
   t.q = q;
@@ -41,7 +52,9 @@ LinkTest test_q_gamma_link(double gamma, double gamma_err, double q, double q_er
   t.level = level;
   t.gamma_predicted = nlde::msd_exponent_from_q(q);  // throws for q >= 3
   t.gamma_predicted_err = 2.0 * q_err / ((3.0 - q) * (3.0 - q));
-  const double sigma = std::hypot(gamma_err, t.gamma_predicted_err);
+  const double variance = gamma_err * gamma_err + t.gamma_predicted_err * t.gamma_predicted_err -
+                          2.0 * gamma_q_correlation * gamma_err * t.gamma_predicted_err;
+  const double sigma = std::sqrt(std::max(variance, 0.0));
   t.z_score =
       sigma > 0.0
           ? (gamma - t.gamma_predicted) / sigma

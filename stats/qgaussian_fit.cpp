@@ -441,6 +441,20 @@ HistogramQFit fit_qgaussian_histogram(const Histogram& hist) {
   gsl_vector_set(x0, 0, 1.2);
   gsl_vector_set(x0, 1, mean);
   gsl_vector_set(x0, 2, 0.5 * std::log(5.0 - 3.6));
+QRefit refit_qgaussian_ml(std::span<const double> x,
+                          const Eigen::Vector3d& start,
+                          const QFitOptions& options) {
+  check_sample(x);
+  Eigen::Vector3d theta = start;
+  theta(2) = feasible_log_scale(x, theta(0), theta(1), theta(2));
+  const NewtonResult r = newton(Problem{x, options}, theta);
+  QRefit out;
+  out.theta = r.theta;
+  out.converged = r.converged && !r.at_bound;
+  out.at_bound = r.at_bound;
+  return out;
+}
+
   gsl_vector_set_all(step, 0.1);
   gsl_multimin_fminimizer* m = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 3);
   gsl_multimin_fminimizer_set(m, &fn, x0, step);

@@ -70,6 +70,18 @@ struct QGaussianFit {
 [[nodiscard]] QGaussianFit fit_qgaussian_ml(std::span<const double> x,
                                             const QFitOptions& options = {});
 
+// Newton's method from `start` = (q, mu, log s) alone, without the starting search: for the
+// resamples of stats/track_bootstrap.hpp, whose maximum lies near the full sample's. The
+// scale is first widened if some point lies outside the start's compact support (q < 1).
+struct QRefit {
+  Eigen::Vector3d theta = Eigen::Vector3d::Zero();
+  bool converged = false;
+  bool at_bound = false;
+};
+[[nodiscard]] QRefit refit_qgaussian_ml(std::span<const double> x,
+                                        const Eigen::Vector3d& start,
+                                        const QFitOptions& options = {});
+
 // The seed's way, for comparison only: weighted least squares of the q-Gaussian density on a
 // histogram, chi^2 = sum over non-empty bins ((h_b - pdf(x_b))/sigma_b)^2 with Poisson sigma,
 // minimised by GSL's Nelder-Mead (nmsimplex2) over (q, mu, log s). Its "errors" are not

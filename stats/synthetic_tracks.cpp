@@ -5,8 +5,11 @@
 #include <cmath>
 #include <mutex>
 
+#include "nlde/barenblatt.hpp"
 #include "nlde/errors.hpp"
 #include "nlde/portable_random.hpp"
+#include "nlde/qgaussian.hpp"
+#include "nlde/qgaussian_sampling.hpp"
 #include "stats/fft_autocorrelation.hpp"
 
 namespace anomdiff::stats {
@@ -79,6 +82,77 @@ TrackSet ballistic_tracks(
       t.y[k] = t.y[0] + vy * dt * static_cast<double>(k);
     }
     s.tracks.push_back(std::move(t));
+  }
+  return s;
+}
+
+TrackSet student_t_walk_tracks(
+    long n_tracks, long n_frames, double dof, double dt, std::uint64_t seed) {
+  check_sizes("student_t_walk_tracks", n_tracks, n_frames, dt);
+  if (!(dof > 2.0 && std::isfinite(dof)))
+    throw InvalidParameter("student_t_walk_tracks", "dof", dof, "must be > 2 and finite");
+  std::mt19937_64 rng(seed);
+  TrackSet s = empty_set(n_frames, dt);
+  // t = Z / sqrt(G/dof), G ~ chi^2_dof = 2 Gamma(dof/2).
+  auto step = [&] {
+    const double z = nlde::standard_normal(rng);
+    return z / std::sqrt(2.0 * nlde::gamma_variate(0.5 * dof, rng) / dof);
+  };
+  for (long i = 0; i < n_tracks; ++i) {
+    Track t = start_track(i, n_frames, rng);
+    for (std::size_t k = 1; k < t.x.size(); ++k) {
+      t.x[k] = t.x[k - 1] + step();
+      t.y[k] = t.y[k - 1] + step();
+    }
+    s.tracks.push_back(std::move(t));
+  }
+  return s;
+}
+
+TrackSet nlde_process_tracks(
+    long n_tracks, long n_frames, double q, double dt, int substeps, std::uint64_t seed) {
+  check_sizes("nlde_process_tracks", n_tracks, n_frames, dt);
+  if (!(q >= 1.0 && q < 5.0 / 3.0))
+    throw InvalidParameter("nlde_process_tracks", "q", q, "must be in [1, 5/3)");
+  if (substeps < 1)
+    throw InvalidParameter("nlde_process_tracks", "substeps", substeps, "must be >= 1");
+  const nlde::Barenblatt source(2.0 - q);
+  const nlde::QGaussian first = nlde::profile(source, dt);
+  std::mt19937_64 rng(seed);
+  TrackSet s = empty_set(n_frames, dt);
+  std::vector<double> x(static_cast<std::size_t>(n_tracks)), y(x.size());
+  for (long i = 0; i < n_tracks; ++i) {
+    s.tracks.push_back(start_track(i, n_frames, rng));
+    x[static_cast<std::size_t>(i)] = nlde::sample(first, rng);
+    y[static_cast<std::size_t>(i)] = nlde::sample(first, rng);
+  }
+  // p^(nu-1) = p^(1-q) = (C_q sigma)^(q-1) (1 + (q-1) u^2), u = x/sigma: no power per particle.
+  const double log_c = nlde::log_normalisation(q);
+  auto store = [&](std::size_t k) {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      Track& t = s.tracks[i];
+      t.x[k] = t.x[0] + x[i];
+      t.y[k] = t.y[0] + y[i];
+    }
+  };
+  for (std::size_t k = 1; k < static_cast<std::size_t>(n_frames); ++k) {
+    if (k > 1) {
+      const long steps = (substeps + static_cast<long>(k) - 2) / static_cast<long>(k - 1);
+      const double h = dt / static_cast<double>(steps);
+      for (long j = 0; j < steps; ++j) {
+        const double t = dt * static_cast<double>(k - 1) + h * static_cast<double>(j);
+        const double sigma = nlde::scale(source, t);
+        const double base = 2.0 * std::exp((q - 1.0) * (log_c + std::log(sigma)));
+        const double inv_s2 = 1.0 / (sigma * sigma);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          const double dx = base * (1.0 + (q - 1.0) * x[i] * x[i] * inv_s2);
+          const double dy = base * (1.0 + (q - 1.0) * y[i] * y[i] * inv_s2);
+          x[i] += std::sqrt(dx * h) * nlde::standard_normal(rng);
+          y[i] += std::sqrt(dy * h) * nlde::standard_normal(rng);
+        }
+      }
+    }
+    store(k);
   }
   return s;
 }

@@ -7,6 +7,7 @@ anomdiff_test_suite(stats
     anomalous_exponent_test.cpp
     qgaussian_fit_test.cpp
     q_gamma_link_test.cpp
+    track_bootstrap_test.cpp
     interval_coverage_test.cpp
   DEPENDS anomdiff::stats Boost::headers)
 

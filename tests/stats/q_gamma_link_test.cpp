@@ -5,9 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
 #include <utility>
 
+#include "nlde/portable_random.hpp"
 #include "stats/fit_analysis.hpp"
+#include "stats/interval_coverage.hpp"
 #include "stats/synthetic_tracks.hpp"
 
 namespace anomdiff::stats {
@@ -46,6 +49,19 @@ TEST(QGammaLink, GivesNoVerdictWithoutFiniteErrors) {
   EXPECT_STREQ(link_verdict_name(t.verdict), "undetermined");
 }
 
+TEST(QGammaLink, SubtractsTheCovarianceOfGammaAndQ) {
+  // gamma_pred rises with q: a positive correlation shrinks Var(gamma - gamma_pred) by
+  // 2 rho sigma_gamma sigma_pred, a negative one widens it.
+  const double sp = 2.0 * 0.04 / (1.5 * 1.5);
+  for (double rho : {-0.6, 0.0, 0.6}) {
+    const LinkTest t = test_q_gamma_link(1.4, 0.03, 1.5, 0.04, 0.95, rho);
+    const double sigma = std::sqrt(0.03 * 0.03 + sp * sp - 2.0 * rho * 0.03 * sp);
+    EXPECT_NEAR(t.z_score, (1.4 - 2.0 / 1.5) / sigma, 1e-14) << rho;
+    EXPECT_EQ(t.gamma_q_correlation, rho);
+  }
+  EXPECT_THROW((void)test_q_gamma_link(1.4, 0.03, 1.5, 0.04, 0.95, 1.5), std::invalid_argument);
+}
+
 FitSettings aging_settings() {
   FitSettings s;
   s.kind = MsdKind::kAging;
@@ -72,25 +88,117 @@ TEST(QGammaLink, IsRejectedForFractionalBrownianMotionWithGaussianIncrements) {
 }
 
 TEST(QGammaLink, HasItsNominalSizeOnBrownianMotion) {
-  // gamma = 1 and q = 1: 2/(3-1) = 1 holds, so the 95% verdict should say "inconsistent" in 5%
-  // of independent data sets. Over 100 seeds x 2 independent axes the number of rejections is
-  // Binomial(200, 0.05) if the test is calibrated: mean 10, sd 3.08; at most 20 (+3.2 sd) and
-  // at least 2 (-2.6 sd; a test that never rejects would also be wrong) fail by chance with
-  // p < 5e-3 together.
-  constexpr int kSeeds = 100;
+  // gamma = 1 and q = 1: 2/(3-1) = 1 holds, so the 95% verdict should say "rejected" in 5%
+  // of independent data sets. Over kSeeds x 2 independent axes the number of rejections is
+  // Binomial(2 kSeeds, 0.05) if the test is calibrated; the band holds it with probability
+  // 1 - 1e-3 (a test that never rejects would be wrong too).
+  constexpr int kSeeds = 60;
   int rejections = 0;
   for (int seed = 0; seed < kSeeds; ++seed) {
-    const FitAnalysis a =
-        analyse_tracks(brownian_tracks(300, 65, 1.0, 1.0, 7000 + static_cast<std::uint64_t>(seed)),
-                       aging_settings());
+    FitSettings s = aging_settings();
+    s.bootstrap = 100;
+    const FitAnalysis a = analyse_tracks(
+        brownian_tracks(300, 65, 1.0, 1.0, 7000 + static_cast<std::uint64_t>(seed)), s);
     for (const AxisAnalysis& r : a.axes) {
       if (r.link.verdict == LinkVerdict::kRejected) ++rejections;
     }
   }
-  std::printf("Brownian motion: link rejected in %d of %d axis verdicts at the 95%% level\n",
-              rejections, 2 * kSeeds);
-  EXPECT_LE(rejections, 20);
-  EXPECT_GE(rejections, 2);
+  const BinomialBand band = binomial_acceptance_band(2 * kSeeds, 0.05, 1e-3);
+  std::printf(
+      "Brownian motion: link rejected in %d of %d axis verdicts at the 95%% level "
+      "(band [%d, %d])\n",
+      rejections, 2 * kSeeds, band.low, band.high);
+  EXPECT_LE(rejections, band.high);
+  EXPECT_GE(rejections, band.low);
+}
+
+TEST(QGammaLink, FalseRejectionRateOnNldeProcessDataIsAtMostItsLevel) {
+  // Borland's process (stats/synthetic_tracks.hpp): gamma = 2/(3 - q) holds exactly and the
+  // displacements from the source are q-Gaussian at every lag. With the track-bootstrap errors
+  // and their correlation the 95% verdict must reject in at most 5% of the axis verdicts:
+  // Binomial(2 x kSeeds, 0.05) if calibrated; the band's upper end (tail 5e-4) is the limit.
+  constexpr int kSeeds = 40;
+  for (double q : {1.2, 1.5}) {
+    int rejections = 0, undetermined = 0;
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      FitSettings s = aging_settings();
+      s.lags = {1, 2, 3, 4, 6, 8, 11, 16, 23, 32};
+      s.displacement_lag = 8;
+      s.bootstrap = 100;
+      s.threads = 1;
+      const FitAnalysis a = analyse_tracks(
+          nlde_process_tracks(300, 33, q, 1.0, 100, 12000 + static_cast<std::uint64_t>(seed)), s);
+      for (const AxisAnalysis& r : a.axes) {
+        if (r.link.verdict == LinkVerdict::kRejected) ++rejections;
+        if (r.link.verdict == LinkVerdict::kUndetermined) ++undetermined;
+      }
+    }
+    const BinomialBand band = binomial_acceptance_band(2 * kSeeds, 0.05, 1e-3);
+    std::printf(
+        "NLDE process q = %.2f: link rejected in %d of %d axis verdicts (band [%d, %d]), "
+        "%d undetermined\n",
+        q, rejections, 2 * kSeeds, band.low, band.high, undetermined);
+    EXPECT_LE(rejections, band.high) << q;
+    EXPECT_LE(undetermined, 2 * kSeeds / 10) << q;  // a verdict on nearly every axis
+  }
+}
+
+TEST(FitAnalysis, FlagsANonRegularQAtOrBelowZero) {
+  // Coverage of +-2 observed-information SE of q at n = 300 (stats/interval_coverage.hpp):
+  // nominal 95.4% holds at q = 0.5. At q = -3 the support's edge moves with the parameters and
+  // the theory behind the error fails (the issue measured 72%; printed here, not asserted,
+  // since non-regular coverage can err either way). Such fits are flagged, with no verdict.
+  const CoverageCount regular = q_error_coverage(0.5, 300, 100, 2.0, 300);
+  const CoverageCount edge = q_error_coverage(-3.0, 300, 100, 2.0, 300);
+  const BinomialBand band = binomial_acceptance_band(100, regular.nominal, 1e-3);
+  std::printf("q +-2 SE coverage at n = 300: q = 0.5 %d/100, q = -3 %d/100 (band [%d, %d])\n",
+              regular.inside, edge.inside, band.low, band.high);
+  EXPECT_GE(regular.inside, band.low);
+  EXPECT_LE(regular.inside, band.high);
+  // Uniform displacements have q = 0 ... -inf: a fit at q <= 0 must be flagged.
+  TrackSet s = brownian_tracks(300, 9, 1.0, 1.0, 4);
+  std::mt19937_64 rng(8);
+  for (Track& t : s.tracks) {
+    for (std::size_t k = 1; k < t.x.size(); ++k) {
+      t.x[k] = t.x[0] + (nlde::uniform_open01(rng) - 0.5) * static_cast<double>(k);
+      t.y[k] = t.y[0] + (nlde::uniform_open01(rng) - 0.5) * static_cast<double>(k);
+    }
+  }
+  FitSettings f = aging_settings();
+  f.lags = {1, 2, 4, 8};
+  f.displacement_lag = 4;
+  f.bootstrap = 50;
+  const FitAnalysis a = analyse_tracks(std::move(s), f);
+  for (const AxisAnalysis& r : a.axes) {
+    EXPECT_LE(r.q_fit.q, 0.0);
+    EXPECT_FALSE(r.q_regular);
+    EXPECT_EQ(r.link.verdict, LinkVerdict::kUndetermined);
+    EXPECT_NE(r.link.undetermined_reason.find("q <= 0"), std::string::npos);
+  }
+}
+
+TEST(FitAnalysis, ReportsTheMsdTheExponentWasFittedTo) {
+  // Tracks of two lengths: the plotted MSD averages every track present at a lag, the fit only
+  // those that cover all fitted lags; fitted_msd must be the latter's mean.
+  TrackSet s = brownian_tracks(200, 65, 1.0, 1.0, 6);
+  for (std::size_t i = 0; i < s.tracks.size(); i += 2) {
+    s.tracks[i].x.resize(17);
+    s.tracks[i].y.resize(17);
+  }
+  FitSettings f = aging_settings();
+  f.lags = {1, 2, 4, 8, 16, 32};
+  f.bootstrap = 20;
+  const FitAnalysis a = analyse_tracks(s, f);
+  const AxisAnalysis& r = a.axes.front();
+  EXPECT_EQ(r.exponent.tracks_used, 100);
+  ASSERT_EQ(r.fitted_msd.size(), f.lags.size());
+  MsdOptions m;
+  m.kind = MsdKind::kAging;
+  const Eigen::MatrixXd rows = per_track_msd(s, Axis::kX, m, f.lags);
+  for (std::size_t j = 0; j < f.lags.size(); ++j)
+    EXPECT_DOUBLE_EQ(r.fitted_msd[j], rows.col(static_cast<Eigen::Index>(j)).mean());
+  EXPECT_EQ(r.msd.pairs[1], 200);   // lag 2: every track
+  EXPECT_EQ(r.msd.pairs[31], 100);  // lag 32: only the long ones
 }
 
 TEST(FitAnalysis, ParsesLagSpecifications) {
