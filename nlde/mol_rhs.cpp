@@ -48,8 +48,11 @@ struct MeanMobility {
     const double denominator = b == 0.0 ? a : std::expm1(b) / (nu - 1.0);
     return numerator / denominator;
   }
+  // nu = 1/2 (the fast-diffusion benchmark): h' = -p^(-1/2), so m = sqrt(p_l p_r), the
+  // geometric mean, exactly and without the log/expm1 of the general form.
   [[nodiscard]] double m(double pl, double pr) const noexcept {
     if (pl <= 0.0 || pr <= 0.0) return 0.0;
+    if (nu == 0.5) return std::sqrt(pl) * std::sqrt(pr);  // no underflow of pl * pr
     return pl * phi(std::log(pr / pl));
   }
   // dm/dp_l and dm/dp_r: phi'(a) by a central difference in a (step 1e-5: truncation ~1e-10
@@ -58,6 +61,12 @@ struct MeanMobility {
     dm_dl = 0.0;
     dm_dr = 0.0;
     if (pl <= 0.0 || pr <= 0.0) return;
+    if (nu == 0.5) {
+      const double ratio = std::sqrt(pr / pl);  // d sqrt(pl pr)/dpl = ratio/2, /dpr = 1/(2 ratio)
+      dm_dl = 0.5 * ratio;
+      dm_dr = 0.5 / ratio;
+      return;
+    }
     const double a = std::log(pr / pl);
     const double step = 1e-5 * std::max(1.0, std::abs(a));
     const double dphi = (phi(a + step) - phi(a - step)) / (2.0 * step);

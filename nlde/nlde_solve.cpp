@@ -56,14 +56,28 @@ std::vector<double> interpolate_profile(const NldeProblem& problem,
   return p;
 }
 
+// The exact cell averages, as cell_average(b, length f_i, length f_(i+1), t) (nlde/barenblatt.hpp)
+// computes them, bit for bit, but with one q-Gaussian and one tail probability per face instead
+// of a q-Gaussian and two tail probabilities per cell (the incomplete beta function dominated
+// the cost of a small solve).
 std::vector<double> exact_cell_averages(const Barenblatt& b,
                                         const Grid& grid,
                                         double length,
                                         double t) {
+  const QGaussian g = profile(b, t);
   const auto f = grid.faces();
+  std::vector<double> tail(f.size());  // cdf_complement(g, |x_j|)
+  for (std::size_t j = 0; j < f.size(); ++j) tail[j] = cdf_complement(g, std::abs(length * f[j]));
   std::vector<double> p(grid.cells());
-  for (int i = 0; i < grid.cells(); ++i)
-    p[i] = cell_average(b, length * f[i], length * f[i + 1], t);
+  for (int i = 0; i < grid.cells(); ++i) {
+    const double lo = length * f[i];
+    const double hi = length * f[i + 1];
+    // As mass_between: both ends in one tail, a difference of the small tail probabilities.
+    const double fraction = lo >= 0.0   ? tail[i] - tail[i + 1]
+                            : hi <= 0.0 ? tail[i + 1] - tail[i]
+                                        : 1.0 - tail[i] - tail[i + 1];
+    p[i] = b.mass() * std::max(fraction, 0.0) / (hi - lo);
+  }
   return p;
 }
 
@@ -235,7 +249,14 @@ void fill_outputs(NldeResult& result,
       const double factor = raw_mass / (total_mass(grid, out.p) * length);
       for (double& v : out.p) v *= factor;
     }
-    out.p_exact = exact_cell_averages(exact, grid, length, t);
+    if (s.self_similar && problem.initial == InitialKind::exact) {
+      // The exact solution is stationary in xi: its cell averages are the initial data's
+      // (P = lambda p), to rounding, at every time.
+      out.p_exact.resize(grid.cells());
+      for (int i = 0; i < grid.cells(); ++i) out.p_exact[i] = p0[i] / length;
+    } else {
+      out.p_exact = exact_cell_averages(exact, grid, length, t);
+    }
     out.mass = total_mass(grid, out.p) * length;
     out.second_moment = second_moment(grid, out.p) * length * length * length;
     out.min_p = *std::min_element(out.p.begin(), out.p.end());
@@ -276,10 +297,14 @@ bool failed(const Level& level, NldeResult& result) {
 }
 
 // The powers of the cell size that the extrapolation removes, in order: nu <= 1, the h^2 of
-// the scheme (-> fourth order); nu > 1, also the front's h^(1 + 1/(nu-1)) (nu = 2: the same
-// power, one step), smaller first.
-std::vector<double> extrapolation_powers(double nu) {
+// the scheme (-> fourth order); nu > 1 in self-similar mode (front-aligned faces), also the
+// front's h^(1 + 1/(nu-1)) (nu = 2: the same power, one step), smaller first; nu > 1 in
+// physical mode, none.
+std::vector<double> extrapolation_powers(double nu, bool self_similar) {
   if (nu <= 1.0) return {2.0};
+  // In x the front crosses cells and its error oscillates with its position in the front cell
+  // (docs/nlde.md, porous-medium orders): no power series to extrapolate.
+  if (!self_similar) return {};
   const double front = 1.0 + 1.0 / (nu - 1.0);
   if (std::abs(front - 2.0) < 0.05) return {2.0};
   return {std::min(front, 2.0), std::max(front, 2.0)};
@@ -316,7 +341,7 @@ std::vector<std::vector<double>> extrapolate_levels(const std::map<int, Level>& 
 void solve_to_accuracy(NldeResult& result, Setup& s, const SolverOptions& options) {
   const NldeProblem& problem = *s.problem;
   const double eps = options.accuracy;
-  const std::vector<double> powers = extrapolation_powers(problem.nu);
+  const std::vector<double> powers = extrapolation_powers(problem.nu, s.self_similar);
   const int m = static_cast<int>(powers.size());
   result.order = problem.nu <= 1.0 ? 4 : 2;
   result.extrapolation_powers = powers;
@@ -369,6 +394,8 @@ void solve_to_accuracy(NldeResult& result, Setup& s, const SolverOptions& option
     char powers_text[64];
     if (m > 1) {
       std::snprintf(powers_text, sizeof powers_text, "%g, %g", powers[0], powers[1]);
+    } else if (m == 0) {
+      std::snprintf(powers_text, sizeof powers_text, "none");
     } else {
       std::snprintf(powers_text, sizeof powers_text, "%g", powers[0]);
     }

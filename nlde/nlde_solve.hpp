@@ -12,7 +12,8 @@
 //    problem.mode, and extrapolates the profiles of levels k-m..k onto mesh k-m by m Richardson
 //    steps (a Neville table), E_k, removing the powers of h
 //      - nu <= 1: h^2 (m = 1): fourth order;
-//      - nu > 1: h^2 and the front's h^(1 + 1/(nu-1)) (m = 2; one step at nu = 2). On
+//      - nu > 1, self-similar: h^2 and the front's h^(1 + 1/(nu-1)) (m = 2; one step at
+//        nu = 2); physical: none (m = 0, the finest mesh: the moving front's error oscillates). On
 //        front-aligned faces the front sits on a face of every level, so its error expands in
 //        powers of h too; for nu = 3 the two steps cut the L1 error at 32 cells from 8e-4 to
 //        1e-7, though the order stays ~1.45 (docs/nlde.md).

@@ -86,6 +86,30 @@ TEST(Accuracy, GaussianStartInPhysicalModeReportsItsEstimate) {
               r.mesh.cells, meshes(r).c_str());
 }
 
+// Physical mode with a moving front (nu = 2, 3): no extrapolation (the front's error oscillates
+// with its position in its cell), the finest mesh, the estimate from the front's rate.
+TEST(Accuracy, PhysicalModeWithAMovingFront) {
+  for (double nu : {2.0, 3.0}) {
+    NldeProblem p;
+    p.nu = nu;
+    p.times = {10.0};
+    p.half_line = true;
+    p.mode = SolveMode::physical;
+    SolverOptions o;
+    o.accuracy = 1e-4;
+    const NldeResult r = solve(p, o);
+    ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+    const double achieved = r.outputs.back().error_l1;
+    std::printf("physical nu = %.0f accuracy 1e-4: achieved %.3e, estimate %.3e on %d cells\n", nu,
+                achieved, r.error_estimate, r.mesh.cells);
+    EXPECT_FALSE(r.self_similar);
+    EXPECT_TRUE(r.extrapolation_powers.empty());
+    EXPECT_LE(achieved, 1e-4);
+    EXPECT_LT(r.error_estimate, kEstimateFactor * achieved);
+    EXPECT_GT(r.error_estimate, achieved / kEstimateFactor);
+  }
+}
+
 TEST(Accuracy, MaxCellsBoundsTheSequenceAndSaysSo) {
   NldeProblem p;
   p.nu = 3.0;
