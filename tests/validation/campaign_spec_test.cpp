@@ -128,7 +128,21 @@ TEST(InspectRun, ClassifiesAndRefusesAMismatchingDirectory) {
   write(run.dir / "checkpoint.prev.bin", "x");
   EXPECT_EQ(inspect_run(s, run), RunState::kInterrupted);
   write(run.dir / "summary.json", "{}");
+  for (const char* name : {"trajectories.csv", "trajectories.lammpstrj", "kinetic_energy.csv",
+                           "velocity_field.csv", "exits.csv", "surface.csv", "flow_rate.csv"}) {
+    write(run.dir / name, "");
+  }
   EXPECT_EQ(inspect_run(s, run), RunState::kFinished);
+  // Issue 14, item 12: a finished run that lost an output is refused, naming it (it was
+  // taken as finished, and validate failed on it later).
+  std::filesystem::remove(run.dir / "trajectories.csv");
+  try {
+    static_cast<void>(inspect_run(s, run));
+    FAIL() << "a finished run without trajectories.csv was taken as finished";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lost trajectories.csv"), std::string::npos) << e.what();
+  }
+  write(run.dir / "trajectories.csv", "");
 
   c.silo.grains = 1999;
   write(run.dir / "config.json", dem::to_json(c).dump(2));

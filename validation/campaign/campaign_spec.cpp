@@ -166,7 +166,22 @@ RunState inspect_run(const CampaignSpec& spec, const CampaignRun& run) {
         ") was made with other settings: " + first_difference(disk, expected) +
         "; use another --out or the settings it was made with");
   }
-  if (std::filesystem::exists(run.dir / "summary.json")) return RunState::kFinished;
+  if (std::filesystem::exists(run.dir / "summary.json")) {
+    // A finished run is never recomputed: one that lost an output would make validate fail
+    // later (issue 14, item 12), so it is refused here, naming what is missing.
+    std::vector<std::string> outputs = {"trajectories.csv",   "kinetic_energy.csv",
+                                        "velocity_field.csv", "exits.csv",
+                                        "surface.csv",        "flow_rate.csv"};
+    if (disk["output"].value("lammps_dump", true)) outputs.emplace_back("trajectories.lammpstrj");
+    for (const std::string& name : outputs) {
+      if (!std::filesystem::is_regular_file(run.dir / name)) {
+        throw std::invalid_argument("campaign run " + run_name(run) + " (" + run.dir.string() +
+                                    ") is finished (summary.json) but has lost " + name +
+                                    "; remove that directory to run it again");
+      }
+    }
+    return RunState::kFinished;
+  }
   if (std::filesystem::exists(run.dir / "checkpoint.bin") ||
       std::filesystem::exists(run.dir / "checkpoint.prev.bin")) {
     return RunState::kInterrupted;
