@@ -27,20 +27,39 @@ std::vector<long> log_spaced(long max_lag, long count) {
 // unlike least squares on log m_j, it has no Jensen bias E log m < log E m, which is large
 // at short lags when the squared displacements are heavy-tailed. Newton from the log fit;
 // NaN when it does not converge.
-Eigen::Vector2d solve_power_law(const Eigen::VectorXd& m, const Eigen::MatrixXd& X) {
-  Eigen::Vector2d beta =
-      X.colPivHouseholderQr().solve(m.array().log().matrix());  // the log-scale start
-  for (int it = 0; it < 100; ++it) {
-    const Eigen::VectorXd ratio = m.cwiseQuotient((X * beta).array().exp().matrix());
-    const Eigen::Vector2d U = X.transpose() * (ratio.array() - 1.0).matrix();
-    const Eigen::Matrix2d J = X.transpose() * ratio.asDiagonal() * X;
-    const Eigen::Vector2d step = J.ldlt().solve(U);
-    beta += step;
-    // 1e-12 in log MSD and gamma: near the rounding level of the sums above.
-    if (!step.allFinite()) break;
-    if (step.cwiseAbs().maxCoeff() < 1e-12) return beta;
+Eigen::Vector2d solve_power_law(std::span<const double> m, std::span<const double> l) {
+  // Scalar sums over the lags (no allocation: the bootstrap calls this a thousand times).
+  const double n = static_cast<double>(m.size());
+  double sl = 0.0, sll = 0.0, sz = 0.0, slz = 0.0;
+  for (std::size_t j = 0; j < m.size(); ++j) {
+    const double z = std::log(m[j]);
+    sl += l[j];
+    sll += l[j] * l[j];
+    sz += z;
+    slz += l[j] * z;
   }
-  if (beta.allFinite()) return beta;  // slow final digits only
+  // The log-scale least-squares start.
+  double g = (n * slz - sl * sz) / (n * sll - sl * sl);
+  double a = (sz - g * sl) / n;
+  for (int it = 0; it < 100; ++it) {
+    double u0 = 0.0, u1 = 0.0, j00 = 0.0, j01 = 0.0, j11 = 0.0;
+    for (std::size_t j = 0; j < m.size(); ++j) {
+      const double ratio = m[j] * std::exp(-(a + g * l[j]));
+      u0 += ratio - 1.0;
+      u1 += (ratio - 1.0) * l[j];
+      j00 += ratio;
+      j01 += ratio * l[j];
+      j11 += ratio * l[j] * l[j];
+    }
+    const double det = j00 * j11 - j01 * j01;
+    const double da = (j11 * u0 - j01 * u1) / det, dg = (j00 * u1 - j01 * u0) / det;
+    if (!std::isfinite(da) || !std::isfinite(dg)) break;
+    a += da;
+    g += dg;
+    // 1e-12 in log MSD and gamma: near the rounding level of the sums above.
+    if (std::max(std::abs(da), std::abs(dg)) < 1e-12) return {a, g};
+  }
+  if (std::isfinite(a) && std::isfinite(g)) return {a, g};  // slow final digits only
   return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 
@@ -95,7 +114,10 @@ ExponentFit fit_exponent(const TrackSet& tracks,
     X(j, 0) = 1.0;
     X(j, 1) = std::log(static_cast<double>(lags[static_cast<std::size_t>(j)]) * tracks.frame_dt);
   }
-  const Eigen::Vector2d beta = solve_power_law(mean, X);
+  std::vector<double> log_tau(static_cast<std::size_t>(L));
+  for (Eigen::Index j = 0; j < L; ++j) log_tau[static_cast<std::size_t>(j)] = X(j, 1);
+  const Eigen::Vector2d beta =
+      solve_power_law(std::span<const double>(mean.data(), static_cast<std::size_t>(L)), log_tau);
   const Eigen::VectorXd mu = (X * beta).array().exp();
   // Per-track scores psi_i = sum_j (y_ij/mu_j - 1) x_j, independent across tracks; their mean
   // is the estimating equation, J its Jacobian.
@@ -134,19 +156,16 @@ ExponentFit fit_exponent(const TrackSet& tracks,
 double exponent_of_rows(const Eigen::MatrixXd& rows,
                         std::span<const Eigen::Index> pick,
                         std::span<const double> log_tau) {
-  const Eigen::Index L = rows.cols();
-  if (pick.size() < 2 || static_cast<Eigen::Index>(log_tau.size()) != L)
-    return std::numeric_limits<double>::quiet_NaN();
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(L);
-  for (Eigen::Index i : pick) mean += rows.row(i).transpose();
-  mean /= static_cast<double>(pick.size());
-  if (!(mean.array() > 0.0).all()) return std::numeric_limits<double>::quiet_NaN();
-  Eigen::MatrixXd X(L, 2);
-  for (Eigen::Index j = 0; j < L; ++j) {
-    X(j, 0) = 1.0;
-    X(j, 1) = log_tau[static_cast<std::size_t>(j)];
+  const auto L = static_cast<std::size_t>(rows.cols());
+  if (pick.size() < 2 || log_tau.size() != L) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> mean(L, 0.0);
+  for (std::size_t j = 0; j < L; ++j) {
+    const auto col = static_cast<Eigen::Index>(j);
+    for (Eigen::Index i : pick) mean[j] += rows(i, col);
+    mean[j] /= static_cast<double>(pick.size());
+    if (!(mean[j] > 0.0)) return std::numeric_limits<double>::quiet_NaN();
   }
-  return solve_power_law(mean, X)(1);
+  return solve_power_law(mean, log_tau)(1);
 }
 
 LocalSlope local_slope(const MsdCurve& curve, int points_per_decade) {

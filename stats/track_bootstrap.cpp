@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <random>
 #include <stdexcept>
 #include <thread>
 
-#include "nlde/portable_random.hpp"
 #include "stats/anomalous_exponent.hpp"
 #include "stats/displacement_pdf.hpp"
 #include "stats/qgaussian_fit.hpp"
@@ -90,17 +89,29 @@ void for_each_resample(int count, int threads, const Job& job) {
   for (std::thread& t : pool) t.join();
 }
 
-std::mt19937_64 generator(std::uint64_t seed, std::uint64_t stream, std::uint64_t b) {
-  std::seed_seq s{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                  static_cast<std::uint32_t>(stream), static_cast<std::uint32_t>(b),
-                  static_cast<std::uint32_t>(b >> 32)};
-  return std::mt19937_64(s);
-}
+// SplitMix64 (Steele, Lea & Flood, OOPSLA 2014): a stream per (seed, kind, resample) that costs
+// nothing to start, unlike a seeded Mersenne twister (312 words per resample).
+class IndexStream {
+ public:
+  IndexStream(std::uint64_t seed, std::uint64_t stream, std::uint64_t b)
+      : state_(seed ^ (stream * 0x9E3779B97F4A7C15ULL) ^ (b * 0xD1B54A32D192ED03ULL)) {
+    (void)next();
+  }
+  // Uniform on 0..n-1 from the top 53 bits (bias below 2^-53 n, negligible).
+  std::size_t draw(std::size_t n) {
+    const double u = static_cast<double>(next() >> 11) * 0x1.0p-53;
+    return std::min(static_cast<std::size_t>(u * static_cast<double>(n)), n - 1);
+  }
 
-std::size_t draw(std::mt19937_64& rng, std::size_t n) {
-  const auto i = static_cast<std::size_t>(nlde::uniform_open01(rng) * static_cast<double>(n));
-  return std::min(i, n - 1);
-}
+ private:
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  std::uint64_t state_;
+};
 
 // Linear interpolation between order statistics of sorted v at probability p.
 double quantile_sorted(const std::vector<double>& v, double p) {
@@ -169,9 +180,9 @@ void bootstrap_gamma(const TrackBootstrapInput& in,
   const double shrink = std::pow(static_cast<double>(m) / static_cast<double>(n), out.rate);
   std::vector<double> d(static_cast<std::size_t>(o.gamma_resamples), kNaN);
   for_each_resample(o.gamma_resamples, o.threads, [&](int b) {
-    std::mt19937_64 rng = generator(o.seed, 2, static_cast<std::uint64_t>(b));
+    IndexStream rng(o.seed, 2, static_cast<std::uint64_t>(b));
     std::vector<Eigen::Index> pick(m);
-    for (Eigen::Index& i : pick) i = static_cast<Eigen::Index>(draw(rng, n));
+    for (Eigen::Index& i : pick) i = static_cast<Eigen::Index>(rng.draw(n));
     d[static_cast<std::size_t>(b)] = shrink * (exponent_of_rows(rows, pick, l) - in.gamma);
   });
   d.erase(std::remove_if(d.begin(), d.end(), [](double v) { return !std::isfinite(v); }), d.end());
@@ -208,11 +219,11 @@ void bootstrap_q(const TrackBootstrapInput& in,
   std::vector<double> qs(static_cast<std::size_t>(o.q_resamples), kNaN);
   std::vector<double> gs(qs.size(), kNaN);
   for_each_resample(o.q_resamples, o.threads, [&](int b) {
-    std::mt19937_64 rng = generator(o.seed, 1, static_cast<std::uint64_t>(b));
+    IndexStream rng(o.seed, 1, static_cast<std::uint64_t>(b));
     std::vector<double> x;
     std::vector<Eigen::Index> rows;
     for (std::size_t i = 0; i < m; ++i) {
-      const Cluster& c = clusters[draw(rng, n)];
+      const Cluster& c = clusters[rng.draw(n)];
       x.insert(x.end(), in.displacements.begin() + static_cast<long>(c.first),
                in.displacements.begin() + static_cast<long>(c.first + c.count));
       if (c.row >= 0) rows.push_back(c.row);

@@ -81,7 +81,7 @@ TEST(TrackBootstrap, GammaIntervalHoldsForStudentT25Steps) {
       [](std::uint64_t seed) { return student_t_walk_tracks(300, 33, 2.5, 1.0, seed); },
       MsdKind::kAging, 1.0, lags, 200, 6000);
   std::printf("Student-t(2.5) steps: mean gamma error %+.4f\n", c.mean_error);
-  // Measured: 178/200 (89%), one below the band's lower end 179 (the estimator's own bias,
+  // Measured: 176/200 (88%), three below the band's lower end 179 (the estimator's own bias,
   // +0.036 here, is not corrected by the rescaled subsamples); the sandwich covers 82.5%.
   // Asserted: the interval is significantly better than the sandwich (a one-sided binomial
   // test on the difference would need > 2 sd: sqrt(200 * 0.1) ~ 4.5 counts, so >= 9 more), and
@@ -108,10 +108,11 @@ TEST(TrackBootstrap, GammaIntervalHoldsForGaussianSteps) {
 TEST(TrackBootstrap, TimeAveragedQErrorHoldsAtALagAboveOne) {
   // Overlapping windows at lag 8 of 33 frames (the issue used lag 16 of 65: true spread 0.033,
   // reported 0.0137, ~55-60% within 2 errors): the observed information counts them as
-  // independent; the track bootstrap's +-2 SE must hold.
+  // independent; the track bootstrap's +-2 SE must hold. 50 resamples: the SE is then known to
+  // ~10%, which lowers the expected coverage of +-2 SE from 95.4% to ~94.5%, far inside the band.
   const TrackQCoverage c =
       track_q_coverage([](std::uint64_t seed) { return brownian_tracks(60, 33, 1.0, 1.0, seed); },
-                       MsdKind::kTimeAveraged, 8, 1.0, 100, 9000, 100, 2.0);
+                       MsdKind::kTimeAveraged, 8, 1.0, 100, 9000, 50, 2.0);
   std::printf(
       "time-averaged q at lag 8: true sd %.4f, mean observed-information error %.4f, "
       "mean track-bootstrap error %.4f\n",
