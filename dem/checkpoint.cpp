@@ -75,6 +75,7 @@ class Reader {
     pos_ += n;
     return true;
   }
+  [[nodiscard]] bool at_end() const noexcept { return pos_ == data_.size(); }
 
  private:
   const std::string& data_;
@@ -86,6 +87,46 @@ template <class P, class F>
 bool for_each_array(P& p, F&& f) {
   return f(p.x) && f(p.y) && f(p.vx) && f(p.vy) && f(p.omega) && f(p.fx) && f(p.fy) &&
          f(p.torque) && f(p.radius) && f(p.inv_mass) && f(p.inv_inertia) && f(p.id);
+}
+
+// A checkpoint whose checksum holds but whose parts do not fit together (a forged or
+// miscomputed file) must be refused, not restored: restore() indexes the arrays by each other.
+bool consistent(const Checkpoint& c) {
+  const auto& s = c.simulation;
+  const auto& o = c.outputs;
+  const std::size_t n = s.particles.x.size();
+  bool same = true;
+  for_each_array(s.particles, [&](const auto& v) {
+    same = same && v.size() == n;
+    return true;
+  });
+  const std::size_t w = s.walls.x.size();
+  if (!same || s.walls.y.size() != w || s.walls.radius.size() != w || s.walls.group.size() != w) {
+    return false;
+  }
+  if (s.phase != static_cast<int>(Phase::kPreparation) &&
+      s.phase != static_cast<int>(Phase::kDischarge)) {
+    return false;
+  }
+  if (s.in_flight.size() != s.in_flight_since.size() || s.exit_times.size() != s.exit_ids.size()) {
+    return false;
+  }
+  for (std::int32_t i : s.in_flight) {
+    if (i < 0 || static_cast<std::size_t>(i) >= n) return false;
+  }
+  for (WallGroup g : s.walls.group) {
+    if (static_cast<std::uint8_t>(g) > static_cast<std::uint8_t>(WallGroup::kHopper)) return false;
+  }
+  if (o.field_nx < 0 || o.field_ny < 0 ||
+      o.field_sum_vy.size() != static_cast<std::size_t>(o.field_nx) * o.field_ny ||
+      o.field_count.size() != o.field_sum_vy.size()) {
+    return false;
+  }
+  if (o.prev_y.size() != o.prev_x.size() || o.prev_id.size() != o.prev_x.size() ||
+      o.follow_seen.size() != o.follow_id.size() || o.file_hashes.size() != o.file_sizes.size()) {
+    return false;
+  }
+  return o.exits_written >= 0 && static_cast<std::size_t>(o.exits_written) <= s.exit_times.size();
 }
 
 }  // namespace
@@ -178,7 +219,8 @@ std::optional<Checkpoint> deserialize(const std::string& bytes) {
       r.get(o.disp_sum_stationary) && r.get(o.disp_pairs_all) && r.get(o.disp_pairs_stationary) &&
       r.get(o.surface) && r.get_string(c.energy_rows) && r.get(c.wall_seconds) &&
       r.get(c.discharge_wall_steps) && r.get(c.discharge_wall_seconds);
-  if (!ok) return std::nullopt;
+  // Every byte read, a bool that is 0 or 1: a file that serialises back to itself.
+  if (!ok || !r.at_end() || settled > 1 || !consistent(c)) return std::nullopt;
   s.settled = settled != 0;
   return c;
 }

@@ -178,7 +178,13 @@ Checkpoint resume_outputs(const std::filesystem::path& dir,
                           bool quiet) {
   std::vector<std::pair<std::string, Checkpoint>> found = read_checkpoints(dir);
   if (found.front().second.config_json != config_text) {
-    const nlohmann::json old = nlohmann::json::parse(found.front().second.config_json);
+    nlohmann::json old;
+    try {
+      old = nlohmann::json::parse(found.front().second.config_json);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument("--resume " + dir.string() + ": " + found.front().first +
+                                  ": bad configuration: " + e.what());
+    }
     throw std::invalid_argument("--resume " + dir.string() + ": settings differ from the run's:" +
                                 describe_difference(old, config_json));
   }

@@ -4,6 +4,7 @@
 // intact one longer than the checkpoint (written after it) is cut back to the checkpoint.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +88,32 @@ TEST_F(ResumeStreams, ChecksumsSurviveTheCheckpointFile) {
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->outputs.file_hashes, state_.file_hashes);
   EXPECT_EQ(back->outputs.file_sizes, state_.file_sizes);
+}
+
+// A checkpoint whose checksum holds but whose parts do not fit together (forged, or a future
+// writer's bug) is refused, not restored: the fuzzer (tests/fuzz/checkpoint_fuzzer.cpp) found
+// that trailing bytes and a "settled" byte of 2 were accepted.
+std::string with_checksum(std::string body) {  // the FNV-1a 64 frame of dem/checkpoint.cpp
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : body) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  body.append(reinterpret_cast<const char*>(&h), sizeof h);
+  return body;
+}
+
+TEST(CheckpointParts, InconsistentOrTrailingBytesAreRefused) {
+  Checkpoint c;
+  c.simulation.particles.x = {0.0, 1.0};  // the other arrays empty: they do not fit together
+  const std::string bytes = serialize(c);
+  EXPECT_FALSE(deserialize(bytes).has_value());
+  Checkpoint ok;
+  const std::string good = serialize(ok);
+  ASSERT_TRUE(deserialize(good).has_value());
+  const std::string body = good.substr(0, good.size() - 8);
+  EXPECT_TRUE(deserialize(with_checksum(body)).has_value());
+  EXPECT_FALSE(deserialize(with_checksum(body + "x")).has_value());
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "validation/figures/gnuplot_figure.hpp"
 
 #include <cstdlib>
+#include <ios>
 #include <system_error>
 
 #include "dem/atomic_file.hpp"
@@ -26,11 +27,24 @@ bool render(const std::filesystem::path& dir, const GnuplotFigure& figure) {
       "cd '" + dir.string() + "' && gnuplot '" + figure.name + ".gp' > /dev/null 2>&1";
   const int status = std::system(command.c_str());
   std::error_code ec;
-  if (status != 0 || !std::filesystem::exists(dir / tmp, ec)) {
+  // An empty PNG is what gnuplot leaves on a full disk: not a figure.
+  if (status != 0 || std::filesystem::file_size(dir / tmp, ec) == 0 || ec) {
     std::filesystem::remove(dir / tmp, ec);
     return false;
   }
-  std::filesystem::rename(dir / tmp, dir / png, ec);
+  // Only a regular file (or a new name) is replaced: a symlink is written through, a device
+  // or a directory in the figure's place is left alone (dem/atomic_file.hpp).
+  dem::OutputTarget target;
+  try {
+    target = dem::resolve_output(dir / png);
+  } catch (const std::ios_base::failure&) {
+    target.stream = true;
+  }
+  if (target.stream) {
+    std::filesystem::remove(dir / tmp, ec);
+    return false;
+  }
+  std::filesystem::rename(dir / tmp, target.path, ec);
   return !ec;
 }
 
