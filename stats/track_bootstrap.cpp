@@ -209,8 +209,12 @@ void bootstrap_q(const TrackBootstrapInput& in,
   }
   const std::size_t n = clusters.size();
   const double per_track = static_cast<double>(in.displacements.size()) / static_cast<double>(n);
+  // At least kMinTracks tracks per resample (or all), so that the subsample's spread is
+  // itself an estimate from many independent clusters.
+  constexpr std::size_t kMinTracks = 50;
   const auto m = std::clamp<std::size_t>(
-      static_cast<std::size_t>(static_cast<double>(o.max_q_values) / per_track), 2, n);
+      static_cast<std::size_t>(static_cast<double>(o.max_q_values) / per_track),
+      std::min(n, kMinTracks), n);
   out.q_subsample = static_cast<long>(m);
   const std::vector<double> l = log_taus(in);
   QFitOptions qo;

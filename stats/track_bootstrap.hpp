@@ -48,8 +48,11 @@ struct TrackBootstrapOptions {
   int gamma_resamples = 1000;  // m-out-of-n resamples for gamma's interval (cheap)
   std::uint64_t seed = 1;
   double level = 0.95;
-  std::size_t max_q_values = 1000000;  // displacements per q resample, about
-  int threads = 0;                     // 0: hardware concurrency; results do not depend on it
+  // Displacements per q resample, about (but >= 50 tracks): above, fewer tracks per resample.
+  // 2e4 values pin q's bootstrap spread as well as more would, and keep 200 refits at seconds
+  // (a time-averaged 1000 x 500 file has 5e5 displacements: 137 s uncapped).
+  std::size_t max_q_values = 20000;
+  int threads = 0;  // 0: hardware concurrency; results do not depend on it
 };
 
 struct TrackBootstrap {
