@@ -409,18 +409,19 @@ class DumpParser {
     }
     // The frame is complete: only now do its atoms reach the collector, so that a truncated
     // last frame contributes nothing.
-    for (const Pending& p : pending_) ctx_.collector.add(p.id, time, p.x, p.y, p.line);
-    previous_time_ = time;
     ++frames_read_;
-    // Frames still to come, from the bytes left and the mean frame so far (0.5 % spare): the
-    // collector sizes each particle's arrays once instead of growing them.
+    // Frames in the file, from the bytes left and the mean frame so far (0.2 % spare), given
+    // before the first frame's atoms arrive: the collector then sizes each particle's arrays
+    // once instead of growing them (and leaving the smaller blocks behind).
     const std::size_t size = ctx_.lines.input_size(), used = ctx_.lines.bytes_consumed();
     if (size > used && used > 0) {
       const double per_frame = static_cast<double>(used) / static_cast<double>(frames_read_);
       const double left = static_cast<double>(size - used) / per_frame;
       ctx_.collector.expect_samples_per_particle(frames_read_ +
-                                                 static_cast<std::size_t>(1.005 * left) + 1);
+                                                 static_cast<std::size_t>(1.002 * left) + 1);
     }
+    for (const Pending& p : pending_) ctx_.collector.add(p.id, time, p.x, p.y, p.line);
+    previous_time_ = time;
     return true;
   }
 

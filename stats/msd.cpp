@@ -7,6 +7,7 @@
 
 #include "nlde/errors.hpp"
 #include "stats/fft_autocorrelation.hpp"
+#include "stats/worker_pool.hpp"
 
 namespace anomdiff::stats {
 
@@ -249,38 +250,58 @@ Eigen::MatrixXd per_track_msd(const TrackSet& tracks,
   if (*std::min_element(lags.begin(), lags.end()) < 1) {
     throw std::invalid_argument("per_track_msd: lags must be >= 1 frame");
   }
-  std::vector<std::vector<double>> rows;
   const long r = options.reference_frame;
+  auto covers = [&](const Track& t) {
+    return options.kind == MsdKind::kAging ? t.first_frame <= r && t.last_frame() >= r + max_lag
+                                           : t.size() > max_lag;
+  };
+  // Counted first, so that the rows go straight into the matrix (no per-row vectors).
+  Eigen::Index n_rows = 0;
+  for (const Track& t : tracks.tracks) n_rows += covers(t) ? 1 : 0;
+  Eigen::MatrixXd m(n_rows, static_cast<Eigen::Index>(lags.size()));
+  std::vector<const Track*> rows;  // the covering tracks, in order: row i of m
+  rows.reserve(static_cast<std::size_t>(n_rows));
   for (const Track& t : tracks.tracks) {
+    if (covers(t)) rows.push_back(&t);
+  }
+  auto fill = [&](std::size_t i) {
+    const Track& t = *rows[i];
     const std::vector<double>& x = t.component(axis);
-    std::vector<double> row(lags.size());
-    if (options.kind == MsdKind::kAging) {
-      if (t.first_frame > r || t.last_frame() < r + max_lag) continue;
-      const auto i0 = static_cast<std::size_t>(r - t.first_frame);
-      for (std::size_t j = 0; j < lags.size(); ++j) {
+    for (std::size_t j = 0; j < lags.size(); ++j) {
+      double value = 0.0;
+      if (options.kind == MsdKind::kAging) {
+        const auto i0 = static_cast<std::size_t>(r - t.first_frame);
         const double d = x[i0 + static_cast<std::size_t>(lags[j])] - x[i0];
-        row[j] = d * d;
-      }
-    } else {
-      const long n = t.size();
-      if (n <= max_lag) continue;
-      for (std::size_t j = 0; j < lags.size(); ++j) {
-        const long m = lags[j];
+        value = d * d;
+      } else {
+        const long n = t.size(), lag = lags[j];
         double sum = 0.0;
-        for (long k = 0; k + m < n; ++k) {
-          const double d = x[static_cast<std::size_t>(k + m)] - x[static_cast<std::size_t>(k)];
+        for (long k = 0; k + lag < n; ++k) {
+          const double d = x[static_cast<std::size_t>(k + lag)] - x[static_cast<std::size_t>(k)];
           sum += d * d;
         }
-        row[j] = sum / static_cast<double>(n - m);
+        value = sum / static_cast<double>(n - lag);
       }
+      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = value;
     }
-    rows.push_back(std::move(row));
-  }
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(lags.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    for (std::size_t j = 0; j < lags.size(); ++j) {
-      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j];
-    }
+  };
+  // The time-averaged rows cost O(N) per lag: blocks of rows on a pool when there is enough
+  // work (each row is written by one task: the same digits for every thread count).
+  const double work =
+      options.kind == MsdKind::kTimeAveraged
+          ? static_cast<double>(tracks.sample_count()) * static_cast<double>(lags.size())
+          : 0.0;
+  constexpr double kParallelWork = 1e6;
+  const int threads = detail::resolve_thread_count(options.threads);
+  if (work > kParallelWork && threads > 1 && rows.size() > 1) {
+    detail::WorkerPool pool(threads);
+    constexpr std::size_t kRowsPerTask = 16;
+    pool.run((rows.size() + kRowsPerTask - 1) / kRowsPerTask, [&](std::size_t b) {
+      const std::size_t end = std::min(rows.size(), (b + 1) * kRowsPerTask);
+      for (std::size_t i = b * kRowsPerTask; i < end; ++i) fill(i);
+    });
+  } else {
+    for (std::size_t i = 0; i < rows.size(); ++i) fill(i);
   }
   return m;
 }

@@ -10,12 +10,12 @@
 #include <limits>
 #include <numbers>
 #include <random>
-#include <thread>
 #include <vector>
 
 #include "nlde/errors.hpp"
 #include "nlde/portable_random.hpp"
 #include "nlde/qgaussian.hpp"
+#include "stats/worker_pool.hpp"
 
 namespace anomdiff::stats {
 
@@ -79,12 +79,6 @@ Sums block_sums(std::span<const double> x, double eps, double mu, double inv_s) 
   return s;
 }
 
-int thread_count(int requested) {
-  if (requested > 0) return requested;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(hw);
-}
-
 // d log C_q / dq by a central difference (step 1e-6: truncation ~1e-12 times the third
 // derivative, rounding ~1e-16/1e-6 = 1e-10 of log C_q, both far below the Newton tolerance).
 double dlogc_dq(double q) {
@@ -96,32 +90,31 @@ double dlogc_dq(double q) {
 
 }  // namespace
 
-double qgaussian_negative_log_likelihood(std::span<const double> x,
-                                         const Eigen::Vector3d& theta,
-                                         Eigen::Vector3d* gradient,
-                                         int threads) {
+namespace {
+
+// -log L and its gradient, the sums over fixed blocks (kBlocks, by index) reduced in order: the
+// same digits whatever the thread count. The blocks run on `pool` when there is one and the
+// sample is large enough to repay the hand-off (else on the calling thread).
+double negative_log_likelihood(std::span<const double> x,
+                               const Eigen::Vector3d& theta,
+                               Eigen::Vector3d* gradient,
+                               detail::WorkerPool* pool) {
   const double q = theta(0), mu = theta(1), log_s = theta(2);
   if (!(q < 3.0) || !std::isfinite(q) || !std::isfinite(mu) || !std::isfinite(log_s)) return kInf;
   const double eps = 1.0 - q;
   const double inv_s = std::exp(-log_s);
-  // Fixed blocks reduced in order: the same digits whatever the thread count.
   constexpr std::size_t kBlocks = 16;
+  constexpr std::size_t kParallelFrom = 20000;  // below, a hand-off costs more than it saves
   std::array<Sums, kBlocks> parts{};
   const std::size_t n = x.size();
-  const int nthreads = std::min<int>(thread_count(threads), static_cast<int>(kBlocks));
-  auto work = [&](std::size_t first, std::size_t stride) {
-    for (std::size_t b = first; b < kBlocks; b += stride) {
-      parts[b] = block_sums(x.subspan(n * b / kBlocks, n * (b + 1) / kBlocks - n * b / kBlocks),
-                            eps, mu, inv_s);
-    }
+  auto block = [&](std::size_t b) {
+    parts[b] = block_sums(x.subspan(n * b / kBlocks, n * (b + 1) / kBlocks - n * b / kBlocks), eps,
+                          mu, inv_s);
   };
-  if (nthreads <= 1 || n < 20000) {
-    work(0, 1);
+  if (pool != nullptr && pool->threads() > 1 && n >= kParallelFrom) {
+    pool->run(kBlocks, block);
   } else {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < nthreads; ++t) pool.emplace_back(work, t, nthreads);
-    work(0, static_cast<std::size_t>(nthreads));
-    for (std::thread& t : pool) t.join();
+    for (std::size_t b = 0; b < kBlocks; ++b) block(b);
   }
   Sums s;
   for (const Sums& p : parts) {
@@ -141,16 +134,31 @@ double qgaussian_negative_log_likelihood(std::span<const double> x,
   return nll;
 }
 
+}  // namespace
+
+double qgaussian_negative_log_likelihood(std::span<const double> x,
+                                         const Eigen::Vector3d& theta,
+                                         Eigen::Vector3d* gradient,
+                                         int threads) {
+  const int nthreads = detail::resolve_thread_count(threads);
+  if (nthreads <= 1 || x.size() < 20000) {
+    return negative_log_likelihood(x, theta, gradient, nullptr);
+  }
+  detail::WorkerPool pool(nthreads);
+  return negative_log_likelihood(x, theta, gradient, &pool);
+}
+
 namespace {
 
 struct Problem {
   std::span<const double> x;
   const QFitOptions& options;
+  detail::WorkerPool* pool = nullptr;  // for the likelihood's blocks; none: serial
 };
 
 double nll(const Problem& p, const Eigen::Vector3d& theta, Eigen::Vector3d* g = nullptr) {
   if (theta(0) < p.options.q_min || theta(0) > p.options.q_max) return kInf;
-  return qgaussian_negative_log_likelihood(p.x, theta, g, p.options.threads);
+  return negative_log_likelihood(p.x, theta, g, p.pool);
 }
 
 // Hessian by central differences of the analytic gradient; steps shrink if a probe leaves the
@@ -256,7 +264,9 @@ double feasible_log_scale(std::span<const double> x, double q, double mu, double
   return std::max(log_s, std::log(std::max(needed, 1e-300)));
 }
 
-NewtonResult fit_from_starts(std::span<const double> x, const QFitOptions& options) {
+NewtonResult fit_from_starts(std::span<const double> x,
+                             const QFitOptions& options,
+                             detail::WorkerPool* pool) {
   // Starting points: a subsample (every k-th value), several q, mu = median, s from the
   // interquartile range matched to the member's own.
   const std::size_t k =
@@ -265,7 +275,7 @@ NewtonResult fit_from_starts(std::span<const double> x, const QFitOptions& optio
   for (std::size_t i = 0; i < x.size(); i += k) sub.push_back(x[i]);
   const double mu0 = median_of(sub);
   const double iqr = quantile_of(sub, 0.75) - quantile_of(sub, 0.25);
-  const Problem ps{sub, options};
+  const Problem ps{sub, options, pool};
   // Rank the starts by their likelihood and run Newton from the best two (a third never won
   // in the tests' q range, and each run costs ~7 passes over the subsample per iteration).
   std::vector<std::pair<double, Eigen::Vector3d>> starts;
@@ -287,7 +297,7 @@ NewtonResult fit_from_starts(std::span<const double> x, const QFitOptions& optio
   if (k == 1) return best;
   Eigen::Vector3d theta = best.theta;
   theta(2) = feasible_log_scale(x, theta(0), theta(1), theta(2));
-  return newton(Problem{x, options}, theta);
+  return newton(Problem{x, options, pool}, theta);
 }
 
 void check_sample(std::span<const double> x) {
@@ -314,7 +324,8 @@ QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& opti
   if (!(options.q_min < options.q_max && options.q_max < 3.0)) {
     throw InvalidParameter("fit_qgaussian_ml", "q_max", options.q_max, "must be in (q_min, 3)");
   }
-  const NewtonResult r = fit_from_starts(x, options);
+  detail::WorkerPool pool(detail::resolve_thread_count(options.threads));
+  const NewtonResult r = fit_from_starts(x, options, &pool);
   QGaussianFit fit;
   fit.sample_size = static_cast<long>(x.size());
   fit.iterations = r.iterations;
@@ -325,7 +336,7 @@ QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& opti
   fit.status = r.at_bound ? FitStatus::kAtBound
                           : (r.converged ? FitStatus::kConverged : FitStatus::kMaxIterations);
   Eigen::Matrix3d H;
-  const Problem p{x, options};
+  const Problem p{x, options, &pool};
   if (hessian(p, r.theta, H) && H.llt().info() == Eigen::Success) {
     fit.covariance = H.inverse();
     fit.q_err = std::sqrt(fit.covariance(0, 0));
@@ -339,20 +350,33 @@ QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& opti
   }
 
   if (options.bootstrap > 0) {
+    // The resamples are drawn in order from one generator (as one at a time would draw them)
+    // and refitted a group at a time, one per thread, each with a serial likelihood; q_b is
+    // summed in the order of b: the same digits whatever the thread count.
     std::mt19937_64 rng(options.seed);
-    std::vector<double> resample(x.size());
+    const auto group = static_cast<std::size_t>(pool.threads());
+    std::vector<std::vector<double>> resamples(group, std::vector<double>(x.size()));
+    std::vector<double> qb(group);
     double sum = 0.0, sum2 = 0.0;
-    for (int b = 0; b < options.bootstrap; ++b) {
-      for (double& v : resample) {
-        const auto i =
-            static_cast<std::size_t>(nlde::uniform_open01(rng) * static_cast<double>(x.size()));
-        v = x[std::min(i, x.size() - 1)];
+    for (int first = 0; first < options.bootstrap; first += static_cast<int>(group)) {
+      const auto count =
+          std::min<std::size_t>(group, static_cast<std::size_t>(options.bootstrap - first));
+      for (std::size_t j = 0; j < count; ++j) {
+        for (double& v : resamples[j]) {
+          const auto i =
+              static_cast<std::size_t>(nlde::uniform_open01(rng) * static_cast<double>(x.size()));
+          v = x[std::min(i, x.size() - 1)];
+        }
       }
-      Eigen::Vector3d start = r.theta;
-      start(2) = feasible_log_scale(resample, start(0), start(1), start(2));
-      const double qb = newton(Problem{resample, options}, start).theta(0);
-      sum += qb;
-      sum2 += qb * qb;
+      pool.run(count, [&](std::size_t j) {
+        Eigen::Vector3d start = r.theta;
+        start(2) = feasible_log_scale(resamples[j], start(0), start(1), start(2));
+        qb[j] = newton(Problem{resamples[j], options, nullptr}, start).theta(0);
+      });
+      for (std::size_t j = 0; j < count; ++j) {
+        sum += qb[j];
+        sum2 += qb[j] * qb[j];
+      }
     }
     const double nb = options.bootstrap;
     fit.bootstrap_resamples = options.bootstrap;
@@ -381,12 +405,54 @@ QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& opti
         1, (x.size() + options.goodness_of_fit_max - 1) / options.goodness_of_fit_max);
     std::vector<double> tested;
     for (std::size_t i = 0; i < x.size(); i += k) tested.push_back(x[i]);
-    fit.ks = kolmogorov_smirnov_test(tested, [&g](double v) { return nlde::cdf(g, v); });
-    fit.ad = anderson_darling_test(
-        tested, [&g](double v) { return nlde::cdf(g, v); },
-        [&g](double v) { return nlde::cdf_complement(g, v); });
+    // F and 1 - F at every tested value from one tail probability T: the family is symmetric
+    // and nlde::cdf / cdf_complement evaluate the same T at -u and u, returning T on one side
+    // and 1 - T on the other; so the value nlde returns on the T side gives the other exactly.
+    // (Not at u = 0 or q = 1, whose two sides are computed differently: both there.) The
+    // tabulated values are what the tests would have computed, on the pool's threads.
+    std::sort(tested.begin(), tested.end());
+    std::vector<double> F(tested.size()), S(tested.size());
+    constexpr std::size_t kChunk = 4096;
+    pool.run((tested.size() + kChunk - 1) / kChunk, [&](std::size_t c) {
+      const std::size_t end = std::min(tested.size(), (c + 1) * kChunk);
+      for (std::size_t i = c * kChunk; i < end; ++i) {
+        const double v = tested[i];
+        if (fit.q == 1.0 || v == fit.location) {
+          F[i] = nlde::cdf(g, v);
+          S[i] = nlde::cdf_complement(g, v);
+        } else if (v < fit.location) {
+          F[i] = nlde::cdf(g, v);
+          S[i] = 1.0 - F[i];
+        } else {
+          S[i] = nlde::cdf_complement(g, v);
+          F[i] = 1.0 - S[i];
+        }
+      }
+    });
+    auto table = [&tested](const std::vector<double>& values) {
+      return [&tested, &values](double v) {
+        const auto it = std::lower_bound(tested.begin(), tested.end(), v);
+        return values[static_cast<std::size_t>(it - tested.begin())];
+      };
+    };
+    fit.ks = kolmogorov_smirnov_test(tested, table(F));
+    fit.ad = anderson_darling_test(tested, table(F), table(S));
   }
   return fit;
+}
+
+QRefit refit_qgaussian_ml(std::span<const double> x,
+                          const Eigen::Vector3d& start,
+                          const QFitOptions& options) {
+  check_sample(x);
+  Eigen::Vector3d theta = start;
+  theta(2) = feasible_log_scale(x, theta(0), theta(1), theta(2));
+  const NewtonResult r = newton(Problem{x, options}, theta);
+  QRefit out;
+  out.theta = r.theta;
+  out.converged = r.converged && !r.at_bound;
+  out.at_bound = r.at_bound;
+  return out;
 }
 
 namespace {
@@ -441,20 +507,6 @@ HistogramQFit fit_qgaussian_histogram(const Histogram& hist) {
   gsl_vector_set(x0, 0, 1.2);
   gsl_vector_set(x0, 1, mean);
   gsl_vector_set(x0, 2, 0.5 * std::log(5.0 - 3.6));
-QRefit refit_qgaussian_ml(std::span<const double> x,
-                          const Eigen::Vector3d& start,
-                          const QFitOptions& options) {
-  check_sample(x);
-  Eigen::Vector3d theta = start;
-  theta(2) = feasible_log_scale(x, theta(0), theta(1), theta(2));
-  const NewtonResult r = newton(Problem{x, options}, theta);
-  QRefit out;
-  out.theta = r.theta;
-  out.converged = r.converged && !r.at_bound;
-  out.at_bound = r.at_bound;
-  return out;
-}
-
   gsl_vector_set_all(step, 0.1);
   gsl_multimin_fminimizer* m = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 3);
   gsl_multimin_fminimizer_set(m, &fn, x0, step);

@@ -228,7 +228,13 @@ TrackSet SampleCollector::finish(ReadSummary& summary, long last_line) {
       track.id = id;
       track.first_frame = std::lround((t_begin - t0) / spacing);
       if (begin == 0 && end == n) {
-        track.x = std::move(p.x);  // the usual case: the whole particle, without a copy
+        // The usual case: the whole particle, without a copy (unless a hint left it with more
+        // than an eighth of spare capacity: then returned, at the cost of one track's copy).
+        if (p.x.capacity() > n + n / 8) {
+          p.x.shrink_to_fit();
+          p.y.shrink_to_fit();
+        }
+        track.x = std::move(p.x);
         track.y = std::move(p.y);
       } else {
         track.x.assign(p.x.begin() + static_cast<long>(begin),

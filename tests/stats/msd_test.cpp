@@ -117,6 +117,20 @@ TEST(MeanDisplacement, IsComputeMsdsMeanDisplacementDigitForDigit) {
   }
 }
 
+TEST(PerTrackMsd, IsIndependentOfTheThreadCount) {
+  // 200 tracks x 1000 frames x 6 lags: enough work for the time-averaged rows to run in blocks.
+  const TrackSet s = brownian_tracks(200, 1000, 1.0, 1.0, 5);
+  const std::vector<long> lags = {1, 3, 10, 30, 100, 249};
+  MsdOptions one, many;
+  one.kind = many.kind = MsdKind::kTimeAveraged;
+  one.threads = 1;
+  many.threads = 3;
+  const Eigen::MatrixXd a = per_track_msd(s, Axis::kY, one, lags);
+  const Eigen::MatrixXd b = per_track_msd(s, Axis::kY, many, lags);
+  ASSERT_EQ(a.rows(), 200);
+  EXPECT_TRUE(a == b);
+}
+
 TEST(ComputeMsd, AgingMsdOfBallisticMotionIsExactlyQuadratic) {
   const TrackSet s = ballistic_tracks(50, 40, 2.0, 0.5, 4);
   double v2 = 0.0;
