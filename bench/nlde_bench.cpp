@@ -225,7 +225,11 @@ void write_plot(const std::vector<Point>& points, const std::string& png) {
   const std::string data = png + ".dat";
   const std::string script = png + ".gp";
   const std::vector<std::string> series = {"anomdiff", "LSODA", "BDF", "Radau"};
-  const std::vector<double> nus = {0.5, 1.0, 2.0, 3.0};
+  std::vector<double> nus;  // the exponents run, in order (an empty panel makes gnuplot fail)
+  for (const Point& p : points) {
+    if (std::find(nus.begin(), nus.end(), p.nu) == nus.end()) nus.push_back(p.nu);
+  }
+  if (nus.empty()) return;
   {
     std::ofstream f(data);
     f.precision(8);
@@ -236,8 +240,9 @@ void write_plot(const std::vector<Point>& points, const std::string& png) {
           if (p.nu == nu && p.who == who && std::isfinite(p.l1) && std::isfinite(p.cpu))
             sel.push_back(&p);
         }
+        // Ours as a curve along the accuracy sweep; scipy's runs (meshes x rtol) as points.
         std::sort(sel.begin(), sel.end(),
-                  [](const Point* a, const Point* b) { return a->cpu < b->cpu; });
+                  [](const Point* a, const Point* b) { return a->setting > b->setting; });
         f << "# nu = " << nu << " " << who << "\n";
         for (const Point* p : sel) f << p->l1 << ' ' << p->cpu << '\n';
         if (sel.empty()) f << "NaN NaN\n";
@@ -252,15 +257,18 @@ void write_plot(const std::vector<Point>& points, const std::string& png) {
       << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\n"
       << "set xlabel 'L1 error at T = 1000 (exact cell averages)'\n"
       << "set ylabel 'CPU seconds'\nset key top right\n"
-      << "set multiplot layout 2,2 title 'dp/dt = (p^{/Symbol n})_{xx}, t_0 = 1, T = 1000: "
+      << "set multiplot layout " << (nus.size() + 1) / 2 << ","
+      << std::min<std::size_t>(2, nus.size())
+      << " title 'dp/dt = (p^{/Symbol n})_{xx}, t_0 = 1, T = 1000: "
          "anomdiff --accuracy sweep vs scipy solve\\_ivp'\n";
     int block = 0;
     for (double nu : nus) {
       g << "set title '{/Symbol n} = " << nu << "'\nplot ";
       for (std::size_t k = 0; k < series.size(); ++k, ++block) {
         if (k > 0) g << ", ";
-        g << "'" << data << "' index " << block << " using 1:2 with linespoints pt " << 5 + 2 * k
-          << " lw 1.5 title '" << series[k] << "'";
+        g << "'" << data << "' index " << block << " using 1:2 with "
+          << (k == 0 ? "linespoints lw 2" : "points ps 1.2") << " pt " << 5 + 2 * k << " title '"
+          << series[k] << (k == 0 ? " (--accuracy sweep)" : "") << "'";
       }
       g << "\n";
     }
