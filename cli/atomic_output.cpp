@@ -23,7 +23,9 @@ AtomicOutput::AtomicOutput(std::filesystem::path target) : target_(std::move(tar
   resolved_ = t.path;
   if (!t.stream) temporary_ = resolved_.string() + ".tmp." + std::to_string(::getpid());
   errno = 0;
-  stream_.open(t.stream ? resolved_ : temporary_, std::ios::binary | std::ios::trunc);
+  // A stream is appended to: /dev/stdout may name a regular file that stdout writes too.
+  stream_.open(t.stream ? resolved_ : temporary_,
+               std::ios::binary | (t.stream ? std::ios::app : std::ios::trunc));
   if (!stream_) {
     fail("cannot write " + target_.string() +
              (t.stream ? std::string() : " (creating " + temporary_.string() + " failed)"),

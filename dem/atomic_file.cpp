@@ -107,7 +107,8 @@ void check_writable_directory(const std::filesystem::path& dir) {
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   const OutputTarget target = resolve_output(path);
   if (target.stream) {
-    const int fd = ::open(target.path.c_str(), O_WRONLY | O_CLOEXEC);
+    // Appended to: /dev/stdout may name a regular file that stdout writes too.
+    const int fd = ::open(target.path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
     if (fd < 0) fail(path, "cannot open");
     try {
       write_all(fd, content, path);
