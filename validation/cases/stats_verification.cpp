@@ -101,6 +101,26 @@ std::vector<Check> stats_verification(std::uint64_t seed) {
     std::snprintf(name, sizeof name, "q within +-2 SE of the ML fit, q = %g, n = 2000", q);
     checks.push_back(coverage_check(name, "exact q-Gaussian samples", c));
   }
+
+  // The errors `fit` uses (stats/track_bootstrap.hpp) where the paper lives: heavy tails and
+  // overlapping windows. 200 data sets of 300 Student-t walks x 33 frames; Student-t(2.5) is a
+  // known shortfall (docs/stats.md: the estimator's bias there is not removed).
+  const std::vector<long> all_lags = {1, 2, 3, 4, 5, 7, 9, 12, 15, 19, 25, 32};
+  for (double dof : {3.0, 2.5}) {
+    const stats::BootstrapExponentCoverage c = stats::bootstrap_exponent_coverage(
+        [dof](std::uint64_t s) { return stats::student_t_walk_tracks(300, 33, dof, 1.0, s); },
+        stats::MsdKind::kAging, 1.0, all_lags, 200, seed);
+    char name[120];
+    std::snprintf(name, sizeof name,
+                  "95%% interval of gamma (track bootstrap, m-out-of-n), Student-t(%g) steps", dof);
+    checks.push_back(coverage_check(name, "gamma = 1 exactly", c.bootstrap));
+  }
+  const stats::TrackQCoverage ta = stats::track_q_coverage(
+      [](std::uint64_t s) { return stats::brownian_tracks(60, 33, 1.0, 1.0, s); },
+      stats::MsdKind::kTimeAveraged, 8, 1.0, 60, seed, 50, 2.0);
+  checks.push_back(coverage_check(
+      "q within +-2 SE (track bootstrap), time-averaged displacements at lag 8 of 33 frames",
+      "Brownian: q = 1 exactly", ta.bootstrap));
   return checks;
 }
 
