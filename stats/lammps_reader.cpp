@@ -265,6 +265,16 @@ class DumpParser {
     std::vector<std::string_view> flags;
     split_whitespace(what.substr(std::string_view("BOX BOUNDS").size()), flags);
     const bool triclinic = std::find(flags.begin(), flags.end(), "xy") != flags.end();
+    // `what` and `flags` view the line buffer, which reading the rows below reuses: the
+    // boundary styles are decided now (pp, ff, fs, ... per dimension).
+    std::vector<std::string_view> boundary;
+    for (std::string_view f : flags) {
+      if (f.size() == 2 && f.find_first_not_of("pfsm") == std::string_view::npos) {
+        boundary.push_back(f);
+      }
+    }
+    // No boundary styles in the header: periodic assumed (Box's default), as before.
+    const bool periodic_xy = boundary.size() < 2 || boundary[0] == "pp" || boundary[1] == "pp";
     double lo[3], hi[3], tilt[3] = {0, 0, 0};
     for (int d = 0; d < 3; ++d) {
       std::string_view row;
@@ -283,13 +293,7 @@ class DumpParser {
     }
     Box b;
     b.present = true;
-    std::vector<std::string_view> boundary;  // the two-letter style per dimension: pp, ff, fs, ...
-    for (std::string_view f : flags) {
-      if (f.size() == 2 && f.find_first_not_of("pfsm") == std::string_view::npos) {
-        boundary.push_back(f);
-      }
-    }
-    if (boundary.size() >= 2) b.periodic_xy = boundary[0] == "pp" || boundary[1] == "pp";
+    b.periodic_xy = periodic_xy;
     b.xy = tilt[0];
     b.xz = tilt[1];
     b.yz = tilt[2];

@@ -165,6 +165,23 @@ TEST(TrajectoryReader, WarnsOfWrappedPositionsOnlyInAPeriodicBox) {
   }
 }
 
+// The fuzzer's heap-use-after-free (tests/stats/fuzz/corpus/auto/regression_box_*): the
+// boundary styles were read from views of the header line after the box rows had refilled the
+// line buffer. A header line longer than the buffer's first chunk forces that refill.
+TEST(TrajectoryReader, DecidesTheBoundaryStylesBeforeReadingTheBoxRows) {
+  const std::string head = "ITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff pp" +
+                           std::string(300000, ' ') + "\n0 1\n0 1\n0 1\n";
+  const std::string text = "ITEM: TIMESTEP\n100\n" + head +
+                           "ITEM: ATOMS id x y\n1 0.1 0.1\n2 0.5 0.5\n" + "ITEM: TIMESTEP\n200\n" +
+                           head + "ITEM: ATOMS id x y\n1 0.2 0.1\n2 0.6 0.5\n";
+  ReadOptions o;
+  o.dt = 1e-4;
+  ReadSummary summary;
+  const TrackSet s = read(text, o, &summary);
+  EXPECT_EQ(s.tracks.size(), 2u);
+  EXPECT_TRUE(summary.warnings.empty());  // ff ff pp: not periodic in x and y
+}
+
 TEST(TrajectoryReader, ConvertsScaledCoordinatesInATriclinicBox) {
   // Tilt xy = 2: bounds of the enclosing box are xlo_bound = 0 + min(0, 2) = 0,
   // xhi_bound = 10 + 2; the cell is x in [0, 10], y in [0, 5], x = xlo + xs lx + ys xy.
