@@ -4,9 +4,16 @@
 
 namespace anomdiff::stats {
 
-LineReader::LineReader(std::istream& in, std::size_t chunk_bytes)
+LineTooLong::LineTooLong(long line, std::size_t limit)
+    : std::length_error("line " + std::to_string(line) + " is longer than " +
+                        std::to_string(limit) + " bytes"),
+      line_(line),
+      limit_(limit) {}
+
+LineReader::LineReader(std::istream& in, std::size_t chunk_bytes, std::size_t max_line_bytes)
     : in_(in),
       chunk_bytes_(chunk_bytes == 0 ? 1 : chunk_bytes),
+      max_line_(max_line_bytes),
       next_chunk_(std::min<std::size_t>(chunk_bytes_, kFirstChunk)) {
   // The size, for readers that size their arrays from it; a stream that cannot seek (a pipe)
   // reports -1 and is left as it was.
@@ -48,15 +55,18 @@ bool LineReader::next(std::string_view& line) {
     if (newline != std::string::npos) {
       std::size_t end = newline;
       if (end > begin_ && buffer_[end - 1] == '\r') --end;
+      if (end - begin_ > max_line_) throw LineTooLong(line_number_ + 1, max_line_);
       line = std::string_view(buffer_).substr(begin_, end - begin_);
       begin_ = newline + 1;
       ++line_number_;
       return true;
     }
     const std::size_t scanned = buffer_.size() - begin_;
+    if (scanned > max_line_) throw LineTooLong(line_number_ + 1, max_line_);
     if (!refill()) {
       if (begin_ >= buffer_.size()) return false;
       // A last line without a newline.
+      if (buffer_.size() - begin_ > max_line_) throw LineTooLong(line_number_ + 1, max_line_);
       line_.assign(buffer_, begin_, std::string::npos);
       if (!line_.empty() && line_.back() == '\r') line_.pop_back();
       begin_ = buffer_.size();

@@ -5,15 +5,32 @@
 
 #include <cstddef>
 #include <istream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace anomdiff::stats {
 
+// Thrown by next() for a line longer than the reader's bound: a file that is no text (a
+// 2 GB file without a newline, /dev/zero) then ends with a message instead of eating memory.
+class LineTooLong : public std::length_error {
+ public:
+  LineTooLong(long line, std::size_t limit);
+  [[nodiscard]] long line() const noexcept { return line_; }
+  [[nodiscard]] std::size_t limit() const noexcept { return limit_; }
+
+ private:
+  long line_;
+  std::size_t limit_;
+};
+
 class LineReader {
  public:
-  explicit LineReader(std::istream& in, std::size_t chunk_bytes = std::size_t{1} << 20);
+  static constexpr std::size_t kDefaultMaxLine = std::size_t{1} << 20;  // 1 MiB
+  explicit LineReader(std::istream& in,
+                      std::size_t chunk_bytes = std::size_t{1} << 20,
+                      std::size_t max_line_bytes = kDefaultMaxLine);
 
   // The next line, or false at the end of the input. The view is valid until the next call.
   bool next(std::string_view& line);
@@ -38,6 +55,7 @@ class LineReader {
   std::istream& in_;
   static constexpr std::size_t kFirstChunk = 4096;
   std::size_t chunk_bytes_;  // the largest chunk
+  std::size_t max_line_;     // bytes of one line, without its line end
   std::size_t next_chunk_;
   std::string buffer_;
   std::size_t begin_ = 0;            // start of unread data in buffer_

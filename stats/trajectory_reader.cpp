@@ -93,10 +93,34 @@ void truncated_record(ParseContext& ctx, long line, const std::string& what) {
 }
 }  // namespace detail
 
+namespace {
+
+TrackSet read_lines(std::istream& in,
+                    const std::string& source,
+                    const ReadOptions& options,
+                    ReadSummary* summary);
+
+}  // namespace
+
 TrackSet read_trajectories(std::istream& in,
                            const std::string& source,
                            const ReadOptions& options,
                            ReadSummary* summary) {
+  try {
+    return read_lines(in, source, options, summary);
+  } catch (const LineTooLong& e) {
+    throw TrajectoryInputError(source, e.line(),
+                               "line longer than " + std::to_string(e.limit()) +
+                                   " bytes, the limit of a trajectory line (not a text file?)");
+  }
+}
+
+namespace {
+
+TrackSet read_lines(std::istream& in,
+                    const std::string& source,
+                    const ReadOptions& options,
+                    ReadSummary* summary) {
   validate(options);
   ReadSummary local;
   ReadSummary& s = summary != nullptr ? *summary : local;
@@ -132,6 +156,8 @@ TrackSet read_trajectories(std::istream& in,
   s.lines = lines.line_number();
   return collector.finish(s, lines.line_number());
 }
+
+}  // namespace
 
 TrackSet read_trajectories(const std::filesystem::path& path,
                            const ReadOptions& options,

@@ -83,3 +83,40 @@ TEST(LineReader, NextBatchGivesTheLinesNextGivesWithTheirNumbers) {
 
 }  // namespace
 }  // namespace anomdiff::stats
+
+namespace anomdiff::stats {
+namespace {
+
+// The bound on a line (reliability issue, item 6): a line of the limit passes, one byte more
+// throws LineTooLong naming the line, whether it ends with a newline or the input ends.
+TEST(LineReader, RefusesALineLongerThanItsBound) {
+  for (std::size_t chunk : {std::size_t{7}, std::size_t{64}, std::size_t{1} << 20}) {
+    const std::string ok(100, 'a');
+    {
+      std::istringstream in("x\n" + ok + "\n" + ok);
+      LineReader r(in, chunk, 100);
+      std::string_view line;
+      ASSERT_TRUE(r.next(line));
+      ASSERT_TRUE(r.next(line));
+      EXPECT_EQ(line.size(), 100u);
+      ASSERT_TRUE(r.next(line));
+      EXPECT_EQ(line.size(), 100u);
+    }
+    for (const std::string& tail : {std::string("\n"), std::string()}) {
+      std::istringstream in("x\n" + ok + "a" + tail);
+      LineReader r(in, chunk, 100);
+      std::string_view line;
+      ASSERT_TRUE(r.next(line));
+      try {
+        (void)r.next(line);
+        ADD_FAILURE() << "no LineTooLong, chunk " << chunk;
+      } catch (const LineTooLong& e) {
+        EXPECT_EQ(e.line(), 2);
+        EXPECT_EQ(e.limit(), 100u);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace anomdiff::stats
