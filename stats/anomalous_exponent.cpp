@@ -86,7 +86,8 @@ std::vector<long> automatic_lags(const TrackSet& tracks, const MsdOptions& msd, 
 ExponentFit fit_exponent(const TrackSet& tracks,
                          Axis axis,
                          const MsdOptions& msd,
-                         const ExponentOptions& options) {
+                         const ExponentOptions& options,
+                         Eigen::MatrixXd* rows) {
   if (!(options.level > 0.0 && options.level < 1.0)) {
     throw InvalidParameter("fit_exponent", "level", options.level, "must be in (0, 1)");
   }
@@ -98,7 +99,9 @@ ExponentFit fit_exponent(const TrackSet& tracks,
     throw InvalidParameter("fit_exponent", "number of lags", static_cast<double>(lags.size()),
                            "must be >= 2 (the data cover too few lags)");
   }
-  const Eigen::MatrixXd y = per_track_msd(tracks, axis, msd, lags);
+  Eigen::MatrixXd local;
+  Eigen::MatrixXd& y = rows != nullptr ? *rows : local;
+  y = per_track_msd(tracks, axis, msd, lags);
   const Eigen::Index n = y.rows(), L = y.cols();
   if (n < L + 2) {
     throw InvalidParameter("fit_exponent", "tracks covering every lag", static_cast<double>(n),

@@ -55,11 +55,14 @@ struct ExponentFit {
                                                long count);
 
 // Throws InvalidParameter for fewer than 2 lags, a level outside (0, 1), or fewer than
-// lags + 2 tracks covering the range (the covariance would be singular).
+// lags + 2 tracks covering the range (the covariance would be singular). `rows`, if given,
+// receives the per_track_msd matrix the fit used (at ExponentFit::lags), for callers that
+// resample it (stats/track_bootstrap.hpp) without computing it again.
 [[nodiscard]] ExponentFit fit_exponent(const TrackSet& tracks,
                                        Axis axis,
                                        const MsdOptions& msd,
-                                       const ExponentOptions& options = {});
+                                       const ExponentOptions& options = {},
+                                       Eigen::MatrixXd* rows = nullptr);
 
 // gamma alone, by fit_exponent's weighted log fit, from the rows `pick` (repeats allowed) of a
 // per_track_msd matrix at lags whose logs (log tau) are `log_tau`: the estimator the resamples

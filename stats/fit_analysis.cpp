@@ -185,7 +185,8 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
     r.axis = axis;
     r.msd = compute_msd(tracks, axis, msd);
     r.mean_flow_displacement = flow;
-    r.exponent = fit_exponent(tracks, axis, msd, eo);
+    Eigen::MatrixXd rows;  // the per-track MSDs gamma was fitted to, resampled below
+    r.exponent = fit_exponent(tracks, axis, msd, eo, &rows);
     r.slope = local_slope(r.msd);
     if (r.msd.tau.size() >= 5) {
       bool positive =
@@ -219,7 +220,6 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
     r.linear_pdf = linear_histogram(u, kLinearBins, -range, range);
     r.log_pdf = log_histogram(u, kLogBins, 1e-2, range);
     r.histogram_fit = fit_qgaussian_histogram(r.linear_pdf);
-    const Eigen::MatrixXd rows = per_track_msd(tracks, axis, msd, r.exponent.lags);
     r.fitted_msd.resize(static_cast<std::size_t>(rows.cols()));
     for (Eigen::Index j = 0; j < rows.cols(); ++j)
       r.fitted_msd[static_cast<std::size_t>(j)] = rows.col(j).mean();

@@ -80,11 +80,11 @@ BootstrapExponentCoverage bootstrap_exponent_coverage(
     m.threads = 1;
     ExponentOptions o;
     o.lags.assign(lags.begin(), lags.end());
-    const ExponentFit f = fit_exponent(s, Axis::kX, m, o);
+    Eigen::MatrixXd rows;
+    const ExponentFit f = fit_exponent(s, Axis::kX, m, o, &rows);
     c.bootstrap.nominal = c.sandwich.nominal = f.level;
     c.mean_error += (f.gamma - truth) / trials;
     if (f.ci_low <= truth && truth <= f.ci_high) ++c.sandwich.inside;
-    const Eigen::MatrixXd rows = per_track_msd(s, Axis::kX, m, f.lags);
     const std::vector<double> d = displacements(s, Axis::kX, m, f.lags.front());
     TrackBootstrapInput in;
     in.tracks = &s;

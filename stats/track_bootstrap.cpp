@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
 #include "stats/anomalous_exponent.hpp"
 #include "stats/displacement_pdf.hpp"
 #include "stats/qgaussian_fit.hpp"
+#include "stats/worker_pool.hpp"
 
 namespace anomdiff::stats {
 
@@ -69,26 +69,6 @@ std::vector<Cluster> clusters_of(const TrackBootstrapInput& in) {
   return out;
 }
 
-int thread_count(int requested) {
-  if (requested > 0) return requested;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(hw);
-}
-
-// Runs job(b) for b = 0..count-1 on `threads` threads; each b writes only its own results, and
-// each draws from its own generator, so the results do not depend on the thread count.
-template <class Job>
-void for_each_resample(int count, int threads, const Job& job) {
-  const int n = std::max(1, std::min(thread_count(threads), count));
-  auto work = [&](int first) {
-    for (int b = first; b < count; b += n) job(b);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& t : pool) t.join();
-}
-
 // SplitMix64 (Steele, Lea & Flood, OOPSLA 2014): a stream per (seed, kind, resample) that costs
 // nothing to start, unlike a seeded Mersenne twister (312 words per resample).
 class IndexStream {
@@ -144,8 +124,11 @@ std::vector<double> log_taus(const TrackBootstrapInput& in) {
   return l;
 }
 
+// Each resample b writes only its own slot and draws from its own stream, so the results do not
+// depend on the pool's thread count.
 void bootstrap_gamma(const TrackBootstrapInput& in,
                      const TrackBootstrapOptions& o,
+                     detail::WorkerPool& pool,
                      TrackBootstrap& out) {
   const Eigen::MatrixXd& rows = *in.rows;
   const auto n = static_cast<std::size_t>(rows.rows());
@@ -179,11 +162,11 @@ void bootstrap_gamma(const TrackBootstrapInput& in,
   const std::vector<double> l = log_taus(in);
   const double shrink = std::pow(static_cast<double>(m) / static_cast<double>(n), out.rate);
   std::vector<double> d(static_cast<std::size_t>(o.gamma_resamples), kNaN);
-  for_each_resample(o.gamma_resamples, o.threads, [&](int b) {
+  pool.run(static_cast<std::size_t>(o.gamma_resamples), [&](std::size_t b) {
     IndexStream rng(o.seed, 2, static_cast<std::uint64_t>(b));
     std::vector<Eigen::Index> pick(m);
     for (Eigen::Index& i : pick) i = static_cast<Eigen::Index>(rng.draw(n));
-    d[static_cast<std::size_t>(b)] = shrink * (exponent_of_rows(rows, pick, l) - in.gamma);
+    d[b] = shrink * (exponent_of_rows(rows, pick, l) - in.gamma);
   });
   d.erase(std::remove_if(d.begin(), d.end(), [](double v) { return !std::isfinite(v); }), d.end());
   out.gamma_resamples = static_cast<int>(d.size());
@@ -202,6 +185,7 @@ void bootstrap_gamma(const TrackBootstrapInput& in,
 void bootstrap_q(const TrackBootstrapInput& in,
                  const std::vector<Cluster>& clusters,
                  const TrackBootstrapOptions& o,
+                 detail::WorkerPool& pool,
                  TrackBootstrap& out) {
   if (!in.fit_q || o.q_resamples < 2) {
     out.message += "q: no track resamples; ";
@@ -222,7 +206,7 @@ void bootstrap_q(const TrackBootstrapInput& in,
   qo.goodness_of_fit = false;
   std::vector<double> qs(static_cast<std::size_t>(o.q_resamples), kNaN);
   std::vector<double> gs(qs.size(), kNaN);
-  for_each_resample(o.q_resamples, o.threads, [&](int b) {
+  pool.run(static_cast<std::size_t>(o.q_resamples), [&](std::size_t b) {
     IndexStream rng(o.seed, 1, static_cast<std::uint64_t>(b));
     std::vector<double> x;
     std::vector<Eigen::Index> rows;
@@ -235,11 +219,11 @@ void bootstrap_q(const TrackBootstrapInput& in,
     try {
       const std::vector<double> u = normalise_by_sd(x);
       const QRefit r = refit_qgaussian_ml(u, in.q_start, qo);
-      if (r.converged) qs[static_cast<std::size_t>(b)] = r.theta(0);
+      if (r.converged) qs[b] = r.theta(0);
     } catch (const std::exception&) {
       // Too few or identical displacements in this resample: counted as a failure below.
     }
-    gs[static_cast<std::size_t>(b)] = exponent_of_rows(*in.rows, rows, l);
+    gs[b] = exponent_of_rows(*in.rows, rows, l);
   });
   std::vector<double> good, pair_g, pair_q;
   for (std::size_t b = 0; b < qs.size(); ++b) {
@@ -279,8 +263,9 @@ TrackBootstrap bootstrap_tracks(const TrackBootstrapInput& in, const TrackBootst
   }
   const std::vector<Cluster> clusters = clusters_of(in);
   TrackBootstrap out;
-  bootstrap_gamma(in, o, out);
-  bootstrap_q(in, clusters, o, out);
+  detail::WorkerPool pool(detail::resolve_thread_count(o.threads));
+  bootstrap_gamma(in, o, pool, out);
+  bootstrap_q(in, clusters, o, pool, out);
   if (out.message.size() >= 2) out.message.resize(out.message.size() - 2);  // the last "; "
   return out;
 }
