@@ -12,31 +12,35 @@
 // F_t v_s <= 0: the tangential force only dissipates.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 
+#include "dem/lanes.hpp"
 #include "dem/params.hpp"
 
 namespace anomdiff::dem {
 
-struct ContactForce {
-  double normal;      // along n, on grain i [m g]
-  double tangential;  // along s, on grain i [m g]
+// V = double or Lanes2 (dem/lanes.hpp): one formula for the scalar and the SIMD pair kernel.
+template <class V>
+struct BasicContactForce {
+  V normal;      // along n, on grain i [m g]
+  V tangential;  // along s, on grain i [m g]
 };
+using ContactForce = BasicContactForce<double>;
 
 // Eq. (1) as printed; with p.clamp_normal_force F_n is clamped at 0 (no attraction at the end
 // of a contact): docs/interpretations.md "DEM: attractive normal force".
-[[nodiscard]] inline ContactForce contact_force(const ContactParams& p,
-                                                double xi,
-                                                double vn,
-                                                double vs) noexcept {
-  double fn = p.kn * xi * std::sqrt(xi) - p.gamma_n * vn;
-  if (p.clamp_normal_force) fn = std::max(fn, 0.0);
-  const double magnitude = std::min(p.mu * std::fabs(fn), p.gamma_s * std::fabs(vs));
+template <class V>
+[[nodiscard]] inline BasicContactForce<V> contact_force(const ContactParams& p,
+                                                        V xi,
+                                                        V vn,
+                                                        V vs) noexcept {
+  V fn = p.kn * xi * square_root(xi) - p.gamma_n * vn;
+  if (p.clamp_normal_force) fn = clamp_below_zero(fn);
+  const V magnitude_t = smaller(p.mu * magnitude(fn), p.gamma_s * magnitude(vs));
   // -magnitude sign(vs) without a branch. vs = +-0 gives magnitude = +0, so F_t = -+0: no
   // tangential force (sign(0) = 0), as in LAMMPS's vrel == 0 branch. (The sign of a zero never
   // shows: every force sum starts at +0, and +0 + -0 = +0.)
-  const double ft = std::copysign(magnitude, -vs);
+  const V ft = copysign_of_minus(magnitude_t, vs);
   return {fn, ft};
 }
 
@@ -48,10 +52,12 @@ struct ContactForce {
 // The lever arm a of a grain of radius R in a contact of overlap xi, in v_s (Eq. 3) and in
 // the torque a F_t (docs/interpretations.md "DEM: lever arm"). With the same arm in both,
 // F_t v_s <= 0 exactly: the tangential force only dissipates.
-[[nodiscard]] inline double lever_arm(LeverArm arm, double radius, double xi) noexcept {
+template <class V>
+[[nodiscard]] inline V lever_arm(LeverArm arm, V radius, V xi) noexcept {
   return arm == LeverArm::kContactPoint ? radius - 0.5 * xi : radius;
 }
-[[nodiscard]] inline double torque_arm(LeverArm arm, double radius, double xi) noexcept {
+template <class V>
+[[nodiscard]] inline V torque_arm(LeverArm arm, V radius, V xi) noexcept {
   return arm == LeverArm::kRadius ? radius : radius - 0.5 * xi;
 }
 

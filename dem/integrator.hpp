@@ -7,12 +7,45 @@
 //
 // The velocity-dependent damping forces are evaluated at the half-step velocities, as in
 // LAMMPS fix nve/sphere; this is second order for conservative forces (the order is measured
-// in tests/dem/integrator_test.cpp). Disks carry no orientation angle: nothing depends on it.
+// in tests/dem/collision_test.cpp, ConservesEnergyToSecondOrderWithoutDamping). Disks carry no
+// orientation angle: nothing depends on it.
+//
+// HalfKick is the second half-step of one grain. half_kick() runs it over all grains; the step
+// of System::kick runs it as the finish action of the pair loop (dem/pair_loop.hpp), right
+// after the grain's forces are summed, so that the forces and the kick take one pass.
 #pragma once
+
+#include <cstddef>
 
 #include "dem/particles.hpp"
 
 namespace anomdiff::dem {
+
+class HalfKick {
+ public:
+  HalfKick(Particles& p, double dt, double gravity) noexcept
+      : vx_(p.vx.data()),
+        vy_(p.vy.data()),
+        omega_(p.omega.data()),
+        fx_(p.fx.data()),
+        fy_(p.fy.data()),
+        torque_(p.torque.data()),
+        inv_mass_(p.inv_mass.data()),
+        inv_inertia_(p.inv_inertia.data()),
+        h_(0.5 * dt),
+        gravity_(gravity) {}
+  // v += a dt/2, omega += alpha dt/2 for grain i, with a = F/m - g e_y and alpha = T/I.
+  void operator()(std::size_t i) const noexcept {
+    vx_[i] += h_ * (fx_[i] * inv_mass_[i]);
+    vy_[i] += h_ * (fy_[i] * inv_mass_[i] - gravity_);
+    omega_[i] += h_ * (torque_[i] * inv_inertia_[i]);
+  }
+
+ private:
+  double *vx_, *vy_, *omega_;
+  const double *fx_, *fy_, *torque_, *inv_mass_, *inv_inertia_;
+  double h_, gravity_;
+};
 
 void half_kick_and_drift(Particles& p, double dt, double gravity);
 void half_kick(Particles& p, double dt, double gravity);

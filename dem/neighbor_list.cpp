@@ -90,39 +90,23 @@ bool NeighborList::fill(const Particles& p, const WallGrains& w) {
     int* mlist = mobile_.data() + i * mcap;
     int* wlist = wall_.data() + i * wcap;
     int mc = 0, wc = 0;
-    const int cx = mobile_grid_.cell_x(x[i]);
-    const int cy = mobile_grid_.cell_y(y[i]);
-    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, mobile_grid_.ny - 1); ++gy) {
-      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, mobile_grid_.nx - 1); ++gx) {
-        const int c = gy * mobile_grid_.nx + gx;
-        for (int k = mobile_grid_.start[c]; k < mobile_grid_.start[c + 1]; ++k) {
-          const int j = mobile_grid_.items[k];
-          if (static_cast<std::size_t>(j) == i) continue;
-          const double dx = x[i] - x[j], dy = y[i] - y[j];
-          const double cut = r[i] + r[j] + skin;
-          if (dx * dx + dy * dy < cut * cut) {
-            if (mc < mcap) mlist[mc] = j;
-            ++mc;
-          }
-        }
+    mobile_grid_.for_each_near(x[i], y[i], [&](int j) {
+      if (static_cast<std::size_t>(j) == i) return;
+      const double dx = x[i] - x[j], dy = y[i] - y[j];
+      const double cut = r[i] + r[j] + skin;
+      if (dx * dx + dy * dy < cut * cut) {
+        if (mc < mcap) mlist[mc] = j;
+        ++mc;
       }
-    }
-    const int wx = wall_grid_.cell_x(x[i]);
-    const int wy = wall_grid_.cell_y(y[i]);
-    for (int gy = std::max(wy - 1, 0); gy <= std::min(wy + 1, wall_grid_.ny - 1); ++gy) {
-      for (int gx = std::max(wx - 1, 0); gx <= std::min(wx + 1, wall_grid_.nx - 1); ++gx) {
-        const int c = gy * wall_grid_.nx + gx;
-        for (int k = wall_grid_.start[c]; k < wall_grid_.start[c + 1]; ++k) {
-          const int j = wall_grid_.items[k];
-          const double dx = x[i] - w.x[j], dy = y[i] - w.y[j];
-          const double cut = r[i] + w.radius[j] + skin;
-          if (dx * dx + dy * dy < cut * cut) {
-            if (wc < wcap) wlist[wc] = j;
-            ++wc;
-          }
-        }
+    });
+    wall_grid_.for_each_near(x[i], y[i], [&](int j) {
+      const double dx = x[i] - w.x[j], dy = y[i] - w.y[j];
+      const double cut = r[i] + w.radius[j] + skin;
+      if (dx * dx + dy * dy < cut * cut) {
+        if (wc < wcap) wlist[wc] = j;
+        ++wc;
       }
-    }
+    });
     mobile_count_[i] = std::min(mc, mcap);
     wall_count_[i] = std::min(wc, wcap);
     if (mc > mcap || wc > wcap) {

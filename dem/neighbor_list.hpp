@@ -11,6 +11,7 @@
 // on when the list was built (docs/dem.md "Determinism").
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <utility>
@@ -64,6 +65,18 @@ class NeighborList {
     void bin(std::span<const double> x, std::span<const double> y);
     [[nodiscard]] int cell_x(double x) const noexcept;
     [[nodiscard]] int cell_y(double y) const noexcept;
+    // visit(j) for every item j of the 3 x 3 block of cells around (x, y), cell rows bottom to
+    // top, each row left to right, each cell in ascending order (the order the lists keep).
+    template <class Visit>
+    void for_each_near(double x, double y, Visit&& visit) const {
+      const int cx = cell_x(x), cy = cell_y(y);
+      for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, ny - 1); ++gy) {
+        for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, nx - 1); ++gx) {
+          const int c = gy * nx + gx;
+          for (int k = start[c]; k < start[c + 1]; ++k) visit(items[k]);
+        }
+      }
+    }
   };
   bool fill(const Particles& p, const WallGrains& w);
   void make_half_list();

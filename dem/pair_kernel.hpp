@@ -1,25 +1,64 @@
-// The kernel of the pair pass of dem/forces.cpp: one mobile pair {i, j} of the half list,
-// evaluated from i's side, without branches (a quarter of the pairs of a dense pile are out of
-// contact, in no pattern a branch predictor could learn). A pair out of contact is evaluated at
-// xi = -0 (finite: its distance r >= R_i + R_j > 0) and its result multiplied by 0; in
-// contact the factor is 1 and every operation is, in the same order, that of the reference
-// pair_force of dem/forces.cpp (Eqs. 1-3 through dem/contact.hpp), so the values agree bit for
-// bit. Two pairs at a time with SSE2 (baseline on x86-64; each lane does exactly the scalar
-// IEEE operations), one at a time elsewhere.
+// The pair kernel of the force loop (dem/pair_loop.hpp): the geometry of one contact (n, s,
+// the overlap, v_n, v_s, the lever arms) and the contact law of dem/contact.hpp, written once
+// as a template over the lane type (dem/lanes.hpp) and used everywhere a contact force is
+// needed: the half list's mobile pairs (two at a time with SSE2, one at a time elsewhere and
+// for the odd pair), the walls, the O(N^2) reference and the wall load.
+//
+// No branch: a quarter of the pairs of a dense pile are out of contact, in no pattern a branch
+// predictor could learn. A pair out of contact is evaluated at xi = -0 (finite: its distance
+// r >= R_i + R_j > 0) and its result multiplied by 0; in contact the factor is 1, which leaves
+// every value unchanged. Callers that test the contact first (walls, brute force) skip the pair
+// when the factor is 0, so a sum over contacts never sees a pair out of contact.
 #pragma once
 
-#include <cmath>
-
 #include "dem/contact.hpp"
+#include "dem/lanes.hpp"
 #include "dem/params.hpp"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace anomdiff::dem {
 
-// One evaluated pair of the half list: the force on the first grain, the torque on each.
+// One grain as the kernel sees it (V = double, or Lanes2 for two grains).
+template <class V>
+struct GrainLanes {
+  V x, y, vx, vy, omega, radius;
+};
+
+// One evaluated pair {i, j} from i's side: the force on i, the torque on each, and 1 when the
+// grains touch, 0 when not.
+template <class V>
+struct BasicPairForce {
+  V fx, fy, torque_first, torque_second, touching;
+};
+
+// Sign conventions of dem/contact.hpp: n = (r_i - r_j)/|r_i - r_j|, s = (n_y, -n_x).
+template <class V>
+[[nodiscard]] inline BasicPairForce<V> pair_force(const ContactParams& c,
+                                                  const GrainLanes<V>& i,
+                                                  const GrainLanes<V>& j) noexcept {
+  const V dx = i.x - j.x;
+  const V dy = i.y - j.y;
+  const V sum = i.radius + j.radius;
+  const V r2 = dx * dx + dy * dy;
+  const V on = contact_mask(r2, sum * sum);
+  const V r = square_root(r2);
+  const V inv = 1.0 / r;
+  const V nx = dx * inv, ny = dy * inv;
+  const V xi = (sum - r) * on;
+  const V dvx = i.vx - j.vx, dvy = i.vy - j.vy;
+  const V vn = dvx * nx + dvy * ny;
+  const V sx = ny, sy = -nx;
+  const V ai = lever_arm(c.lever_arm, i.radius, xi);
+  const V aj = lever_arm(c.lever_arm, j.radius, xi);
+  const V vs = (dvx * sx + dvy * sy) + (ai * i.omega + aj * j.omega);
+  const BasicContactForce<V> f = contact_force(c, xi, vn, vs);
+  const V ft = f.tangential * on;
+  return {(f.normal * nx + f.tangential * sx) * on, (f.normal * ny + f.tangential * sy) * on,
+          torque_arm(c.lever_arm, i.radius, xi) * ft, torque_arm(c.lever_arm, j.radius, xi) * ft,
+          on};
+}
+
+// What the pair loop stores per pair of the half list: the force on the first grain, the
+// torque on each.
 struct PairForce {
   double fx, fy, torque_first, torque_second;
 };
@@ -28,37 +67,28 @@ static_assert(sizeof(PairForce) == 4 * sizeof(double));
 // The arrays the pair pass reads (struct of arrays of dem/particles.hpp).
 struct PairInputs {
   const double *x, *y, *vx, *vy, *omega, *radius;
+
+  [[nodiscard]] GrainLanes<double> grain(int i) const noexcept {
+    return {x[i], y[i], vx[i], vy[i], omega[i], radius[i]};
+  }
 };
 
+// A grain at rest (a wall grain): its velocity and spin are exactly zero.
+[[nodiscard]] inline GrainLanes<double> grain_at_rest(double x, double y, double radius) noexcept {
+  return {x, y, 0.0, 0.0, 0.0, radius};
+}
+
+// Mobile pair {i, j} of the half list, from i's side.
 [[nodiscard]] inline PairForce half_pair_force(const ContactParams& c,
                                                const PairInputs& g,
                                                int i,
                                                int j) noexcept {
-  const double dx = g.x[i] - g.x[j];
-  const double dy = g.y[i] - g.y[j];
-  const double ri = g.radius[i], rj = g.radius[j];
-  const double sum = ri + rj;
-  const double r2 = dx * dx + dy * dy;
-  const double on = r2 < sum * sum ? 1.0 : 0.0;
-  const double r = std::sqrt(r2);
-  const double inv = 1.0 / r;
-  const double nx = dx * inv, ny = dy * inv;
-  const double xi = (sum - r) * on;
-  const double dvx = g.vx[i] - g.vx[j], dvy = g.vy[i] - g.vy[j];
-  const double vn = dvx * nx + dvy * ny;
-  const double sx = ny, sy = -nx;
-  const double ai = lever_arm(c.lever_arm, ri, xi);
-  const double aj = lever_arm(c.lever_arm, rj, xi);
-  const double vs = (dvx * sx + dvy * sy) + (ai * g.omega[i] + aj * g.omega[j]);
-  const ContactForce f = contact_force(c, xi, vn, vs);
-  const double ft = f.tangential * on;
-  return {(f.normal * nx + f.tangential * sx) * on, (f.normal * ny + f.tangential * sy) * on,
-          torque_arm(c.lever_arm, ri, xi) * ft, torque_arm(c.lever_arm, rj, xi) * ft};
+  const BasicPairForce<double> f = pair_force(c, g.grain(i), g.grain(j));
+  return {f.fx, f.fy, f.torque_first, f.torque_second};
 }
 
 #if defined(__SSE2__)
 // Pairs {i0, j0} and {i1, j1} into out[0] and out[1]: half_pair_force in two lanes.
-// The comments give the scalar operation each line reproduces (dem/contact.hpp).
 inline void half_pair_force_x2(const ContactParams& c,
                                const PairInputs& g,
                                int i0,
@@ -66,54 +96,17 @@ inline void half_pair_force_x2(const ContactParams& c,
                                int i1,
                                int j1,
                                PairForce* out) noexcept {
-  auto load = [](const double* a, int l0, int l1) { return _mm_set_pd(a[l1], a[l0]); };
-  const __m128d zero = _mm_setzero_pd();
-  const __m128d one = _mm_set1_pd(1.0);
-  const __m128d half = _mm_set1_pd(0.5);
-  const __m128d sign = _mm_set1_pd(-0.0);
-  const __m128d dx = _mm_sub_pd(load(g.x, i0, i1), load(g.x, j0, j1));
-  const __m128d dy = _mm_sub_pd(load(g.y, i0, i1), load(g.y, j0, j1));
-  const __m128d ri = load(g.radius, i0, i1), rj = load(g.radius, j0, j1);
-  const __m128d sum = _mm_add_pd(ri, rj);
-  const __m128d r2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-  const __m128d on = _mm_and_pd(_mm_cmplt_pd(r2, _mm_mul_pd(sum, sum)), one);
-  const __m128d r = _mm_sqrt_pd(r2);
-  const __m128d inv = _mm_div_pd(one, r);
-  const __m128d nx = _mm_mul_pd(dx, inv), ny = _mm_mul_pd(dy, inv);
-  const __m128d xi = _mm_mul_pd(_mm_sub_pd(sum, r), on);
-  const __m128d dvx = _mm_sub_pd(load(g.vx, i0, i1), load(g.vx, j0, j1));
-  const __m128d dvy = _mm_sub_pd(load(g.vy, i0, i1), load(g.vy, j0, j1));
-  const __m128d vn = _mm_add_pd(_mm_mul_pd(dvx, nx), _mm_mul_pd(dvy, ny));
-  const __m128d sx = ny, sy = _mm_xor_pd(nx, sign);  // s = (n_y, -n_x)
-  // R - xi/2 (the contact point) or R, by the uniform choice of lever_arm()/torque_arm().
-  const __m128d half_xi = _mm_mul_pd(half, xi);
-  const __m128d ci = _mm_sub_pd(ri, half_xi), cj = _mm_sub_pd(rj, half_xi);
-  const bool contact_lever = c.lever_arm == LeverArm::kContactPoint;
-  const bool radius_torque = c.lever_arm == LeverArm::kRadius;
-  const __m128d ai = contact_lever ? ci : ri, aj = contact_lever ? cj : rj;
-  const __m128d ti = radius_torque ? ri : ci, tj = radius_torque ? rj : cj;
-  const __m128d wi = load(g.omega, i0, i1), wj = load(g.omega, j0, j1);
-  const __m128d vs = _mm_add_pd(_mm_add_pd(_mm_mul_pd(dvx, sx), _mm_mul_pd(dvy, sy)),
-                                _mm_add_pd(_mm_mul_pd(ai, wi), _mm_mul_pd(aj, wj)));
-  // fn = k_n xi sqrt(xi) - gamma_n v_n; std::max(fn, 0) = (fn < 0) ? 0 : fn = maxpd(0, fn).
-  __m128d fn = _mm_sub_pd(_mm_mul_pd(_mm_mul_pd(_mm_set1_pd(c.kn), xi), _mm_sqrt_pd(xi)),
-                          _mm_mul_pd(_mm_set1_pd(c.gamma_n), vn));
-  if (c.clamp_normal_force) fn = _mm_max_pd(zero, fn);
-  // std::min(a, b) = (b < a) ? b : a = minpd(b, a), a = mu |fn|, b = gamma_s |vs|.
-  const __m128d a = _mm_mul_pd(_mm_set1_pd(c.mu), _mm_andnot_pd(sign, fn));
-  const __m128d b = _mm_mul_pd(_mm_set1_pd(c.gamma_s), _mm_andnot_pd(sign, vs));
-  const __m128d magnitude = _mm_min_pd(b, a);
-  // copysign(magnitude, -vs): magnitude's bits without the sign, the sign of -vs.
-  const __m128d ftan = _mm_or_pd(_mm_andnot_pd(sign, magnitude), _mm_andnot_pd(vs, sign));
-  const __m128d ft = _mm_mul_pd(ftan, on);
-  const __m128d fx = _mm_mul_pd(_mm_add_pd(_mm_mul_pd(fn, nx), _mm_mul_pd(ftan, sx)), on);
-  const __m128d fy = _mm_mul_pd(_mm_add_pd(_mm_mul_pd(fn, ny), _mm_mul_pd(ftan, sy)), on);
-  const __m128d tqi = _mm_mul_pd(ti, ft), tqj = _mm_mul_pd(tj, ft);
+  auto lanes = [&](int l0, int l1) {
+    return GrainLanes<Lanes2>{Lanes2::gather(g.x, l0, l1),     Lanes2::gather(g.y, l0, l1),
+                              Lanes2::gather(g.vx, l0, l1),    Lanes2::gather(g.vy, l0, l1),
+                              Lanes2::gather(g.omega, l0, l1), Lanes2::gather(g.radius, l0, l1)};
+  };
+  const BasicPairForce<Lanes2> f = pair_force(c, lanes(i0, i1), lanes(j0, j1));
   // (fx, fy) and (torque_first, torque_second) are adjacent doubles of a PairForce.
-  _mm_storeu_pd(&out[0].fx, _mm_unpacklo_pd(fx, fy));
-  _mm_storeu_pd(&out[0].torque_first, _mm_unpacklo_pd(tqi, tqj));
-  _mm_storeu_pd(&out[1].fx, _mm_unpackhi_pd(fx, fy));
-  _mm_storeu_pd(&out[1].torque_first, _mm_unpackhi_pd(tqi, tqj));
+  _mm_storeu_pd(&out[0].fx, _mm_unpacklo_pd(f.fx.v, f.fy.v));
+  _mm_storeu_pd(&out[0].torque_first, _mm_unpacklo_pd(f.torque_first.v, f.torque_second.v));
+  _mm_storeu_pd(&out[1].fx, _mm_unpackhi_pd(f.fx.v, f.fy.v));
+  _mm_storeu_pd(&out[1].torque_first, _mm_unpackhi_pd(f.torque_first.v, f.torque_second.v));
 }
 #endif
 

@@ -1,5 +1,7 @@
 #include "dem/system.hpp"
 
+#include "dem/pair_loop.hpp"
+
 namespace anomdiff::dem {
 
 void System::refresh_forces() {
@@ -9,7 +11,9 @@ void System::refresh_forces() {
 
 void System::kick() {
   if (list.needs_rebuild(particles)) list.build(particles, walls);
-  compute_forces_and_half_kick(contact, particles, walls, list, pair_forces, dt, gravity);
+  // F(t + dt), then the integrator's second half kick of each grain in the same pass.
+  for_each_contact_force(contact, particles, walls, list, pair_forces,
+                         HalfKick(particles, dt, gravity));
 }
 
 double System::kinetic_energy() const {

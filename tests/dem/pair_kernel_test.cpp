@@ -127,7 +127,7 @@ TEST(PairKernel, FusedKickEqualsForcesThenHalfKick) {
   Particles q = p;
   PairForces scratch;
   constexpr double kDt = 1.25e-4, kGravity = 1.0;
-  compute_forces_and_half_kick(c, p, w, list, scratch, kDt, kGravity);
+  for_each_contact_force(c, p, w, list, scratch, HalfKick(p, kDt, kGravity));
   compute_forces(c, q, w, list);
   half_kick(q, kDt, kGravity);
   EXPECT_EQ(p.fx, q.fx);

@@ -1,0 +1,114 @@
+// The one pair loop (HOOMD's PotentialPair<evaluator> shape): the pair kernel of
+// dem/pair_kernel.hpp evaluated over the Verlet list (dem/neighbor_list.hpp), then a per-grain
+// `finish(i)` action called as soon as grain i's force and torque are stored. compute_forces
+// passes no action; System::kick passes the integrator's HalfKick (dem/integrator.hpp), so the
+// second half kick runs in the same parallel region as the forces it needs, one pass per step.
+//
+// Two passes:
+//   1. every mobile pair i < j of the half list is evaluated once, from i's side; the result is
+//      stored per pair;
+//   2. every mobile grain i sums its pairs in the order of its full, sorted list (neighbours
+//      j ascending: -F for j < i, +F for j > i), then its wall contacts in ascending index.
+// Evaluating pair {i, j} from j's side would give exactly -F (r_ij, v_ij, n and s flip sign
+// exactly, a_i w_i + a_j w_j is commutative), so the sums are bit for bit those of a gather
+// that evaluates each pair from both sides and of the O(N^2) sweep of dem/forces.cpp: Newton's
+// third law holds bit for bit, and the result depends neither on the number of threads nor on
+// when the list was built (a pair out of contact adds exactly +0 or -0, which leaves a sum
+// unchanged).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "dem/neighbor_list.hpp"
+#include "dem/pair_kernel.hpp"
+#include "dem/params.hpp"
+#include "dem/particles.hpp"
+
+namespace anomdiff::dem {
+
+// Scratch space of the pair pass, kept between steps so that it is not reallocated.
+using PairForces = std::vector<PairForce>;
+
+// The finish action of a loop that only computes forces.
+struct NoFinish {
+  void operator()(std::size_t) const noexcept {}
+};
+
+// Overwrites p.fx, p.fy, p.torque with the contact forces (gravity is the integrator's), then
+// calls finish(i) for each grain i, in the same parallel loop.
+template <class Finish>
+void for_each_contact_force(const ContactParams& c,
+                            Particles& p,
+                            const WallGrains& w,
+                            const NeighborList& list,
+                            PairForces& scratch,
+                            const Finish& finish) {
+  const std::size_t n = p.size();
+  const std::size_t pairs = list.pair_count();
+  scratch.resize(pairs);
+  PairForce* pf = scratch.data();
+  const int* first = list.pair_first().data();
+  const int* second = list.pair_second().data();
+  const double* wx = w.x.data();
+  const double* wy = w.y.data();
+  const double* wr = w.radius.data();
+  double* fx = p.fx.data();
+  double* fy = p.fy.data();
+  double* tq = p.torque.data();
+  const ContactParams cp = c;  // a local copy: the stores to pf cannot alias it
+  const PairInputs in{p.x.data(),  p.y.data(),     p.vx.data(),
+                      p.vy.data(), p.omega.data(), p.radius.data()};
+#pragma omp parallel
+  {
+    // Blocks of two pairs; the last block may hold one.
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < (pairs + 1) / 2; ++b) {
+      const std::size_t k = 2 * b;
+#if defined(__SSE2__)
+      if (k + 1 < pairs) {
+        half_pair_force_x2(cp, in, first[k], second[k], first[k + 1], second[k + 1], pf + k);
+        continue;
+      }
+#endif
+      pf[k] = half_pair_force(cp, in, first[k], second[k]);
+      if (k + 1 < pairs) pf[k + 1] = half_pair_force(cp, in, first[k + 1], second[k + 1]);
+    }
+    // (implicit barrier: every pair is evaluated before any grain sums)
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      double sfx = 0.0, sfy = 0.0, stq = 0.0;
+      const std::span<const int> index = list.mobile_pair_index(i);
+      const int lower = list.lower_count(i);
+      const int count = static_cast<int>(index.size());
+      for (int m = 0; m < lower; ++m) {  // j < i: i is the pair's second grain
+        const PairForce& f = pf[index[m]];
+        sfx -= f.fx;
+        sfy -= f.fy;
+        stq += f.torque_second;
+      }
+      for (int m = lower; m < count; ++m) {  // j > i: i is the first
+        const PairForce& f = pf[index[m]];
+        sfx += f.fx;
+        sfy += f.fy;
+        stq += f.torque_first;
+      }
+      const GrainLanes<double> gi = in.grain(static_cast<int>(i));
+      for (int j : list.wall_neighbors(i)) {
+        const BasicPairForce<double> f = pair_force(cp, gi, grain_at_rest(wx[j], wy[j], wr[j]));
+        if (f.touching != 0.0) {
+          sfx += f.fx;
+          sfy += f.fy;
+          stq += f.torque_first;
+        }
+      }
+      fx[i] = sfx;
+      fy[i] = sfy;
+      tq[i] = stq;
+      finish(i);
+    }
+  }
+}
+
+}  // namespace anomdiff::dem
