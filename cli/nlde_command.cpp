@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,7 +22,10 @@
 
 #include "cli/atomic_output.hpp"
 #include "cli/commands.hpp"
+#include "dem/memory_estimate.hpp"
+#include "nlde/accuracy_verdict.hpp"
 #include "nlde/errors.hpp"
+#include "nlde/memory_estimate.hpp"
 #include "nlde/nlde_solve.hpp"
 
 namespace anomdiff::cli {
@@ -65,8 +69,12 @@ double parse_number(const std::string& token, const std::string& where) {
   const char* begin = token.c_str();
   char* end = nullptr;
   const double value = std::strtod(begin, &end);
-  if (end == begin || *end != '\0') {
-    throw std::invalid_argument(where + ": '" + token + "' is not a number");
+  // The whole token: a NUL byte inside it ("1\0002") would otherwise end strtod's string early
+  // and be read as 1. The message spells it \x00 (what() is a C string; it would cut there).
+  if (end == begin || end != begin + token.size()) {
+    std::string shown;
+    for (const char c : token) shown += c == '\0' ? std::string("\\x00") : std::string(1, c);
+    throw std::invalid_argument(where + ": '" + shown + "' is not a number");
   }
   if (!std::isfinite(value)) throw std::invalid_argument(where + ": '" + token + "' is not finite");
   return value;
@@ -85,13 +93,32 @@ std::vector<double> parse_times(const std::string& list) {
   return out;
 }
 
+// The bound on a --profile line, as the trajectory readers' (stats/line_reader.hpp): a file
+// without line ends (/dev/zero) is refused at 1 MiB instead of growing memory without end.
+constexpr std::size_t kMaxProfileLine = std::size_t{1} << 20;
+
+// std::getline with that bound: false at the end of the input; throws naming FILE:LINE.
+bool next_profile_line(std::istream& in, std::string& line, const std::string& where) {
+  line.clear();
+  std::streambuf* buffer = in.rdbuf();
+  for (int c = buffer->sbumpc(); c != std::char_traits<char>::eof(); c = buffer->sbumpc()) {
+    if (c == '\n') return true;
+    if (line.size() == kMaxProfileLine) {
+      throw std::invalid_argument(where + ": line longer than " + std::to_string(kMaxProfileLine) +
+                                  " bytes");
+    }
+    line += static_cast<char>(c);
+  }
+  return !line.empty();
+}
+
 // A two-column profile "x p" (whitespace or comma separated; '#' starts a comment).
 void read_profile(const std::string& path, std::vector<double>& xs, std::vector<double>& ps) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("nlde: cannot open profile file " + path);
   std::string line;
   int number = 0;
-  while (std::getline(in, line)) {
+  while (next_profile_line(in, line, path + ":" + std::to_string(number + 1))) {
     ++number;
     const std::string where = path + ":" + std::to_string(number);
     if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
@@ -196,62 +223,75 @@ void reject_quote(const std::string& path, const char* option) {
   }
 }
 
-// Renders the plot to "<png>.tmp.<pid>" with gnuplot and renames it onto the target; the
-// temporary files are removed whatever happens.
+// Renders the plot with gnuplot in a private temporary folder and, on commit(), copies the
+// PNG into an AtomicOutput: the target is resolved as every other output is (a symlink written
+// through, a device or FIFO streamed and never renamed over, a directory refused;
+// dem::resolve_output), and the AtomicOutput is opened at construction, so an unwritable
+// target fails before the solve. The temporary folder goes whatever happens.
 class PlotOutput {
  public:
-  explicit PlotOutput(std::filesystem::path target)
-      : target_(std::move(target)),
-        temporary_(target_.string() + ".tmp." + std::to_string(::getpid())),
-        data_(target_.string() + ".data.tmp." + std::to_string(::getpid())),
-        script_(target_.string() + ".gp.tmp." + std::to_string(::getpid())) {}
+  explicit PlotOutput(const std::filesystem::path& target) : target_(target), png_(target) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "anomdiff-plot-XXXXXX");
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw std::ios_base::failure("--plot: cannot create a temporary folder " + pattern,
+                                   std::error_code(errno, std::generic_category()));
+    }
+    folder_ = pattern;
+    if (folder_.string().find('\'') != std::string::npos) {
+      throw std::ios_base::failure("--plot: the temporary folder " + folder_.string() +
+                                   " holds a quote (it goes into gnuplot): set TMPDIR");
+    }
+  }
   PlotOutput(const PlotOutput&) = delete;
   PlotOutput& operator=(const PlotOutput&) = delete;
   ~PlotOutput() {
     std::error_code ignored;
-    std::filesystem::remove(data_, ignored);
-    std::filesystem::remove(script_, ignored);
-    if (!committed_) std::filesystem::remove(temporary_, ignored);
+    if (!folder_.empty()) std::filesystem::remove_all(folder_, ignored);
   }
 
   void render(const nlde::NldeResult& r, double x_max, double peak) {
+    const std::filesystem::path data = folder_ / "plot.dat", script = folder_ / "plot.gp";
     {
-      std::ofstream data(data_);
-      data.precision(17);
-      for (const auto& out : r.outputs) {
-        for (std::size_t i = 0; i < out.x.size(); ++i) {
-          if (std::abs(out.x[i]) <= x_max) {
-            data << out.x[i] << ' ' << out.p[i] << ' ' << out.p_exact[i] << '\n';
+      std::ofstream out(data);
+      out.precision(17);
+      for (const auto& o : r.outputs) {
+        for (std::size_t i = 0; i < o.x.size(); ++i) {
+          if (std::abs(o.x[i]) <= x_max) {
+            out << o.x[i] << ' ' << o.p[i] << ' ' << o.p_exact[i] << '\n';
           }
         }
-        data << "\n\n";  // gnuplot data-set separator (index k)
+        out << "\n\n";  // gnuplot data-set separator (index k)
       }
-      if (!data) throw std::ios_base::failure("cannot write plot data " + data_.string());
+      if (!out) throw std::ios_base::failure("cannot write plot data " + data.string());
     }
     {
-      std::ofstream script(script_);
-      script << plot_script(data_.string(), temporary_.string(), r, x_max, peak);
-      if (!script) throw std::ios_base::failure("cannot write gnuplot script " + script_.string());
+      std::ofstream out(script);
+      out << plot_script(data.string(), rendered().string(), r, x_max, peak);
+      if (!out) throw std::ios_base::failure("cannot write gnuplot script " + script.string());
     }
-    const std::string command = "gnuplot '" + script_.string() + "' 2>/dev/null";
+    const std::string command = "gnuplot '" + script.string() + "' 2>/dev/null";
     const int rc = std::system(command.c_str());
-    if (rc != 0 || !std::filesystem::exists(temporary_)) {
+    std::error_code ec;
+    // An empty PNG is what gnuplot leaves on a full disk: not a figure.
+    if (rc != 0 || std::filesystem::file_size(rendered(), ec) == 0 || ec) {
       throw std::ios_base::failure("gnuplot failed to render " + target_.string() +
                                    " (exit status " + std::to_string(rc) + ")");
     }
   }
 
   void commit() {
-    std::filesystem::rename(temporary_, target_);
-    committed_ = true;
+    std::ifstream in(rendered(), std::ios::binary);
+    png_.stream() << in.rdbuf();
+    if (!in) throw std::ios_base::failure("cannot read the rendered " + rendered().string());
+    png_.commit();
   }
 
  private:
+  [[nodiscard]] std::filesystem::path rendered() const { return folder_ / "plot.png"; }
+
   std::filesystem::path target_;
-  std::filesystem::path temporary_;
-  std::filesystem::path data_;
-  std::filesystem::path script_;
-  bool committed_ = false;
+  AtomicOutput png_;
+  std::filesystem::path folder_;
 };
 
 nlohmann::json to_json(const nlde::NldeResult& r) {
@@ -318,6 +358,22 @@ nlohmann::json to_json(const nlde::NldeResult& r) {
   return j;
 }
 
+// Sizes beyond the machine are refused before anything is allocated (exit 2 with the
+// estimate, nlde/memory_estimate.hpp) instead of growing until the process is killed.
+void check_memory(const nlde::NldeProblem& problem, const nlde::SolverOptions& options) {
+  constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+  const double needed = nlde::estimate_solve_memory(problem, options);
+  const double available = dem::available_memory();
+  if (!(needed <= available)) {
+    char message[300];
+    std::snprintf(message, sizeof message,
+                  "nlde: --cells = %d: the solve needs about %.3g GiB of memory, more than the "
+                  "%.3g GiB available",
+                  problem.cells, needed / kGiB, available / kGiB);
+    throw std::invalid_argument(message);
+  }
+}
+
 void run_nlde(const NldeArgs& args) {
   if (args.mesh != "" && args.mesh != "uniform" && args.mesh != "sinh") {
     throw std::invalid_argument("nlde: --mesh '" + args.mesh + "' must be uniform or sinh");
@@ -337,6 +393,7 @@ void run_nlde(const NldeArgs& args) {
   options.accuracy = args.accuracy;
   if (options.accuracy < 0.0) throw std::invalid_argument("nlde: --accuracy must be >= 0 (0: off)");
   nlde::validate(options, problem.cells);
+  check_memory(problem, options);
   // Output files are opened (as temporaries) before the solve, so an unwritable path fails fast.
   std::optional<AtomicOutput> csv, json;
   std::optional<PlotOutput> plot;
@@ -366,7 +423,11 @@ void run_nlde(const NldeArgs& args) {
         mesh.half_width, mesh.sinh_width, problem.order, options.rtol, options.atol);
   }
   const nlde::NldeResult r = nlde::solve(problem, options);
-  if (r.status != nlde::SolveStatus::success) throw NumericalFailure("nlde: " + r.message);
+  // A finished solve is an answer only if its accuracy holds (nlde/accuracy_verdict.hpp):
+  // exit 3 with the reason otherwise, and no output file.
+  if (const std::string why = nlde::accuracy_shortfall(r); !why.empty()) {
+    throw NumericalFailure("nlde: " + why);
+  }
   const nlde::NldeOutput& last = r.outputs.back();
   std::string meshes;
   for (int n : r.mesh_cells) meshes += (meshes.empty() ? "" : ", ") + std::to_string(n);

@@ -14,6 +14,8 @@ anomdiff_module(nlde
     nlde_problem.cpp
     richardson.cpp
     nlde_solve.cpp
+    accuracy_verdict.cpp
+    memory_estimate.cpp
     manufactured_solution.cpp
   DEPENDS Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared)

@@ -16,6 +16,8 @@ anomdiff_test_suite(nlde
     self_similar_test.cpp
     richardson_test.cpp
     accuracy_test.cpp
+    accuracy_verdict_test.cpp
+    memory_estimate_test.cpp
   DEPENDS anomdiff::nlde anomdiff::stats GSL::gsl Boost::headers)
 
 # Heavier convergence sweeps (minutes): `ctest -L long`.
