@@ -49,6 +49,13 @@ void run_qgaussian(const QGaussianArgs& args) {
   if (!(args.x_max > args.x_min)) {
     throw InvalidParameter("qgaussian", "--x-max", args.x_max, "must be > --x-min");
   }
+  // The grid spacing is (x_max - x_min)/(points - 1): a range wider than a double holds
+  // (-1e308 ... 1e308) gave NaN grid points after the header was printed.
+  if (!std::isfinite(args.x_max - args.x_min)) {
+    throw InvalidParameter("qgaussian", "--x-max", args.x_max,
+                           "minus --x-min = " + format_double(args.x_min) +
+                               " overflows a double: the grid's width must be finite");
+  }
   const nlde::QGaussian g = args.unit_variance ? nlde::unit_variance_qgaussian(args.q)
                                                : nlde::QGaussian(args.q, args.location, args.scale);
   const nlde::Variance var = nlde::variance(g);

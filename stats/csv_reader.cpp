@@ -1,8 +1,10 @@
 // Our CSV (id,t,x,y[,z]) and trackpy's CSV (frame, particle, x, y, other columns ignored).
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
+#include "nlde/errors.hpp"
 #include "stats/format_parsers.hpp"
 #include "stats/input_error.hpp"
 #include "stats/number_parsing.hpp"
@@ -138,6 +140,13 @@ bool read_row_checked(ParseContext& ctx,
       ok_t = false;
     } else {
       t = static_cast<double>(*frame) * ctx.options.dt;
+      if (!(std::abs(t) <= kMaxInputMagnitude)) {
+        throw TrajectoryInputError(
+            ctx.source, n,
+            "column 'frame' = '" + std::string(fields[static_cast<std::size_t>(c.time)]) +
+                "' times --dt = " + format_double(ctx.options.dt) +
+                " is a time of magnitude above 1e100 (its powers overflow a double)");
+      }
     }
   }
   if (!id && !cut) {
@@ -199,6 +208,7 @@ void parse_fast(const CsvColumns& c,
     long frame = 0;
     if (!integer_field(field(c.time), frame)) return;
     row.t = static_cast<double>(frame) * dt;
+    if (!(std::abs(row.t) <= kMaxInputMagnitude)) return;  // refused, with its message, above
   }
   row.kind = FastRow::kOk;
 }

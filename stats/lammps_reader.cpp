@@ -367,6 +367,31 @@ class DumpParser {
     }
     const double time =
         frame_.time ? *frame_.time : static_cast<double>(*frame_.step) * ctx_.options.dt;
+    if (!(std::abs(time) <= kMaxInputMagnitude)) {
+      fail(frame_.step_line, "TIMESTEP " + std::to_string(*frame_.step) +
+                                 " times --dt = " + format_double(ctx_.options.dt) +
+                                 " is a time of magnitude above 1e100 (its powers overflow a "
+                                 "double)");
+    }
+    // Without ITEM: TIME the steps are compared as the integers they are: near 2^63 two
+    // different steps can round to the same step x dt, which is then not a duplicated frame
+    // but a time a double cannot tell apart from the one before.
+    if (!frame_.time && previous_step_) {
+      if (*frame_.step <= *previous_step_) {
+        fail(frame_.step_line, std::string(*frame_.step == *previous_step_ ? "duplicated frame"
+                                                                           : "TIMESTEP decreases") +
+                                   ": TIMESTEP " + std::to_string(*frame_.step) +
+                                   " after TIMESTEP " + std::to_string(*previous_step_) +
+                                   " in the frame before");
+      }
+      if (previous_time_ && time <= *previous_time_) {
+        fail(frame_.step_line,
+             "TIMESTEP " + std::to_string(*frame_.step) + " after TIMESTEP " +
+                 std::to_string(*previous_step_) +
+                 " gives the same time t = step x dt = " + format_double(time) +
+                 ": the steps are too large for a double to tell their times apart");
+      }
+    }
     if (previous_time_ && time <= *previous_time_) {
       fail(frame_.step_line,
            std::string(time == *previous_time_ ? "duplicated frame" : "time decreases") +
@@ -426,6 +451,7 @@ class DumpParser {
     }
     for (const Pending& p : pending_) ctx_.collector.add(p.id, time, p.x, p.y, p.line);
     previous_time_ = time;
+    previous_step_ = frame_.step;
     return true;
   }
 
@@ -436,6 +462,7 @@ class DumpParser {
   Frame frame_;
   Box box_;
   std::optional<double> previous_time_;
+  std::optional<long> previous_step_;  // of the frame before, when times come from steps
   std::vector<std::string_view> fields_;
   std::vector<Pending> pending_;
   bool warned_wrapped_ = false;

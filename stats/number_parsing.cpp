@@ -54,6 +54,8 @@ ParsedNumber parse_finite_double(std::string_view token) noexcept {
     result.error = "not a number";
   } else if (!std::isfinite(result.value)) {
     result.error = "NaN or infinity is not a valid coordinate or time";
+  } else if (std::abs(result.value) > kMaxInputMagnitude) {
+    result.error = "magnitude above 1e100: squares of such values overflow a double";
   }
   return result;
 }

@@ -61,6 +61,10 @@ void validate(const ReadOptions& options) {
   if (!(std::isfinite(options.dt) && options.dt > 0.0)) {
     throw InvalidParameter("read_trajectories", "--dt", options.dt, "must be finite and > 0");
   }
+  if (!(options.dt >= 1.0 / kMaxInputMagnitude && options.dt <= kMaxInputMagnitude)) {
+    throw InvalidParameter("read_trajectories", "--dt", options.dt,
+                           "must be in [1e-100, 1e100] (stats/number_parsing.hpp)");
+  }
   if (!(options.max_jump > 0.0)) {
     throw InvalidParameter("read_trajectories", "--max-jump", options.max_jump, "must be > 0");
   }

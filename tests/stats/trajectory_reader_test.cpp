@@ -297,7 +297,42 @@ TEST(TrajectoryReaderErrors, DecreasingTime) {
       "ITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
       "ITEM: ATOMS id xu yu\n1 0 0\n";
   EXPECT_EQ(error_of("ITEM: TIMESTEP\n5\n" + head + "ITEM: TIMESTEP\n3\n" + head),
-            "test.dat:12: time decreases: t = 3 after t = 5 in the frame before");
+            "test.dat:12: TIMESTEP decreases: TIMESTEP 3 after TIMESTEP 5 in the frame before");
+}
+
+// Issue 14, item 13: steps are compared as integers. Near 2^63 two different steps give the
+// same double t = step x dt (the spacing of doubles there is 2048): not a "duplicated frame".
+TEST(TrajectoryReaderErrors, TimestepsNear2To63) {
+  const std::string head =
+      "ITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
+      "ITEM: ATOMS id xu yu\n1 0 0\n";
+  const std::string a = "ITEM: TIMESTEP\n9223372036854775000\n" + head;
+  const std::string b = "ITEM: TIMESTEP\n9223372036854775001\n" + head;
+  const std::string message = error_of(a + b);
+  EXPECT_EQ(message.rfind("test.dat:12: TIMESTEP 9223372036854775001 after TIMESTEP "
+                          "9223372036854775000 gives the same time t = step x dt = ",
+                          0),
+            0u)
+      << message;
+  EXPECT_NE(message.find("too large for a double to tell their times apart"), std::string::npos);
+  EXPECT_EQ(error_of(b + b),
+            "test.dat:12: duplicated frame: TIMESTEP 9223372036854775001 after TIMESTEP "
+            "9223372036854775001 in the frame before");
+}
+
+// Issue 14, item 9: magnitudes whose squares overflow are refused at input, naming the line.
+TEST(TrajectoryReaderErrors, MagnitudeAbove1e100) {
+  EXPECT_EQ(error_of("id,t,x,y\n1,0,0,0\n1,1,1e308,0\n2,0,0,0\n2,1,0,0\n"),
+            "test.dat:3: column 'x' = '1e308': magnitude above 1e100: squares of such values "
+            "overflow a double");
+  EXPECT_NE(error_of("id,t,x,y\n1,0,0,0\n1,1e101,0,0\n").find("test.dat:3: column 't'"),
+            std::string::npos);
+}
+
+// Issue 14, item 10: a NUL byte quoted from the input is spelled \x00, not the message's end.
+TEST(TrajectoryReaderErrors, NulByteIsShown) {
+  const std::string message = error_of(std::string("id,t,x,y\n1,0,1") + '\0' + "2,0\n1,1,0,0\n");
+  EXPECT_NE(message.find("'1\\x002'"), std::string::npos) << message;
 }
 
 TEST(TrajectoryReaderErrors, SingleParticle) {
