@@ -4,11 +4,13 @@
 #   trajectory readers (auto, csv, trackpy, lammps)  tests/stats/fuzz/corpus/<format>/
 #   checkpoint / prepared-pile reader (checkpoint)   seeds written by make_checkpoint_seed
 #   NLDE --profile reader (nlde_profile)             tests/fuzz/corpus/nlde_profile/
-# Inputs are at most 4 KiB, except auto and nlde_profile: 1 MiB, so that long lines and the
-# readers' line-length bound are exercised. A crash leaves crash-* files in
+# Inputs are at most 4 KiB, except auto and nlde_profile: 1 MiB + 64 KiB, so that a line of
+# more than the readers' 1 MiB bound fits in one input; each of the two gets seeds with lines of
+# 300 kB, of exactly 1 MiB (accepted) and of 1 MiB + 1 byte (refused), which libFuzzer's
+# mutations cut to both sides of the bound. A crash leaves crash-* files in
 # build/fuzz/artifacts/ and makes this script fail; turn each into a regression test. Each
-# target's executions and coverage (libFuzzer's final "cov:" and "stat::" lines) are printed
-# and kept in build/fuzz/fuzz-summary.txt.
+# target's executions and coverage (from libFuzzer's final "DONE ... cov: N ft: M corp: ..."
+# line and its stat:: lines) are printed as one line and kept in build/fuzz/fuzz-summary.txt.
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]     (default 20)
 set -euo pipefail
@@ -25,8 +27,20 @@ cmake --build "$build" -j 2 --target "${formats[@]/#/fuzz_trajectory_}" fuzz_che
 mkdir -p "$build/artifacts" "$build/seed-checkpoint" "$build/seed-long"
 "$build/tests/fuzz/make_checkpoint_seed" "$build/seed-checkpoint"
 # One line of 300 kB in each 1 MiB target's seeds: libFuzzer grows lengths slowly on its own.
-{ printf 'id,t,x,y\n1,0,'; printf '%0300000d' 7; printf ',0\n'; } >"$build/seed-long/long_line.csv"
-{ printf '0 1\n'; printf '%0300000d' 7; printf ' 1\n'; } >"$build/seed-long/long_line.txt"
+# Lines (without the line end) of 300 kB, of 1 MiB exactly and of 1 MiB + 1 byte.
+long_line() {  # $1 prefix, $2 digits, $3 suffix: prefix, then digits, then suffix form one line
+  printf '%s' "$1"
+  printf "%0$2d" 7
+  printf '%s\n' "$3"
+}
+rm -f "$build"/seed-long/*
+long_line '1,0,' 300000 ',0' | cat <(printf 'id,t,x,y\n') - >"$build/seed-long/long_line.csv"
+long_line '1,0,' $((1048576 - 6)) ',0' | cat <(printf 'id,t,x,y\n') - >"$build/seed-long/bound.csv"
+long_line '1,0,' $((1048576 - 5)) ',0' | cat <(printf 'id,t,x,y\n') - >"$build/seed-long/over.csv"
+long_line '' 300000 ' 1' | cat <(printf '0 1\n') - >"$build/seed-long/long_line.txt"
+long_line '' $((1048576 - 2)) ' 1' | cat <(printf '0 1\n') - >"$build/seed-long/bound.txt"
+long_line '' $((1048576 - 1)) ' 1' | cat <(printf '0 1\n') - >"$build/seed-long/over.txt"
+long_max_len=$((1048576 + 65536))
 : >"$build/fuzz-summary.txt"
 
 run_target() {  # $1 name, $2 executable, $3 seed corpus, $4 max_len, [$5 more seeds]
@@ -37,17 +51,21 @@ run_target() {  # $1 name, $2 executable, $3 seed corpus, $4 max_len, [$5 more s
     -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$build/artifacts/$name-" \
     "$work" "$seeds" $more 2>"$build/fuzz-$name.log" ||
     { echo "fuzz: $name failed, see $build/fuzz-$name.log and $build/artifacts/" >&2; exit 1; }
-  {
-    echo "$name: $(grep -E '^#[0-9]+ +DONE' "$build/fuzz-$name.log" | tail -1)"
-    grep -E '^stat::(number_of_executed_units|peak_rss_mb)' "$build/fuzz-$name.log" |
-      sed "s/^/$name: /"
-  } | tee -a "$build/fuzz-summary.txt" >&2
+  # libFuzzer separates "#N" from "DONE" by a tab: match any blank.
+  local log="$build/fuzz-$name.log" done_line execs rss coverage
+  done_line=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -1 || true)
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
+  coverage=$(sed -nE 's/.*DONE[[:space:]]+cov: ([0-9]+) ft: ([0-9]+) corp: ([^ ]+).*/cov \1, ft \2, corpus \3/p' \
+    <<<"$done_line")
+  echo "$name: ${execs:-?} execs in ${budget}s, ${coverage:-no DONE line in $log}, peak rss ${rss:-?} MB, max_len $max_len" |
+    tee -a "$build/fuzz-summary.txt" >&2
 }
 
 for t in "${formats[@]}"; do
   if [[ $t == auto ]]; then
     run_target "$t" "$build/tests/stats/fuzz/fuzz_trajectory_$t" "$root/tests/stats/fuzz/corpus/$t" \
-      1048576 "$build/seed-long"
+      "$long_max_len" "$build/seed-long"
   else
     run_target "$t" "$build/tests/stats/fuzz/fuzz_trajectory_$t" "$root/tests/stats/fuzz/corpus/$t" \
       4096
@@ -55,5 +73,5 @@ for t in "${formats[@]}"; do
 done
 run_target checkpoint "$build/tests/fuzz/fuzz_checkpoint" "$build/seed-checkpoint" 65536
 run_target nlde_profile "$build/tests/fuzz/fuzz_nlde_profile" "$root/tests/fuzz/corpus/nlde_profile" \
-  1048576 "$build/seed-long"
+  "$long_max_len" "$build/seed-long"
 echo "fuzz: all targets ran ${budget}s without a crash (build/fuzz/fuzz-summary.txt)" >&2
