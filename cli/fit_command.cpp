@@ -411,7 +411,13 @@ void add_fit_command(CLI::App& app) {
                   "time per frame (trackpy) or per step (dumps without ITEM: TIME)")
       ->capture_default_str();
   cmd->add_option("--window", args->window,
-                  "keep samples in x0:x1,y0:y1 (tracks split where they leave)");
+                  "keep samples in x0:x1,y0:y1 (tracks split where they leave)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            // An empty value would read as "no window": a typo must not widen the selection.
+            return text.empty() ? std::string("is empty (expected x0:x1,y0:y1)") : std::string();
+          },
+          "x0:x1,y0:y1"));
   cmd->add_option("--t-ref", args->t_ref,
                   "reference time of the aging MSD (default: the first frame)")
       ->check(finite_number());

@@ -399,7 +399,9 @@ class DumpParser {
                " in the frame before");
     }
     const std::size_t atoms = static_cast<std::size_t>(*frame_.atoms);
-    pending_.resize(atoms);
+    // pending_ grows with the rows that arrive, not to the count the header claims: a count
+    // of 1e15 is then "end of file after N of 1e15 atoms", not a failed allocation.
+    pending_.clear();
     // Rows are parsed in batches, in parallel (parse_fast); a row it refuses, and a cut last
     // row, goes through read_row_checked, one at a time, for the reference checks and messages.
     const std::size_t parts = static_cast<std::size_t>(ctx_.pool.threads());
@@ -412,6 +414,7 @@ class DumpParser {
                   std::to_string(*frame_.atoms) + " atoms");
         return false;
       }
+      pending_.resize(done + batch_.size());
       const long first = ctx_.lines.line_number() - static_cast<long>(batch_.size()) + 1;
       const bool cut = ctx_.lines.last_line_unterminated();
       ok_.assign(batch_.size(), 0);
