@@ -19,6 +19,7 @@ anomdiff_module(stats
     anomalous_exponent.cpp
     anderson_darling.cpp
     displacement_pdf.cpp
+    qgaussian_cdf_table.cpp
     qgaussian_fit.cpp
     q_gamma_link.cpp
     track_bootstrap.cpp

@@ -25,14 +25,28 @@ AdResult anderson_darling_test(std::span<const double> sample,
   if (sample.empty()) throw std::invalid_argument("anderson_darling_test: empty sample");
   std::vector<double> x(sample.begin(), sample.end());
   std::sort(x.begin(), x.end());
-  const std::size_t n = x.size();
+  std::vector<double> f(x.size()), s(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    f[i] = cdf(x[i]);
+    s[i] = survival(x[i]);
+  }
+  return anderson_darling_test_sorted(f, s);
+}
+
+AdResult anderson_darling_test_sorted(std::span<const double> cdf_at_sorted,
+                                      std::span<const double> survival_at_sorted) {
+  if (cdf_at_sorted.empty() || cdf_at_sorted.size() != survival_at_sorted.size()) {
+    throw std::invalid_argument(
+        "anderson_darling_test_sorted: needs F and 1 - F at the same, non-empty sample");
+  }
+  const std::size_t n = cdf_at_sorted.size();
   // F = 0 or 1 happens at the ends of a compact support (q < 1) or in underflow; the clamp
   // keeps the logarithms finite (a point there is a gross misfit and A^2 becomes huge).
   constexpr double kFloor = 1e-300;
   std::vector<double> log_f(n), log_s(n);
   for (std::size_t i = 0; i < n; ++i) {
-    log_f[i] = std::log(std::max(cdf(x[i]), kFloor));
-    log_s[i] = std::log(std::max(survival(x[i]), kFloor));
+    log_f[i] = std::log(std::max(cdf_at_sorted[i], kFloor));
+    log_s[i] = std::log(std::max(survival_at_sorted[i], kFloor));
   }
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -26,4 +26,8 @@ struct AdResult {
                                              const std::function<double(double)>& cdf,
                                              const std::function<double(double)>& survival);
 
+// The same test from F and 1 - F at the sorted sample, already evaluated.
+[[nodiscard]] AdResult anderson_darling_test_sorted(std::span<const double> cdf_at_sorted,
+                                                    std::span<const double> survival_at_sorted);
+
 }  // namespace anomdiff::stats

@@ -1,7 +1,9 @@
 // Our CSV (id,t,x,y[,z]) and trackpy's CSV (frame, particle, x, y, other columns ignored).
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "nlde/errors.hpp"
@@ -171,42 +173,83 @@ struct FastRow {
   double t = 0.0, x = 0.0, y = 0.0;
 };
 
-bool integer_field(std::string_view f, long& v) noexcept {
-  const auto p = parse_integer(f);
-  if (p) v = *p;
-  return p.has_value();
-}
+// The fast path reads the fields in place, left to right, each number up to the comma that ends
+// it (std::from_chars stops there), without splitting the line first. It accepts only rows whose
+// every field is a plain number with no surrounding blanks, no '+', no integer written as a
+// decimal and no magnitude above kMaxInputMagnitude; anything else goes to read_row_checked, which
+// accepts or refuses it with a message. So a row the fast path accepts has the values the checked
+// path would give it.
+class FieldScanner {
+ public:
+  explicit FieldScanner(std::string_view line) noexcept
+      : at_(line.data()), end_(line.data() + line.size()) {}
 
-bool double_field(std::string_view f, double& v) noexcept {
-  const ParsedNumber p = parse_finite_double(f);
-  v = p.value;
-  return p.error == nullptr;
-}
+  // Moves past the next field; false if there is none.
+  bool skip() noexcept {
+    if (done_) return false;
+    while (at_ != end_ && *at_ != ',') ++at_;
+    return separator();
+  }
+  bool integer(long& v) noexcept {
+    if (done_) return false;
+    const auto [ptr, ec] = std::from_chars(at_, end_, v);
+    at_ = ptr;
+    return ec == std::errc() && separator();
+  }
+  bool number(double& v) noexcept {
+    if (done_) return false;
+    const auto [ptr, ec] = std::from_chars(at_, end_, v);
+    at_ = ptr;
+    // As parse_finite_double accepts: finite, and within kMaxInputMagnitude.
+    return ec == std::errc() && std::abs(v) <= kMaxInputMagnitude && separator();
+  }
+  // True when every field was consumed.
+  [[nodiscard]] bool finished() const noexcept { return done_; }
 
-void parse_fast(const CsvColumns& c,
-                bool ours,
-                double dt,
-                std::string_view line,
-                std::vector<std::string_view>& fields,
-                FastRow& row) {
+ private:
+  // After a field: a comma (another field follows) or the end of the line.
+  bool separator() noexcept {
+    if (at_ == end_) {
+      done_ = true;
+      return true;
+    }
+    if (*at_ != ',') return false;
+    ++at_;
+    return true;
+  }
+
+  const char* at_;
+  const char* end_;
+  bool done_ = false;
+};
+
+void parse_fast(const CsvColumns& c, bool ours, double dt, std::string_view line, FastRow& row) {
   row.kind = FastRow::kCheck;
-  if (trim(line).empty() || line.front() == '#') {
-    row.kind = FastRow::kSkip;
+  if (line.empty() || line.front() == '#' || line.front() == ' ' || line.front() == '\t') {
+    if (trim(line).empty() || line.front() == '#') row.kind = FastRow::kSkip;
     return;
   }
-  split_fields(line, ',', fields);
-  if (fields.size() != c.count) return;
-  auto field = [&](int column) { return fields[static_cast<std::size_t>(column)]; };
+  FieldScanner scan(line);
+  long frame = 0;
   double z = 0.0;
-  if (!integer_field(field(c.id), row.id) || !double_field(field(c.x), row.x) ||
-      !double_field(field(c.y), row.y) || (c.z != kMissing && !double_field(field(c.z), z))) {
-    return;
+  for (int column = 0; column < static_cast<int>(c.count); ++column) {
+    bool ok;
+    if (column == c.id)
+      ok = scan.integer(row.id);
+    else if (column == c.x)
+      ok = scan.number(row.x);
+    else if (column == c.y)
+      ok = scan.number(row.y);
+    else if (column == c.z)
+      ok = scan.number(z);
+    else if (column == c.time)
+      ok = ours ? scan.number(row.t) : scan.integer(frame);
+    else
+      ok = scan.skip();
+    // The last column must end the line; an earlier one must not.
+    if (!ok || scan.finished() != (column + 1 == static_cast<int>(c.count))) return;
   }
-  if (ours) {
-    if (!double_field(field(c.time), row.t)) return;
-  } else {
-    long frame = 0;
-    if (!integer_field(field(c.time), frame)) return;
+  if (!ours) {
     row.t = static_cast<double>(frame) * dt;
     if (!(std::abs(row.t) <= kMaxInputMagnitude)) return;  // refused, with its message, above
   }
@@ -223,7 +266,7 @@ void parse_csv(ParseContext& ctx, TrajectoryFormat format, std::string_view head
   constexpr std::size_t kBatch = std::size_t{1} << 14;
   WorkerPool& pool = ctx.pool;
   const std::size_t parts = static_cast<std::size_t>(pool.threads());
-  std::vector<std::vector<std::string_view>> fields(parts);
+  std::vector<std::string_view> fields;  // of a row the checked path reads
   std::vector<std::string_view> batch;
   std::vector<FastRow> rows;
   for (;;) {
@@ -237,7 +280,7 @@ void parse_csv(ParseContext& ctx, TrajectoryFormat format, std::string_view head
     pool.run(used, [&](std::size_t part) {
       const std::size_t begin = batch.size() * part / used, end = batch.size() * (part + 1) / used;
       for (std::size_t i = begin; i < end; ++i) {
-        parse_fast(c, ours, ctx.options.dt, batch[i], fields[part], rows[i]);
+        parse_fast(c, ours, ctx.options.dt, batch[i], rows[i]);
       }
     });
     for (std::size_t i = 0; i < batch.size(); ++i) {
@@ -247,7 +290,7 @@ void parse_csv(ParseContext& ctx, TrajectoryFormat format, std::string_view head
       if (r.kind == FastRow::kSkip) continue;
       if (r.kind == FastRow::kOk && !cut_here) {
         ctx.collector.add(r.id, r.t, r.x, r.y, n);
-      } else if (!read_row_checked(ctx, c, ours, batch[i], n, cut_here, fields[0])) {
+      } else if (!read_row_checked(ctx, c, ours, batch[i], n, cut_here, fields)) {
         return;
       }
     }

@@ -34,18 +34,26 @@ double kolmogorov_survival(double lambda) {
 KsResult kolmogorov_smirnov_test(std::span<const double> sample,
                                  const std::function<double(double)>& cdf) {
   if (sample.empty()) throw std::invalid_argument("kolmogorov_smirnov_test: empty sample");
-  std::vector<double> sorted(sample.begin(), sample.end());
-  std::sort(sorted.begin(), sorted.end());
-  const double n = static_cast<double>(sorted.size());
+  std::vector<double> f(sample.begin(), sample.end());
+  std::sort(f.begin(), f.end());
+  for (double& v : f) v = cdf(v);
+  return kolmogorov_smirnov_test_sorted(f);
+}
+
+KsResult kolmogorov_smirnov_test_sorted(std::span<const double> cdf_at_sorted) {
+  if (cdf_at_sorted.empty()) {
+    throw std::invalid_argument("kolmogorov_smirnov_test_sorted: empty sample");
+  }
+  const double n = static_cast<double>(cdf_at_sorted.size());
   double d = 0.0;
-  for (std::size_t i = 0; i < sorted.size(); ++i) {
-    const double f = cdf(sorted[i]);
+  for (std::size_t i = 0; i < cdf_at_sorted.size(); ++i) {
+    const double f = cdf_at_sorted[i];
     d = std::max({d, f - static_cast<double>(i) / n, static_cast<double>(i + 1) / n - f});
   }
   const double root_n = std::sqrt(n);
   KsResult result;
   result.statistic = d;
-  result.sample_size = static_cast<long>(sorted.size());
+  result.sample_size = static_cast<long>(cdf_at_sorted.size());
   result.p_value = kolmogorov_survival((root_n + 0.12 + 0.11 / root_n) * d);
   return result;
 }

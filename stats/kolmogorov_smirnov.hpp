@@ -23,4 +23,8 @@ struct KsResult {
 [[nodiscard]] KsResult kolmogorov_smirnov_test(std::span<const double> sample,
                                                const std::function<double(double)>& cdf);
 
+// The same test from F(x_(1)) <= ... <= F(x_(n)), the CDF at the sorted sample already
+// evaluated (as a fit tabulates it for several tests).
+[[nodiscard]] KsResult kolmogorov_smirnov_test_sorted(std::span<const double> cdf_at_sorted);
+
 }  // namespace anomdiff::stats

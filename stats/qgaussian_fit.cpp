@@ -15,6 +15,7 @@
 #include "nlde/errors.hpp"
 #include "nlde/portable_random.hpp"
 #include "nlde/qgaussian.hpp"
+#include "stats/qgaussian_cdf_table.hpp"
 #include "stats/worker_pool.hpp"
 
 namespace anomdiff::stats {
@@ -39,11 +40,44 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSeriesBelow = 1e-2;
 constexpr int kSeriesTerms = 11;
 
+// The series' coefficients, lowest power first: 1/k (k >= 1), (k-1)/k (k >= 2) and
+// (k-1)(k-2)/k (k >= 3), kSeriesTerms of each.
+template <int kSkip>
+constexpr std::array<double, kSeriesTerms> series_coefficients() {
+  std::array<double, kSeriesTerms> c{};
+  for (int i = 0; i < kSeriesTerms; ++i) {
+    const double k = i + 1 + kSkip;
+    c[static_cast<std::size_t>(i)] = (kSkip == 0   ? 1.0
+                                      : kSkip == 1 ? k - 1.0
+                                                   : (k - 1.0) * (k - 2.0)) /
+                                     k;
+  }
+  return c;
+}
+constexpr std::array<double, kSeriesTerms> kSeriesL = series_coefficients<0>();
+constexpr std::array<double, kSeriesTerms> kSeriesD = series_coefficients<1>();
+constexpr std::array<double, kSeriesTerms> kSeriesH = series_coefficients<2>();
+
+double horner(const std::array<double, kSeriesTerms>& c, double a) {
+  double sum = c.back();
+  for (std::size_t i = c.size() - 1; i-- > 0;) sum = sum * a + c[i];
+  return sum;
+}
+
 struct Sums {
   double L = 0.0, dL_deps = 0.0, u_dL_dw = 0.0, w_dL_dw = 0.0;
+  // The Hessian's sums, with r = 1/(1 - a): sum of d2L/deps2, of r, and of w r^2, u w r^2 and
+  // w^2 r^2 (negative_log_likelihood's chain rule turns them into the second derivatives).
+  double d2L_deps2 = 0.0, r = 0.0, w_r2 = 0.0, uw_r2 = 0.0, ww_r2 = 0.0;
   bool feasible = true;
 };
 
+// Per point, with u = (x - mu)/s, w = u^2, eps = 1 - q, a = eps w and L = log(1 - a)/eps the
+// log-density's w-dependence: dL/dw = -1/(1 - a), d2L/dw2 = -eps/(1 - a)^2,
+// d2L/(dw deps) = -w/(1 - a)^2 and d2L/deps2 = (2a/(1 - a) - a^2/(1 - a)^2 + 2 log(1 - a))/eps^3.
+// The Hessian sums are taken only when asked for; they do not change the first-order ones, so the
+// likelihood and its gradient have the same digits with or without them.
+template <bool kWithHessian>
 Sums block_sums(std::span<const double> x, double eps, double mu, double inv_s) {
   Sums s;
   for (double xi : x) {
@@ -54,27 +88,36 @@ Sums block_sums(std::span<const double> x, double eps, double mu, double inv_s) 
       s.feasible = false;
       return s;
     }
-    double L, dL_deps;
+    double L, dL_deps, d2L_deps2 = 0.0;
     if (std::abs(a) < kSeriesBelow) {
-      // L = -w sum_{k>=1} a^(k-1)/k,  dL/deps = -w^2 sum_{k>=2} (k-1)/k a^(k-2).
-      double sum_l = 1.0, sum_d = 0.0, power = 1.0;  // power = a^(k-2) at step k
-      for (int k = 2; k <= kSeriesTerms; ++k) {
-        sum_d += (k - 1.0) / k * power;
-        power *= a;
-        sum_l += power / k;
-      }
-      L = -w * sum_l;
-      dL_deps = -w * w * sum_d;
+      // L = -w sum_{k>=1} a^(k-1)/k,  dL/deps = -w^2 sum_{k>=2} (k-1)/k a^(k-2),
+      // d2L/deps2 = -w^3 sum_{k>=3} (k-1)(k-2)/k a^(k-3), each by Horner's rule.
+      L = -w * horner(kSeriesL, a);
+      dL_deps = -w * w * horner(kSeriesD, a);
+      if constexpr (kWithHessian) d2L_deps2 = -w * w * w * horner(kSeriesH, a);
     } else {
       const double l1p = std::log1p(-a);
       L = l1p / eps;
       dL_deps = (-a / (1.0 - a) - l1p) / (eps * eps);
+      if constexpr (kWithHessian) {
+        // Cancellation costs ~1e-16 (2a)/(2a^3/3) = 3e-16/a^2 relative: <= 3e-12 for |a| >= 1e-2.
+        const double ar = a / (1.0 - a);
+        d2L_deps2 = (2.0 * ar - ar * ar + 2.0 * l1p) / (eps * eps * eps);
+      }
     }
     const double dL_dw = -1.0 / (1.0 - a);
     s.L += L;
     s.dL_deps += dL_deps;
     s.u_dL_dw += u * dL_dw;
     s.w_dL_dw += w * dL_dw;
+    if constexpr (kWithHessian) {
+      const double r2 = dL_dw * dL_dw;
+      s.d2L_deps2 += d2L_deps2;
+      s.r -= dL_dw;
+      s.w_r2 += w * r2;
+      s.uw_r2 += u * w * r2;
+      s.ww_r2 += w * w * r2;
+    }
   }
   return s;
 }
@@ -88,17 +131,31 @@ double dlogc_dq(double q) {
   return (nlde::log_normalisation(hi) - nlde::log_normalisation(lo)) / (hi - lo);
 }
 
+// d2 log C_q / dq2 by a central second difference (step 2e-4: truncation ~3e-9 times the fourth
+// derivative, rounding ~4e-16/4e-8 = 1e-8 of log C_q; the Hessian needs a few digits).
+double d2logc_dq2(double q) {
+  constexpr double kH = 2e-4;
+  const double hi = std::min(q + kH, 3.0 - 1e-9);
+  const double h = hi - q;  // = kH except within kH of q = 3
+  const double lo = q - h;
+  return (nlde::log_normalisation(hi) - 2.0 * nlde::log_normalisation(q) +
+          nlde::log_normalisation(lo)) /
+         (h * h);
+}
+
 }  // namespace
 
 namespace {
 
-// -log L and its gradient, the sums over fixed blocks (kBlocks, by index) reduced in order: the
-// same digits whatever the thread count. The blocks run on `pool` when there is one and the
-// sample is large enough to repay the hand-off (else on the calling thread).
+// -log L, its gradient and (when `hessian` is given) its Hessian; the sums over fixed blocks
+// (kBlocks, by index) reduced in order: the same digits whatever the thread count. The blocks
+// run on `pool` when there is one and the sample is large enough to repay the hand-off (else on
+// the calling thread).
 double negative_log_likelihood(std::span<const double> x,
                                const Eigen::Vector3d& theta,
                                Eigen::Vector3d* gradient,
-                               detail::WorkerPool* pool) {
+                               detail::WorkerPool* pool,
+                               Eigen::Matrix3d* hessian = nullptr) {
   const double q = theta(0), mu = theta(1), log_s = theta(2);
   if (!(q < 3.0) || !std::isfinite(q) || !std::isfinite(mu) || !std::isfinite(log_s)) return kInf;
   const double eps = 1.0 - q;
@@ -108,8 +165,9 @@ double negative_log_likelihood(std::span<const double> x,
   std::array<Sums, kBlocks> parts{};
   const std::size_t n = x.size();
   auto block = [&](std::size_t b) {
-    parts[b] = block_sums(x.subspan(n * b / kBlocks, n * (b + 1) / kBlocks - n * b / kBlocks), eps,
-                          mu, inv_s);
+    const auto part = x.subspan(n * b / kBlocks, n * (b + 1) / kBlocks - n * b / kBlocks);
+    parts[b] = hessian != nullptr ? block_sums<true>(part, eps, mu, inv_s)
+                                  : block_sums<false>(part, eps, mu, inv_s);
   };
   if (pool != nullptr && pool->threads() > 1 && n >= kParallelFrom) {
     pool->run(kBlocks, block);
@@ -123,6 +181,11 @@ double negative_log_likelihood(std::span<const double> x,
     s.dL_deps += p.dL_deps;
     s.u_dL_dw += p.u_dL_dw;
     s.w_dL_dw += p.w_dL_dw;
+    s.d2L_deps2 += p.d2L_deps2;
+    s.r += p.r;
+    s.w_r2 += p.w_r2;
+    s.uw_r2 += p.uw_r2;
+    s.ww_r2 += p.ww_r2;
   }
   const double nd = static_cast<double>(n);
   const double nll = nd * (nlde::log_normalisation(q) + log_s) - s.L;
@@ -130,6 +193,20 @@ double negative_log_likelihood(std::span<const double> x,
     (*gradient)(0) = nd * dlogc_dq(q) + s.dL_deps;
     (*gradient)(1) = 2.0 * inv_s * s.u_dL_dw;
     (*gradient)(2) = nd + 2.0 * s.w_dL_dw;
+  }
+  if (hessian != nullptr) {
+    // The chain rule through w = (x - mu)^2 exp(-2 log s) (dw/dmu = -2u/s, dw/dlog s = -2w,
+    // d2w/dmu2 = 2/s^2, d2w/dmu dlog s = 4u/s, d2w/dlog s2 = 4w) and d/dq = -d/deps.
+    Eigen::Matrix3d& H = *hessian;
+    H(0, 0) = nd * d2logc_dq2(q) - s.d2L_deps2;
+    H(0, 1) = 2.0 * inv_s * s.uw_r2;
+    H(0, 2) = 2.0 * s.ww_r2;
+    H(1, 1) = inv_s * inv_s * (4.0 * eps * s.w_r2 + 2.0 * s.r);
+    H(1, 2) = 4.0 * inv_s * (eps * s.uw_r2 - s.u_dL_dw);
+    H(2, 2) = 4.0 * (eps * s.ww_r2 - s.w_dL_dw);
+    H(1, 0) = H(0, 1);
+    H(2, 0) = H(0, 2);
+    H(2, 1) = H(1, 2);
   }
   return nll;
 }
@@ -139,13 +216,14 @@ double negative_log_likelihood(std::span<const double> x,
 double qgaussian_negative_log_likelihood(std::span<const double> x,
                                          const Eigen::Vector3d& theta,
                                          Eigen::Vector3d* gradient,
-                                         int threads) {
+                                         int threads,
+                                         Eigen::Matrix3d* hessian) {
   const int nthreads = detail::resolve_thread_count(threads);
   if (nthreads <= 1 || x.size() < 20000) {
-    return negative_log_likelihood(x, theta, gradient, nullptr);
+    return negative_log_likelihood(x, theta, gradient, nullptr, hessian);
   }
   detail::WorkerPool pool(nthreads);
-  return negative_log_likelihood(x, theta, gradient, &pool);
+  return negative_log_likelihood(x, theta, gradient, &pool, hessian);
 }
 
 namespace {
@@ -156,33 +234,19 @@ struct Problem {
   detail::WorkerPool* pool = nullptr;  // for the likelihood's blocks; none: serial
 };
 
-double nll(const Problem& p, const Eigen::Vector3d& theta, Eigen::Vector3d* g = nullptr) {
+double nll(const Problem& p,
+           const Eigen::Vector3d& theta,
+           Eigen::Vector3d* g = nullptr,
+           Eigen::Matrix3d* H = nullptr) {
   if (theta(0) < p.options.q_min || theta(0) > p.options.q_max) return kInf;
-  return negative_log_likelihood(p.x, theta, g, p.pool);
+  return negative_log_likelihood(p.x, theta, g, p.pool, H);
 }
 
-// Hessian by central differences of the analytic gradient; steps shrink if a probe leaves the
-// support. Returns false if no finite Hessian could be formed.
-bool hessian(const Problem& p, const Eigen::Vector3d& theta, Eigen::Matrix3d& H) {
-  for (int j = 0; j < 3; ++j) {
-    // 1e-5 in each coordinate (mu relative to the scale): the O(h^2) truncation is ~1e-10
-    // relative, well below what the standard errors need.
-    double h = j == 1 ? 1e-5 * std::exp(theta(2)) : 1e-5;
-    bool ok = false;
-    for (int tries = 0; tries < 30 && !ok; ++tries, h *= 0.5) {
-      Eigen::Vector3d up = theta, down = theta, gu, gd;
-      up(j) += h;
-      down(j) -= h;
-      // Probe inside q's search bounds too, one-sided at a bound.
-      if (nll(p, up, &gu) < kInf && nll(p, down, &gd) < kInf) {
-        H.col(j) = (gu - gd) / (2.0 * h);
-        ok = true;
-      }
-    }
-    if (!ok) return false;
-  }
-  H = 0.5 * (H + H.transpose()).eval();
-  return H.allFinite();
+// The analytic Hessian at theta is used only strictly inside q's search bounds: on a bound the
+// likelihood is not smooth in the search's q (as when the Hessian was formed by differences,
+// whose q probes then left the bounds), so Newton stops there and no errors are given.
+bool usable_hessian(const Problem& p, const Eigen::Vector3d& theta, const Eigen::Matrix3d& H) {
+  return theta(0) > p.options.q_min && theta(0) < p.options.q_max && H.allFinite();
 }
 
 struct NewtonResult {
@@ -196,11 +260,11 @@ struct NewtonResult {
 NewtonResult newton(const Problem& p, Eigen::Vector3d theta, int max_iterations = 100) {
   NewtonResult r;
   Eigen::Vector3d g;
-  double f = nll(p, theta, &g);
+  Eigen::Matrix3d H;
+  double f = nll(p, theta, &g, &H);
   for (int it = 0; it < max_iterations; ++it) {
     r.iterations = it + 1;
-    Eigen::Matrix3d H;
-    if (!hessian(p, theta, H)) break;
+    if (!(f < kInf) || !usable_hessian(p, theta, H)) break;
     // Saddle-free Newton: |eigenvalues| floored, so the step always descends.
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(H);
     Eigen::Vector3d lambda = eig.eigenvalues().cwiseAbs();
@@ -219,11 +283,13 @@ NewtonResult newton(const Problem& p, Eigen::Vector3d theta, int max_iterations 
       Eigen::Vector3d cand = theta + t * step;
       cand(0) = std::clamp(cand(0), p.options.q_min, p.options.q_max);
       Eigen::Vector3d gc;
-      const double fc = nll(p, cand, &gc);
+      Eigen::Matrix3d Hc;
+      const double fc = nll(p, cand, &gc, &Hc);
       if (fc < f || (fc == f && t == 1.0)) {
         theta = cand;
         f = fc;
         g = gc;
+        H = Hc;
         accepted = true;
         break;
       }
@@ -337,7 +403,8 @@ QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& opti
                           : (r.converged ? FitStatus::kConverged : FitStatus::kMaxIterations);
   Eigen::Matrix3d H;
   const Problem p{x, options, &pool};
-  if (hessian(p, r.theta, H) && H.llt().info() == Eigen::Success) {
+  if (nll(p, r.theta, nullptr, &H) < kInf && usable_hessian(p, r.theta, H) &&
+      H.llt().info() == Eigen::Success) {
     fit.covariance = H.inverse();
     fit.q_err = std::sqrt(fit.covariance(0, 0));
     fit.location_err = std::sqrt(fit.covariance(1, 1));
@@ -399,44 +466,16 @@ QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& opti
 
   if (options.goodness_of_fit) {
     const nlde::QGaussian g(fit.q, fit.location, fit.scale);
-    // Every k-th value, at most options.goodness_of_fit_max of them: the CDF costs ~1 us a point
-    // and a test on millions of points rejects any model for its tiniest imperfection.
+    // Every k-th value, at most options.goodness_of_fit_max of them: a test on millions of
+    // points rejects any model for its tiniest imperfection.
     const std::size_t k = std::max<std::size_t>(
         1, (x.size() + options.goodness_of_fit_max - 1) / options.goodness_of_fit_max);
     std::vector<double> tested;
     for (std::size_t i = 0; i < x.size(); i += k) tested.push_back(x[i]);
-    // F and 1 - F at every tested value from one tail probability T: the family is symmetric
-    // and nlde::cdf / cdf_complement evaluate the same T at -u and u, returning T on one side
-    // and 1 - T on the other; so the value nlde returns on the T side gives the other exactly.
-    // (Not at u = 0 or q = 1, whose two sides are computed differently: both there.) The
-    // tabulated values are what the tests would have computed, on the pool's threads.
     std::sort(tested.begin(), tested.end());
-    std::vector<double> F(tested.size()), S(tested.size());
-    constexpr std::size_t kChunk = 4096;
-    pool.run((tested.size() + kChunk - 1) / kChunk, [&](std::size_t c) {
-      const std::size_t end = std::min(tested.size(), (c + 1) * kChunk);
-      for (std::size_t i = c * kChunk; i < end; ++i) {
-        const double v = tested[i];
-        if (fit.q == 1.0 || v == fit.location) {
-          F[i] = nlde::cdf(g, v);
-          S[i] = nlde::cdf_complement(g, v);
-        } else if (v < fit.location) {
-          F[i] = nlde::cdf(g, v);
-          S[i] = 1.0 - F[i];
-        } else {
-          S[i] = nlde::cdf_complement(g, v);
-          F[i] = 1.0 - S[i];
-        }
-      }
-    });
-    auto table = [&tested](const std::vector<double>& values) {
-      return [&tested, &values](double v) {
-        const auto it = std::lower_bound(tested.begin(), tested.end(), v);
-        return values[static_cast<std::size_t>(it - tested.begin())];
-      };
-    };
-    fit.ks = kolmogorov_smirnov_test(tested, table(F));
-    fit.ad = anderson_darling_test(tested, table(F), table(S));
+    const detail::CdfTable cdf = detail::tabulate_cdf(g, tested, pool);
+    fit.ks = kolmogorov_smirnov_test_sorted(cdf.lower);
+    fit.ad = anderson_darling_test_sorted(cdf.lower, cdf.upper);
   }
   return fit;
 }

@@ -94,11 +94,12 @@ struct HistogramQFit {
 };
 [[nodiscard]] HistogramQFit fit_qgaussian_histogram(const Histogram& h);
 
-// -log L and its gradient in (q, mu, log s) (exposed for tests): +infinity when a point is
-// outside the support or q is outside (-inf, 3).
+// -log L, its gradient and its Hessian in (q, mu, log s) (exposed for tests): +infinity when a
+// point is outside the support or q is outside (-inf, 3).
 [[nodiscard]] double qgaussian_negative_log_likelihood(std::span<const double> x,
                                                        const Eigen::Vector3d& theta,
                                                        Eigen::Vector3d* gradient = nullptr,
-                                                       int threads = 1);
+                                                       int threads = 1,
+                                                       Eigen::Matrix3d* hessian = nullptr);
 
 }  // namespace anomdiff::stats

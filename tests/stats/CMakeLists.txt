@@ -5,6 +5,7 @@ anomdiff_test_suite(stats
     trajectory_reader_test.cpp
     msd_test.cpp
     anomalous_exponent_test.cpp
+    qgaussian_cdf_table_test.cpp
     qgaussian_fit_test.cpp
     q_gamma_link_test.cpp
     track_bootstrap_test.cpp

@@ -41,6 +41,50 @@ TEST(QGaussianNll, GradientMatchesFiniteDifferencesOnBothSidesOfQOne) {
   }
 }
 
+TEST(QGaussianNll, HessianMatchesFiniteDifferencesOfTheGradient) {
+  const std::vector<double> x = draw(1.3, 0.2, 1.1, 500, 3);
+  // q = 0.995 and 1.004 put most points in the series branch (|a| < 1e-2), the others in the
+  // closed form; 0.4 has points near the compact support's edge.
+  for (double q : {0.4, 0.995, 1.0, 1.004, 1.7, 2.5}) {
+    const Eigen::Vector3d theta(q, 0.1, std::log(q < 1 ? 6.0 : 1.0));
+    Eigen::Matrix3d H;
+    ASSERT_TRUE(std::isfinite(qgaussian_negative_log_likelihood(x, theta, nullptr, 1, &H))) << q;
+    EXPECT_EQ(H, H.transpose()) << q;
+    for (int j = 0; j < 3; ++j) {
+      constexpr double kH = 1e-6;
+      Eigen::Vector3d up = theta, down = theta, gu, gd;
+      up(j) += kH;
+      down(j) -= kH;
+      ASSERT_TRUE(std::isfinite(qgaussian_negative_log_likelihood(x, up, &gu)));
+      ASSERT_TRUE(std::isfinite(qgaussian_negative_log_likelihood(x, down, &gd)));
+      const Eigen::Vector3d fd = (gu - gd) / (2 * kH);
+      // Central differences of the gradient: truncation ~h^2 times its third derivative and
+      // rounding ~1e-16 |g| / h, with |g| up to ~1e3 here ~1e-7; d2 log C_q/dq2 carries ~1e-8 n.
+      // Not for the (q, q) entry: the gradient's d log C_q/dq is itself a difference quotient
+      // (step 1e-6), whose rounding a second quotient would blow up to ~1e-4 n.
+      constexpr double kFiniteDifference = 1e-5;
+      for (int i = j == 0 ? 1 : 0; i < 3; ++i) {
+        EXPECT_NEAR(H(i, j), fd(i), kFiniteDifference * (1.0 + std::abs(fd(i))))
+            << "q " << q << " entry " << i << "," << j;
+      }
+    }
+    // The (q, q) entry from second differences of -log L itself, Richardson-extrapolated:
+    // truncation ~h^4 f^(6) ~ 1e-12 f, rounding ~(5/3) 4e-16 |f| / h^2 ~ 3e-7 with |f| ~ 500.
+    auto second_difference = [&](double h) {
+      Eigen::Vector3d up = theta, down = theta;
+      up(0) += h;
+      down(0) -= h;
+      return (qgaussian_negative_log_likelihood(x, up) -
+              2 * qgaussian_negative_log_likelihood(x, theta) +
+              qgaussian_negative_log_likelihood(x, down)) /
+             (h * h);
+    };
+    const double fd_qq = (4 * second_difference(5e-4) - second_difference(1e-3)) / 3;
+    constexpr double kSecondDifference = 1e-6;
+    EXPECT_NEAR(H(0, 0), fd_qq, kSecondDifference * (1.0 + std::abs(fd_qq))) << "q " << q;
+  }
+}
+
 TEST(QGaussianNll, IsInfiniteOutsideTheCompactSupport) {
   const std::vector<double> x = {0.0, 0.5, 2.0};
   // q = 0: support |u| < 1; s = 1 leaves x = 2 outside.
@@ -113,7 +157,7 @@ TEST(FitQGaussianMl, BootstrapErrorAgreesWithTheObservedInformation) {
 
 TEST(FitQGaussianMl, GivesTheSameDigitsForEveryThreadCount) {
   // 25000 values: the likelihood's blocks run on the pool; 2 bootstrap resamples run one per
-  // thread. The goodness-of-fit tables equal the tests run on nlde::cdf and cdf_complement.
+  // thread. The goodness-of-fit tests agree with those run on nlde::cdf and cdf_complement.
   for (double q : {0.7, 1.5}) {
     const std::vector<double> x = draw(q, 0.3, 2.0, 25000, 31);
     QFitOptions o;
@@ -135,8 +179,10 @@ TEST(FitQGaussianMl, GivesTheSameDigitsForEveryThreadCount) {
     const AdResult ad = anderson_darling_test(
         x, [&g](double v) { return nlde::cdf(g, v); },
         [&g](double v) { return nlde::cdf_complement(g, v); });
-    EXPECT_EQ(a.ks.statistic, ks.statistic) << "q = " << q;
-    EXPECT_EQ(a.ad.statistic, ad.statistic) << "q = " << q;
+    // The fit's tables hold each tail probability to 1e-11 relative (qgaussian_cdf_table.hpp):
+    // D_n moves by at most that much, A^2 by at most 2 (2n + 1) 1e-11 ~ 1e-6 at n = 25000.
+    EXPECT_NEAR(a.ks.statistic, ks.statistic, 1e-11) << "q = " << q;
+    EXPECT_NEAR(a.ad.statistic, ad.statistic, 1e-6) << "q = " << q;
     EXPECT_EQ(a.log_likelihood, -qgaussian_negative_log_likelihood(
                                     x, Eigen::Vector3d(a.q, a.location, std::log(a.scale))));
   }
