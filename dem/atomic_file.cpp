@@ -143,6 +143,32 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   }
 }
 
+bool create_file_exclusively(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail(tmp, "cannot create");
+  try {
+    write_all(fd, content, tmp);
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  const bool synced = ::fsync(fd) == 0;
+  const int sync_error = errno;
+  if (::close(fd) != 0 || !synced) {
+    const int error = synced ? errno : sync_error;
+    ::unlink(tmp.c_str());
+    fail(tmp, "cannot flush", error);
+  }
+  const bool linked = ::link(tmp.c_str(), path.c_str()) == 0;
+  const int error = errno;
+  ::unlink(tmp.c_str());
+  if (linked) return true;
+  if (error == EEXIST) return false;
+  fail(path, "cannot create", error);
+}
+
 void write_rotating(const std::filesystem::path& path,
                     const std::filesystem::path& previous,
                     std::string_view content) {

@@ -34,6 +34,14 @@ void check_writable_directory(const std::filesystem::path& dir);
 // Throws std::ios_base::failure naming the path on any error.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
+// Creates `path` whole with `content` only if it does not exist yet, atomically: the content
+// goes to "<path>.tmp.<pid>", is flushed, and is linked to `path` (link(2) fails if the name
+// exists, where rename would replace it). Returns false, leaving nothing behind, when `path`
+// exists: of two processes creating it at once exactly one gets true. Throws
+// std::ios_base::failure naming the path on any other error.
+[[nodiscard]] bool create_file_exclusively(const std::filesystem::path& path,
+                                           std::string_view content);
+
 // Checkpoint rotation: the current <path> (if any) becomes <previous>, then content is written
 // atomically to <path>. At every moment at least one complete checkpoint exists.
 void write_rotating(const std::filesystem::path& path,

@@ -278,11 +278,19 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
     Checkpoint pile;
     if (!options.from_pile.empty()) pile = read_pile(options.from_pile, config);  // or throws
     std::filesystem::create_directories(dir);
+    // config.json claims the directory: created only if absent (link(2)), so of two runs
+    // started into one --out at once exactly one goes on and the other is refused here, before
+    // it writes anything (a check of exists() and a rename let both through, or broke one with
+    // an I/O error on the shared temporary name).
+    if (!create_file_exclusively(dir / "config.json", config_text)) {
+      throw std::invalid_argument("--out " + dir.string() +
+                                  ": already holds a run (config.json); use --resume " +
+                                  dir.string() + " or another directory");
+    }
     // Until its first checkpoint exists the directory holds no run that --resume could
     // continue: a failure before then (a full disk) removes what was written, so that --out
     // can use the directory again (issue 14, item 11).
     try {
-      write_file_atomically(dir / "config.json", config_text);
       outputs.start();
       ck.config_json = config_text;
       if (options.from_pile.empty()) {

@@ -92,5 +92,18 @@ TEST_F(AtomicFile, CheckWritableFailsEarlyAndLeavesNothing) {
   EXPECT_THROW(check_writable_directory(dir_ / "file/sub"), std::ios_base::failure);
 }
 
+// The claim of a silo --out directory (dem/run_silo.cpp): created whole if absent, refused
+// (false) and left untouched if present, no temporary file left either way.
+TEST_F(AtomicFile, CreatesExclusively) {
+  EXPECT_TRUE(create_file_exclusively(dir_ / "config.json", "first"));
+  EXPECT_FALSE(create_file_exclusively(dir_ / "config.json", "second"));
+  EXPECT_EQ(read(dir_ / "config.json"), "first");
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) entries += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(entries, 1);
+  EXPECT_THROW((void)create_file_exclusively(dir_ / "missing" / "config.json", "x"),
+               std::ios_base::failure);
+}
+
 }  // namespace
 }  // namespace anomdiff::dem
