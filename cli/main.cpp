@@ -3,10 +3,12 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/provenance.hpp"
 #include "cli/run_guarded.hpp"
 #include "cli/version.hpp"
 
 int main(int argc, char** argv) {
+  anomdiff::cli::record_command_line(argc, argv);
   CLI::App app{
       "anomdiff: verified numerics of anomalous diffusion in granular flow\n"
       "(nonlinear diffusion equation, q-Gaussian statistics, 2D silo DEM)",

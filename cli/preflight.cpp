@@ -32,6 +32,7 @@ std::string given(const CLI::App& sub, const char* name) {
 }
 
 void check_input(const char* option, const std::string& path) {
+  if (path == "-") return;  // standard input (fit FILE): nothing to check before reading it
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     throw std::ios_base::failure(std::string(option) + ": cannot read '" + path + "'",

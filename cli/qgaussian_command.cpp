@@ -11,6 +11,7 @@
 
 #include "cli/atomic_output.hpp"
 #include "cli/commands.hpp"
+#include "cli/provenance.hpp"
 #include "nlde/errors.hpp"
 #include "nlde/q_maps.hpp"
 #include "nlde/qgaussian.hpp"
@@ -86,6 +87,7 @@ void run_qgaussian(const QGaussianArgs& args) {
   std::optional<AtomicOutput> file;
   if (!args.json_path.empty()) {
     file.emplace(args.json_path);
+    out["provenance"] = provenance(kQGaussianUnits);
     std::string head = out.dump(2);  // "{\n  ...\n}": reopened to append "table"
     head.resize(head.size() - 2);
     file->stream() << head << ",\n  \"table\": [";

@@ -13,7 +13,10 @@
 
 #include "cli/atomic_output.hpp"
 #include "cli/commands.hpp"
+#include "cli/provenance.hpp"
+#include "cli/version.hpp"
 #include "dem/config_json.hpp"
+#include "dem/h5md_writer.hpp"
 #include "dem/params.hpp"
 #include "dem/run_silo.hpp"
 
@@ -29,6 +32,7 @@ struct SiloArgs {
   std::vector<double> window;  // W H [centre_y]
   std::string out, resume, json, lever_arm = "radius", floor = "rough", prepare_pile, from_pile;
   bool no_reinsert = false, no_png = false, no_dump = false;
+  bool h5md = false;  // --h5md: trajectories.h5md beside trajectories.csv, at the end
 };
 
 void apply(SiloArgs& a, const CLI::App& cmd) {
@@ -61,6 +65,7 @@ void prepare(SiloArgs& a, const CLI::App& cmd) {
   apply(a, cmd);
   nlohmann::json r = dem::prepare_pile(a.config, a.prepare_pile);
   r["pile"] = a.prepare_pile;
+  r["provenance"] = provenance(kSiloUnits);
   if (!a.json.empty()) {
     AtomicOutput out(a.json);
     out.stream() << r.dump(2) << '\n';
@@ -139,9 +144,15 @@ void run(SiloArgs& a, const CLI::App& cmd) {
   }
   const dem::RunSiloResult r = dem::run_silo(a.config, opt);
   if (!r.completed) std::exit(kInterrupted);
+  if (a.h5md) {
+    dem::write_h5md_trajectories(opt.out_dir / "trajectories.csv",
+                                 opt.out_dir / "trajectories.h5md", a.config.output.sample_dt,
+                                 kVersion);
+  }
   nlohmann::json all = r.summary;
   for (auto it = r.timing.begin(); it != r.timing.end(); ++it) all[it.key()] = it.value();
   all["out"] = opt.out_dir.string();
+  all["provenance"] = provenance(kSiloUnits);
   if (!a.json.empty()) {
     AtomicOutput out(a.json);
     out.stream() << all.dump(2) << '\n';
@@ -218,6 +229,8 @@ void add_silo_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-lammps-dump", args->no_dump, "skip trajectories.lammpstrj");
   cmd->add_flag("--no-png", args->no_png, "skip the gnuplot heat map");
+  cmd->add_flag("--h5md", args->h5md,
+                "also write trajectories.h5md (H5MD: OVITO, MDAnalysis) when the run completes");
   cmd->add_option("--floor", args->floor,
                   "rough (default: spacings 0.8-1 d, exact 3.8, 11, 16 d and any orifice) | "
                   "uniform (grains every --floor-spacing)");

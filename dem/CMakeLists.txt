@@ -23,4 +23,9 @@ anomdiff_module(dem
     memory_estimate.cpp
     velocity_field_plot.cpp
     velocity_field_average.cpp
-  DEPENDS OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+    h5md_writer.cpp
+  DEPENDS OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json PkgConfig::ANOMDIFF_HDF5
+  PACKAGES "OpenMP COMPONENTS CXX" "nlohmann_json 3.10" "pkg-config:ANOMDIFF_HDF5:hdf5"
+  PC_REQUIRES nlohmann_json hdf5
+  PC_CFLAGS -fopenmp
+  PC_LIBS -fopenmp)

@@ -18,4 +18,7 @@ anomdiff_module(nlde
     memory_estimate.cpp
     manufactured_solution.cpp
   DEPENDS Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-    SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared)
+    SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared
+  PACKAGES "SUNDIALS 6.4" "Boost 1.74"
+  PC_LIBS -lsundials_cvode -lsundials_nvecserial -lsundials_sunlinsolband
+    -lsundials_sunmatrixband)

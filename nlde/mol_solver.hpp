@@ -9,6 +9,7 @@
 // (-1), and the exception is rethrown from integrate().
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -43,6 +44,9 @@ struct SolverOptions {
   double accuracy = 0.0;
   // solve() with accuracy only: the most cells a mesh of the sequence may have.
   int max_cells = 1 << 18;
+  // solve() only: told before each mesh is solved ("mesh of 800 cells, rtol 1e-09"), for the
+  // command's progress lines; empty: nothing is said.
+  std::function<void(const std::string&)> progress;
 };
 
 // Throws InvalidParameter naming the field: rtol in (0, 0.1], atol >= 0 and finite (each entry

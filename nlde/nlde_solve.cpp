@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "nlde/barenblatt.hpp"
@@ -177,6 +178,11 @@ std::vector<double> absolute_tolerances(const Setup& s,
 
 Level run_level(Setup& s, const MeshSpec& spec, const SolverOptions& options) {
   const NldeProblem& problem = *s.problem;
+  if (options.progress) {
+    char line[96];
+    std::snprintf(line, sizeof line, "mesh of %d cells, rtol %.3g", spec.cells, options.rtol);
+    options.progress(line);
+  }
   Level level{spec, make_grid(spec), {}, {}, options.rtol, 0.0};
   level.p0 = initial_data(problem, level.grid, s.length0);
   // In xi the unknown is P = lambda p.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang in build/fuzz (its own CMake configuration: ASan +
 # UBSan + libFuzzer instrumentation) and runs each for a fixed budget from its seed corpus:
-#   trajectory readers (auto, csv, trackpy, lammps)  tests/stats/fuzz/corpus/<format>/
+#   trajectory readers (auto, csv, trackpy, lammps,  tests/stats/fuzz/corpus/<format>/
+#   xyz, gzip: the gzip decoder, then auto)
 #   checkpoint / prepared-pile reader (checkpoint)   seeds written by make_checkpoint_seed
 #   NLDE --profile reader (nlde_profile)             tests/fuzz/corpus/nlde_profile/
 # Inputs are at most 4 KiB, except auto and nlde_profile: 1 MiB + 64 KiB, so that a line of
@@ -21,7 +22,7 @@ flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fn
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DANOMDIFF_FUZZ=ON -DANOMDIFF_WERROR=OFF >/dev/null
-formats=(auto csv trackpy lammps)
+formats=(auto csv trackpy lammps xyz gzip)
 cmake --build "$build" -j 2 --target "${formats[@]/#/fuzz_trajectory_}" fuzz_checkpoint \
   fuzz_nlde_profile make_checkpoint_seed
 mkdir -p "$build/artifacts" "$build/seed-checkpoint" "$build/seed-long"

@@ -7,10 +7,13 @@ anomdiff_module(stats
     kolmogorov_smirnov.cpp
     input_error.cpp
     line_reader.cpp
+    input_source.cpp
     number_parsing.cpp
     sample_collector.cpp
     csv_reader.cpp
     lammps_reader.cpp
+    xyz_reader.cpp
+    h5md_reader.cpp
     trajectory_reader.cpp
     fft_autocorrelation.cpp
     msd.cpp
@@ -25,4 +28,10 @@ anomdiff_module(stats
     track_bootstrap.cpp
     fit_analysis.cpp
     interval_coverage.cpp
-  DEPENDS anomdiff::nlde Eigen3::Eigen Boost::headers GSL::gsl PkgConfig::FFTW3 Threads::Threads)
+  DEPENDS anomdiff::nlde Eigen3::Eigen Boost::headers GSL::gsl PkgConfig::FFTW3 Threads::Threads
+    ZLIB::ZLIB PkgConfig::ANOMDIFF_HDF5
+  PACKAGES "Eigen3 3.4 CONFIG" "Boost 1.74" "GSL" "pkg-config:FFTW3:fftw3" "Threads" "ZLIB"
+    "pkg-config:ANOMDIFF_HDF5:hdf5"
+  PC_REQUIRES eigen3 gsl fftw3 zlib hdf5
+  PC_CFLAGS -pthread
+  PC_LIBS -pthread)

@@ -128,6 +128,12 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
   if (s.bootstrap < 0) throw InvalidParameter("fit", "--bootstrap", s.bootstrap, "must be >= 0");
   if (s.local_flow_cell < 0.0)
     throw InvalidParameter("fit", "--local-flow", s.local_flow_cell, "must be >= 0");
+  auto progress = [&s](const std::string& stage) {
+    if (s.progress) s.progress(stage);
+  };
+  progress(std::to_string(tracks.tracks.size()) + " tracks, " +
+           std::to_string(tracks.sample_count()) + " samples, " + std::to_string(tracks.n_frames) +
+           " frames read");
   FitAnalysis a;
   a.source = tracks.source;
   a.tracks = static_cast<long>(tracks.tracks.size());
@@ -183,6 +189,7 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
   for (Axis axis : kAxes) {
     AxisAnalysis r;
     r.axis = axis;
+    progress(std::string("axis ") + axis_name(axis) + ": MSD and gamma");
     r.msd = compute_msd(tracks, axis, msd);
     r.mean_flow_displacement = flow;
     Eigen::MatrixXd rows;  // the per-track MSDs gamma was fitted to, resampled below
@@ -209,6 +216,10 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
       for (double v : d) ss += (v - mean) * (v - mean);
       r.displacement_sd = std::sqrt(ss / static_cast<double>(d.size() - 1));
     }
+    progress(std::string("axis ") + axis_name(axis) + ": q fit to " + std::to_string(d.size()) +
+             " displacements" +
+             (s.bootstrap > 0 ? ", then " + std::to_string(s.bootstrap) + " track resamples"
+                              : std::string()));
     QFitOptions qo;
     qo.threads = s.threads;
     r.q_fit = fit_qgaussian_ml(u, qo);
@@ -236,14 +247,33 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
   return a;
 }
 
-FitAnalysis analyse_trajectories(const std::filesystem::path& file, const FitSettings& settings) {
+namespace {
+
+template <class Input>
+FitAnalysis read_and_analyse(const FitSettings& settings, const Input& read_with) {
   ReadSummary summary;
   ReadOptions read = settings.read;
   if (read.threads == 0) read.threads = settings.threads;
-  TrackSet tracks = read_trajectories(file, read, &summary);
+  TrackSet tracks = read_with(read, &summary);
   FitAnalysis a = analyse_tracks(std::move(tracks), settings);
   a.read = summary;
   return a;
+}
+
+}  // namespace
+
+FitAnalysis analyse_trajectories(const std::filesystem::path& file, const FitSettings& settings) {
+  return read_and_analyse(settings, [&](const ReadOptions& read, ReadSummary* summary) {
+    return read_trajectories(file, read, summary);
+  });
+}
+
+FitAnalysis analyse_trajectories(std::istream& in,
+                                 const std::string& source,
+                                 const FitSettings& settings) {
+  return read_and_analyse(settings, [&](const ReadOptions& read, ReadSummary* summary) {
+    return read_trajectories(in, source, read, summary);
+  });
 }
 
 }  // namespace anomdiff::stats

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <istream>
 #include <limits>
 #include <optional>
 #include <string>
@@ -40,6 +42,8 @@ struct FitSettings {
   std::uint64_t seed = 1;
   double level = 0.95;  // of the gamma interval and of the link's verdict
   int threads = 0;
+  // Told each stage as it starts ("axis x: MSD and gamma", ...): the command's progress lines.
+  std::function<void(const std::string&)> progress;
 };
 
 // "A:B" (12 log-spaced lags from A to B) or "1,2,4,8" (frames). Throws std::invalid_argument.
@@ -89,6 +93,11 @@ struct FitAnalysis {
 };
 
 [[nodiscard]] FitAnalysis analyse_trajectories(const std::filesystem::path& file,
+                                               const FitSettings& settings);
+// The same on a stream (`source` names it in messages): the Python module's tracks, written
+// as the CSV the command would read.
+[[nodiscard]] FitAnalysis analyse_trajectories(std::istream& in,
+                                               const std::string& source,
                                                const FitSettings& settings);
 // The same on tracks already in memory (`source` names them in messages).
 [[nodiscard]] FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& settings);

@@ -25,6 +25,8 @@ struct ParseContext {
 void parse_csv(ParseContext& ctx, TrajectoryFormat format, std::string_view header);
 // `first` is the first non-empty line ("ITEM: ...").
 void parse_lammps_dump(ParseContext& ctx, std::string_view first);
+// `first` is the first non-empty line (an XYZ frame's atom count).
+void parse_xyz(ParseContext& ctx, std::string_view first);
 
 // Handles a truncated last record: a warning (its data dropped) or, with strict, an error.
 void truncated_record(ParseContext& ctx, long line, const std::string& what);

@@ -98,6 +98,10 @@ void SampleCollector::keep(Particle& p, double t, double x, double y) {
 
 void SampleCollector::add(long id, double t, double x, double y, long line) {
   ++samples_read_;
+  // --mpp: positions in the file's units (pixels) times the length per unit (microns), before
+  // the window and the jump limit, which are in the scaled units (trackpy's emsd(mpp=...)).
+  x *= options_.length_scale;
+  y *= options_.length_scale;
   if (!any_time_ || t != last_time_) {
     first_line_of_time_.try_emplace(t, line);
     last_time_ = t;

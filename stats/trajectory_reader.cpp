@@ -6,6 +6,8 @@
 
 #include "nlde/errors.hpp"
 #include "stats/format_parsers.hpp"
+#include "stats/h5md_reader.hpp"
+#include "stats/input_source.hpp"
 #include "stats/number_parsing.hpp"
 
 namespace anomdiff::stats {
@@ -15,8 +17,10 @@ TrajectoryFormat parse_format_name(std::string_view name) {
   if (name == "csv") return TrajectoryFormat::kCsv;
   if (name == "trackpy") return TrajectoryFormat::kTrackpy;
   if (name == "lammps") return TrajectoryFormat::kLammps;
+  if (name == "xyz") return TrajectoryFormat::kXyz;
+  if (name == "h5md") return TrajectoryFormat::kH5md;
   throw std::invalid_argument("--format '" + std::string(name) +
-                              "' is not one of auto, csv, trackpy, lammps");
+                              "' is not one of auto, csv, trackpy, lammps, xyz, h5md");
 }
 
 const char* format_name(TrajectoryFormat format) noexcept {
@@ -29,6 +33,10 @@ const char* format_name(TrajectoryFormat format) noexcept {
       return "trackpy";
     case TrajectoryFormat::kLammps:
       return "lammps";
+    case TrajectoryFormat::kXyz:
+      return "xyz";
+    case TrajectoryFormat::kH5md:
+      return "h5md";
   }
   return "unknown";
 }
@@ -65,6 +73,10 @@ void validate(const ReadOptions& options) {
     throw InvalidParameter("read_trajectories", "--dt", options.dt,
                            "must be in [1e-100, 1e100] (stats/number_parsing.hpp)");
   }
+  if (!(options.length_scale > 0.0) || !std::isfinite(options.length_scale)) {
+    throw InvalidParameter("read_trajectories", "--mpp", options.length_scale,
+                           "must be finite and > 0");
+  }
   if (!(options.max_jump > 0.0)) {
     throw InvalidParameter("read_trajectories", "--max-jump", options.max_jump, "must be > 0");
   }
@@ -77,6 +89,11 @@ void validate(const ReadOptions& options) {
 TrajectoryFormat detect_format(std::string_view first_line) {
   const std::string_view line = trim(first_line);
   if (line.substr(0, 5) == "ITEM:") return TrajectoryFormat::kLammps;
+  if (line.substr(0, 4) == "\x89HDF") return TrajectoryFormat::kH5md;
+  // XYZ: the first line is the number of atoms, alone
+  if (!line.empty() && line.find_first_not_of("0123456789") == std::string_view::npos) {
+    return TrajectoryFormat::kXyz;
+  }
   std::vector<std::string_view> names;
   split_fields(line, ',', names);
   auto has = [&](std::string_view n) {
@@ -145,8 +162,14 @@ TrackSet read_lines(std::istream& in,
     if (format == TrajectoryFormat::kAuto) {
       throw TrajectoryInputError(source, lines.line_number(),
                                  "cannot detect the format: the first line is neither a CSV "
-                                 "header with id,t nor with frame,particle, nor 'ITEM:'");
+                                 "header with id,t nor with frame,particle, nor 'ITEM:', nor "
+                                 "an XYZ atom count");
     }
+  }
+  if (format == TrajectoryFormat::kH5md) {
+    throw TrajectoryInputError(source, 0,
+                               "H5MD (HDF5) is read from a file, not from a stream or a "
+                               "compressed file (HDF5 needs to seek)");
   }
   s.format = format;
   detail::SampleCollector collector(source, options);
@@ -154,6 +177,8 @@ TrackSet read_lines(std::istream& in,
   detail::ParseContext ctx{lines, source, options, collector, s, pool};
   if (format == TrajectoryFormat::kLammps) {
     detail::parse_lammps_dump(ctx, first);
+  } else if (format == TrajectoryFormat::kXyz) {
+    detail::parse_xyz(ctx, first);
   } else {
     detail::parse_csv(ctx, format, first);
   }
@@ -166,9 +191,12 @@ TrackSet read_lines(std::istream& in,
 TrackSet read_trajectories(const std::filesystem::path& path,
                            const ReadOptions& options,
                            ReadSummary* summary) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::ios_base::failure("cannot open " + path.string() + " for reading");
-  return read_trajectories(in, path.string(), options, summary);
+  if (options.format == TrajectoryFormat::kH5md ||
+      (options.format == TrajectoryFormat::kAuto && is_hdf5_file(path))) {
+    return read_h5md(path, options, summary);
+  }
+  InputSource input(path);  // "-": standard input; gzip decompressed on the fly
+  return read_trajectories(input.stream(), input.name(), options, summary);
 }
 
 }  // namespace anomdiff::stats

@@ -5,7 +5,12 @@
 //   lammps   LAMMPS/LIGGGHTS text dumps (ITEM: TIMESTEP / NUMBER OF ATOMS / BOX BOUNDS, also
 //            triclinic / optional TIME / ATOMS with any column order); positions from xu yu if
 //            present, else x y (+ image flags ix iy when present), else scaled xsu ysu / xs ys
-//            converted with the box; time = TIME if present, else step * dt.
+//            converted with the box; time = TIME if present, else step * dt;
+//   xyz      extended XYZ (ASE, OVITO) and plain XYZ (stats/xyz_reader.cpp): Properties= names
+//            the columns, pos the positions, id the ids (else the row); Time= or step * dt;
+//   h5md     H5MD (HDF5): particles/<group>/position (value, step, time), read a frame at a
+//            time (stats/h5md_reader.hpp); only from a file path, not a stream.
+// A path "-" is standard input; gzip data is decompressed on the fly (stats/input_source.hpp).
 //
 // The file is streamed in blocks of lines, parsed in parallel and taken in file order; memory
 // is bounded by the kept samples (16 bytes each: x and y; see stats/sample_collector.hpp), plus
@@ -27,9 +32,9 @@
 
 namespace anomdiff::stats {
 
-enum class TrajectoryFormat { kAuto, kCsv, kTrackpy, kLammps };
+enum class TrajectoryFormat { kAuto, kCsv, kTrackpy, kLammps, kXyz, kH5md };
 
-// "auto", "csv", "trackpy", "lammps"; throws std::invalid_argument otherwise.
+// "auto", "csv", "trackpy", "lammps", "xyz", "h5md"; throws std::invalid_argument otherwise.
 [[nodiscard]] TrajectoryFormat parse_format_name(std::string_view name);
 [[nodiscard]] const char* format_name(TrajectoryFormat format) noexcept;
 
@@ -49,10 +54,14 @@ struct ReadOptions {
   double dt = 1.0;  // time per frame (trackpy) or per step (dumps without ITEM: TIME)
   std::optional<Window> window;
   double max_jump = std::numeric_limits<double>::infinity();  // split tracks at longer steps
+  // --mpp: every position is multiplied by this (microns per pixel, as trackpy's emsd takes
+  // it); the window and max_jump are in the scaled units.
+  double length_scale = 1.0;
   bool strict = false;  // a truncated last frame is an error rather than a warning
   int threads = 0;      // for parsing rows (0: all cores); the result does not depend on it
 };
-// Throws InvalidParameter for dt <= 0 or non-finite, max_jump <= 0 or NaN, an empty window.
+// Throws InvalidParameter for dt <= 0 or non-finite, length_scale <= 0 or non-finite, max_jump
+// <= 0 or NaN, an empty window.
 void validate(const ReadOptions& options);
 
 struct ReadSummary {

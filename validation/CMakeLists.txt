@@ -30,10 +30,15 @@ anomdiff_module(validation
     reference/two_disk_collision.cpp
     reference/random_packing.cpp
   DEPENDS anomdiff::nlde anomdiff::stats anomdiff::dem GSL::gsl Boost::headers
-    nlohmann_json::nlohmann_json)
+    nlohmann_json::nlohmann_json
+  PACKAGES "GSL" "Boost 1.74" "nlohmann_json 3.10"
+  PC_REQUIRES gsl nlohmann_json)
 # The campaign's MPI path (validation/campaign/campaign_mpi.cpp), when the build found MPI.
 if(ANOMDIFF_HAVE_MPI)
   set_source_files_properties(campaign/campaign_mpi.cpp PROPERTIES
     COMPILE_DEFINITIONS ANOMDIFF_HAVE_MPI)
   target_link_libraries(anomdiff_validation PRIVATE MPI::MPI_CXX)
+  # the static archive needs MPI at the consumer's link
+  set_property(GLOBAL APPEND PROPERTY ANOMDIFF_MODULE_PACKAGES_validation "MPI COMPONENTS CXX")
+  set_property(GLOBAL APPEND PROPERTY ANOMDIFF_MODULE_PC_REQUIRES_validation ompi-c)
 endif()

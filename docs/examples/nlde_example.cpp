@@ -2,11 +2,13 @@
 // Barenblatt-Pattle profile at t0 = 1 to t = 10, compared with the exact solution.
 #include <cstdio>
 
+#include "anomdiff_version.hpp"
 #include "nlde/barenblatt.hpp"
 #include "nlde/nlde_solve.hpp"
 
 int main() {
   using namespace anomdiff::nlde;
+  std::printf("anomdiff %s\n", anomdiff::kVersionString);
   NldeProblem problem;  // defaults: D = 1, mass = 1, t0 = 1, exact initial data, zero flux
   problem.nu = 2.0;     // q = 2 - nu = 0: compact support
   problem.times = {2.0, 10.0};

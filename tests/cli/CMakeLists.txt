@@ -74,3 +74,14 @@ foreach(_row IN LISTS _bad_input_rows)
       ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
   set_tests_properties(cli.bad_input.${_case} PROPERTIES LABELS unit TIMEOUT 120)
 endforeach()
+
+# The man page (cli/CMakeLists.txt, help2man): built, a roff page with the subcommands and the
+# exit codes of anomdiff.h2m.
+if(ANOMDIFF_HELP2MAN)
+  add_test(NAME cli.man_page
+    COMMAND bash -c "set -e; m=$1; grep -q '^.TH ANOMDIFF \"1\"' $m; \
+for s in nlde fit silo validate campaign sensitivity qgaussian; do grep -q \"$s\" $m; done; \
+grep -q '^.SH \"EXIT STATUS\"' $m; grep -q 'numerical failure' $m" _
+      ${PROJECT_BINARY_DIR}/cli/anomdiff.1)
+  set_tests_properties(cli.man_page PROPERTIES LABELS unit)
+endif()

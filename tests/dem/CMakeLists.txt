@@ -15,6 +15,7 @@ anomdiff_test_suite(dem
     silo_outputs_resume_test.cpp
     atomic_file_test.cpp
     memory_estimate_test.cpp
+    h5md_writer_test.cpp
   DEPENDS anomdiff::dem anomdiff::validation OpenMP::OpenMP_CXX)
 
 # Checkpoint/restart through the CLI, with kill -9 of a real process (bash + coreutils).

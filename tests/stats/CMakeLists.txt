@@ -3,6 +3,9 @@ anomdiff_test_suite(stats
     kolmogorov_smirnov_test.cpp
     line_reader_test.cpp
     trajectory_reader_test.cpp
+    input_source_test.cpp
+    xyz_reader_test.cpp
+    h5md_reader_test.cpp
     msd_test.cpp
     anomalous_exponent_test.cpp
     qgaussian_cdf_table_test.cpp
@@ -10,7 +13,7 @@ anomdiff_test_suite(stats
     q_gamma_link_test.cpp
     track_bootstrap_test.cpp
     interval_coverage_test.cpp
-  DEPENDS anomdiff::stats Boost::headers)
+  DEPENDS anomdiff::stats Boost::headers ZLIB::ZLIB)
 
 option(ANOMDIFF_FUZZ "Build the libFuzzer targets of the trajectory readers (clang only)" OFF)
 if(ANOMDIFF_FUZZ)

@@ -368,7 +368,7 @@ TEST(TrajectoryReaderErrors, UndetectableFormatAndUnknownColumn) {
 TEST(TrajectoryReaderErrors, BadOptionsAndWindowText) {
   EXPECT_THROW((void)parse_window("1:0,0:1"), std::invalid_argument);
   EXPECT_THROW((void)parse_window("0:1"), std::invalid_argument);
-  EXPECT_THROW((void)parse_format_name("xyz"), std::invalid_argument);
+  EXPECT_THROW((void)parse_format_name("pdb"), std::invalid_argument);
   ReadOptions o;
   o.dt = -1.0;
   EXPECT_THROW((void)read(kOurCsv, o), std::invalid_argument);

@@ -1,13 +1,15 @@
 // libFuzzer target for the trajectory readers: any input must either parse or raise
 // std::invalid_argument (TrajectoryInputError, InvalidParameter); a crash, a sanitizer report,
 // a hang or any other exception is a bug. ANOMDIFF_FUZZ_FORMAT picks the parser (0 auto,
-// 1 csv, 2 trackpy, 3 lammps); scripts/fuzz.sh builds one executable per parser.
+// 1 csv, 2 trackpy, 3 lammps, 4 xyz, 5 gzip: the input through the gzip decoder of
+// stats/input_source.hpp, then auto); scripts/fuzz.sh builds one executable per parser.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "stats/input_source.hpp"
 #include "stats/trajectory_reader.hpp"
 
 #ifndef ANOMDIFF_FUZZ_FORMAT
@@ -16,14 +18,20 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using anomdiff::stats::TrajectoryFormat;
-  constexpr TrajectoryFormat kFormats[] = {TrajectoryFormat::kAuto, TrajectoryFormat::kCsv,
-                                           TrajectoryFormat::kTrackpy, TrajectoryFormat::kLammps};
+  constexpr TrajectoryFormat kFormats[] = {TrajectoryFormat::kAuto,    TrajectoryFormat::kCsv,
+                                           TrajectoryFormat::kTrackpy, TrajectoryFormat::kLammps,
+                                           TrajectoryFormat::kXyz,     TrajectoryFormat::kAuto};
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   anomdiff::stats::ReadOptions options;
   options.format = kFormats[ANOMDIFF_FUZZ_FORMAT];
   options.max_jump = 5.0;  // exercise the splitting too
   try {
-    (void)anomdiff::stats::read_trajectories(in, "fuzz", options);
+    if (ANOMDIFF_FUZZ_FORMAT == 5) {
+      anomdiff::stats::InputSource source(in, "fuzz");
+      (void)anomdiff::stats::read_trajectories(source.stream(), "fuzz", options);
+    } else {
+      (void)anomdiff::stats::read_trajectories(in, "fuzz", options);
+    }
   } catch (const std::invalid_argument&) {
     // the documented answer to bad input
   }

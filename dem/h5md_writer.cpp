@@ -1,0 +1,263 @@
+#include "dem/h5md_writer.hpp"
+
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+#include <unordered_map>
+#include <vector>
+
+namespace anomdiff::dem {
+
+namespace {
+
+struct Row {
+  std::int64_t id = 0;
+  double t = 0, x = 0, y = 0;
+};
+
+// One row "id,t,x,y" of our own CSV (written by dem/silo_outputs.cpp with %.17g).
+bool parse_row(std::string_view line, Row& row) {
+  double v[4];
+  const char* p = line.data();
+  const char* end = line.data() + line.size();
+  for (int i = 0; i < 4; ++i) {
+    const auto [next, ec] = std::from_chars(p, end, v[i]);
+    if (ec != std::errc() || (i < 3 && (next == end || *next != ','))) return false;
+    p = next + (i < 3 ? 1 : 0);
+  }
+  if (p != end) return false;
+  row = {static_cast<std::int64_t>(v[0]), v[1], v[2], v[3]};
+  return static_cast<double>(row.id) == v[0];
+}
+
+// Calls f(row, line number) for every data row.
+template <class F>
+void for_each_row(const std::filesystem::path& csv, F&& f) {
+  std::ifstream in(csv);
+  if (!in) throw std::ios_base::failure("--h5md: cannot read " + csv.string());
+  std::string line;
+  long number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (number == 1) {
+      if (line != "id,t,x,y") {
+        throw std::invalid_argument(csv.string() + ":1: expected the header id,t,x,y");
+      }
+      continue;
+    }
+    Row row;
+    if (!parse_row(line, row)) {
+      throw std::invalid_argument(csv.string() + ":" + std::to_string(number) +
+                                  ": not a row id,t,x,y");
+    }
+    f(row, number);
+  }
+  if (in.bad()) throw std::ios_base::failure("--h5md: reading " + csv.string() + " failed");
+}
+
+class Hid {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Hid(hid_t id, Closer close, const std::string& what) : id_(id), close_(close) {
+    if (id_ < 0) throw std::ios_base::failure("--h5md: HDF5 cannot create " + what);
+  }
+  Hid(const Hid&) = delete;
+  Hid& operator=(const Hid&) = delete;
+  ~Hid() { close_(id_); }
+  operator hid_t() const noexcept { return id_; }  // NOLINT: used as the HDF5 handle it is
+
+ private:
+  hid_t id_;
+  Closer close_;
+};
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::ios_base::failure("--h5md: HDF5 failed to write " + what);
+}
+
+void string_attribute(hid_t where, const char* name, const std::string& value) {
+  Hid type(H5Tcopy(H5T_C_S1), H5Tclose, "a string type");
+  check(H5Tset_size(type, value.size() + 1), name);
+  Hid space(H5Screate(H5S_SCALAR), H5Sclose, name);
+  Hid attribute(H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+  check(H5Awrite(attribute, type, value.c_str()), name);
+}
+
+void string_array_attribute(hid_t where, const char* name, const std::vector<std::string>& v) {
+  std::size_t size = 0;
+  for (const auto& s : v) size = std::max(size, s.size() + 1);
+  std::vector<char> data(size * v.size(), '\0');
+  for (std::size_t i = 0; i < v.size(); ++i) std::copy(v[i].begin(), v[i].end(), &data[i * size]);
+  Hid type(H5Tcopy(H5T_C_S1), H5Tclose, "a string type");
+  check(H5Tset_size(type, size), name);
+  const hsize_t n = v.size();
+  Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose, name);
+  Hid attribute(H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+  check(H5Awrite(attribute, type, data.data()), name);
+}
+
+template <class T>
+void numeric_attribute(hid_t where, const char* name, hid_t type, const std::vector<T>& v) {
+  const hsize_t n = v.size();
+  Hid space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose, name);
+  Hid attribute(H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+  check(H5Awrite(attribute, type, v.data()), name);
+}
+
+hid_t group(hid_t where, const char* name) {
+  return H5Gcreate2(where, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+}
+
+// A [frames][rest...] dataset, chunked one frame at a time and deflated, with a fill value.
+hid_t frame_dataset(
+    hid_t where, const char* name, hid_t type, std::vector<hsize_t> dims, const void* fill) {
+  Hid space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, name);
+  Hid properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, name);
+  std::vector<hsize_t> chunk = dims;
+  chunk[0] = 1;
+  if (dims[0] > 0 && dims[1] > 0) {
+    check(H5Pset_chunk(properties, static_cast<int>(chunk.size()), chunk.data()), name);
+    check(H5Pset_deflate(properties, 4), name);
+  }
+  check(H5Pset_fill_value(properties, type, fill), name);
+  return H5Dcreate2(where, name, type, space, H5P_DEFAULT, properties, H5P_DEFAULT);
+}
+
+void write_frame(
+    hid_t dataset, hsize_t frame, const std::vector<hsize_t>& dims, hid_t type, const void* data) {
+  Hid file_space(H5Dget_space(dataset), H5Sclose, "a frame");
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = frame;
+  count[0] = 1;
+  check(
+      H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+      "a frame");
+  Hid memory(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose,
+             "a frame");
+  check(H5Dwrite(dataset, type, memory, file_space, H5P_DEFAULT, data), "a frame");
+}
+
+void write_vector(
+    hid_t where, const char* name, hid_t type, const void* data, hsize_t n, const char* unit) {
+  Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose, name);
+  Hid dataset(H5Dcreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+              name);
+  if (n > 0) check(H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+  if (unit) string_attribute(dataset, "unit", unit);
+}
+
+}  // namespace
+
+H5mdWriteSummary write_h5md_trajectories(const std::filesystem::path& csv,
+                                         const std::filesystem::path& h5md,
+                                         double sample_dt,
+                                         const std::string& creator_version) {
+  // Pass 1: the grains (one slot each, in id order) and the frame times (rows are time-major).
+  std::vector<std::int64_t> ids;
+  std::vector<double> times;
+  H5mdWriteSummary summary;
+  for_each_row(csv, [&](const Row& row, long number) {
+    if (times.empty() || row.t != times.back()) {
+      if (!times.empty() && row.t < times.back()) {
+        throw std::invalid_argument(csv.string() + ":" + std::to_string(number) +
+                                    ": time goes backwards (rows must be time-major)");
+      }
+      times.push_back(row.t);
+    }
+    ids.push_back(row.id);
+    ++summary.samples;
+  });
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::unordered_map<std::int64_t, std::size_t> slot;
+  for (std::size_t i = 0; i < ids.size(); ++i) slot.emplace(ids[i], i);
+  const hsize_t frames = times.size(), slots = ids.size();
+  summary.frames = static_cast<long>(frames);
+  summary.slots = static_cast<long>(slots);
+
+  const std::filesystem::path temporary = h5md.string() + ".tmp." + std::to_string(::getpid());
+  struct Remove {
+    const std::filesystem::path& p;
+    bool keep = false;
+    ~Remove() {
+      std::error_code ignored;
+      if (!keep) std::filesystem::remove(p, ignored);
+    }
+  } cleanup{temporary};
+  {
+    Hid file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+             temporary.string());
+    {
+      Hid meta(group(file, "h5md"), H5Gclose, "/h5md");
+      numeric_attribute(meta, "version", H5T_NATIVE_INT, std::vector<int>{1, 1});
+      Hid author(group(meta, "author"), H5Gclose, "/h5md/author");
+      string_attribute(author, "name", "anomdiff silo");
+      Hid creator(group(meta, "creator"), H5Gclose, "/h5md/creator");
+      string_attribute(creator, "name", "anomdiff");
+      string_attribute(creator, "version", creator_version);
+    }
+    Hid particles(group(file, "particles"), H5Gclose, "/particles");
+    Hid all(group(particles, "all"), H5Gclose, "/particles/all");
+    {
+      Hid box(group(all, "box"), H5Gclose, "box");
+      numeric_attribute(box, "dimension", H5T_NATIVE_INT, std::vector<int>{2});
+      string_array_attribute(box, "boundary", {"none", "none"});
+    }
+    Hid position(group(all, "position"), H5Gclose, "position");
+    Hid id(group(all, "id"), H5Gclose, "id");
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::int64_t absent = -1;
+    Hid value(frame_dataset(position, "value", H5T_NATIVE_DOUBLE, {frames, slots, 2}, &nan),
+              H5Dclose, "position/value");
+    string_attribute(value, "unit", "d");
+    Hid id_value(frame_dataset(id, "value", H5T_NATIVE_INT64, {frames, slots}, &absent), H5Dclose,
+                 "id/value");
+    std::vector<std::int64_t> steps(frames);
+    for (hsize_t k = 0; k < frames; ++k) {
+      steps[k] = static_cast<std::int64_t>(std::llround(times[k] / sample_dt));
+    }
+    write_vector(position, "step", H5T_NATIVE_INT64, steps.data(), frames, nullptr);
+    write_vector(position, "time", H5T_NATIVE_DOUBLE, times.data(), frames, "tau");
+    check(H5Lcreate_hard(position, "step", id, "step", H5P_DEFAULT, H5P_DEFAULT), "id/step");
+    check(H5Lcreate_hard(position, "time", id, "time", H5P_DEFAULT, H5P_DEFAULT), "id/time");
+
+    // Pass 2: a frame at a time.
+    std::vector<double> xy(slots * 2, nan);
+    std::vector<std::int64_t> frame_ids(slots, absent);
+    hsize_t frame = 0;
+    bool any = false;
+    auto flush = [&] {
+      write_frame(value, frame, {frames, slots, 2}, H5T_NATIVE_DOUBLE, xy.data());
+      write_frame(id_value, frame, {frames, slots}, H5T_NATIVE_INT64, frame_ids.data());
+      std::fill(xy.begin(), xy.end(), nan);
+      std::fill(frame_ids.begin(), frame_ids.end(), absent);
+    };
+    for_each_row(csv, [&](const Row& row, long) {
+      if (any && row.t != times[frame]) {
+        flush();
+        ++frame;
+      }
+      any = true;
+      const std::size_t s = slot.at(row.id);
+      xy[2 * s] = row.x;
+      xy[2 * s + 1] = row.y;
+      frame_ids[s] = row.id;
+    });
+    if (any) flush();
+    check(H5Fflush(file, H5F_SCOPE_GLOBAL), temporary.string());
+  }
+  std::filesystem::rename(temporary, h5md);
+  cleanup.keep = true;
+  return summary;
+}
+
+}  // namespace anomdiff::dem
