@@ -9,6 +9,7 @@
 
 #include "stats/input_error.hpp"
 #include "stats/input_source.hpp"
+#include "stats/number_parsing.hpp"
 #include "stats/sample_collector.hpp"
 
 namespace anomdiff::stats {
@@ -123,6 +124,12 @@ class H5mdReader {
               frame_source(frame_number), 0,
               "particle " + std::to_string(particle) + ": the position is infinite");
         }
+        // The text readers' bound (stats/number_parsing.hpp): squares and sums stay finite.
+        if (std::abs(x) > kMaxInputMagnitude || std::abs(y) > kMaxInputMagnitude) {
+          throw TrajectoryInputError(
+              frame_source(frame_number), 0,
+              "particle " + std::to_string(particle) + ": a coordinate beyond 1e100 in magnitude");
+        }
         // The collector's messages name a line: for H5MD it is the frame (1-based).
         collector.add(static_cast<long>(particle), times[k], x, y, frame_number);
       }
@@ -193,9 +200,10 @@ class H5mdReader {
       }
       for (hsize_t k = 0; k < frames; ++k) {
         values[k] *= scale;
-        if (!std::isfinite(values[k])) {
-          throw TrajectoryInputError(frame_source(static_cast<long>(k) + 1), 0,
-                                     std::string("the ") + name + " is not finite");
+        if (!std::isfinite(values[k]) || std::abs(values[k]) > kMaxInputMagnitude) {
+          throw TrajectoryInputError(
+              frame_source(static_cast<long>(k) + 1), 0,
+              std::string("the ") + name + " is not finite or beyond 1e100 in magnitude");
         }
       }
       return values;

@@ -146,6 +146,9 @@ TEST_F(H5mdReaderTest, LayoutErrorsNameTheFileAndValueErrorsTheFrame) {
   l.position[6] = std::numeric_limits<double>::infinity();
   EXPECT_EQ(error_of(l), f + ":frame 2: particle 1: the position is infinite");
   l = three_frames();
+  l.position[10] = -1e101;
+  EXPECT_EQ(error_of(l), f + ":frame 2: particle 2: a coordinate beyond 1e100 in magnitude");
+  l = three_frames();
   l.time[2] = 0.25;  // the collector's duplicate (id, t), located at the frame
   EXPECT_NE(error_of(l).find(f + ":3: duplicated (id, t) = (1, 0.25)"), std::string::npos);
   std::ofstream(file_, std::ios::binary) << "\x89HDF\r\n\x1a\nnot really";
