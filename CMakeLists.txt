@@ -76,7 +76,11 @@ if(ANOMDIFF_BUILD_CLI)
   find_package(CLI11 REQUIRED)
 endif()
 set(ANOMDIFF_HAVE_PYTHON OFF)
-if(ANOMDIFF_BUILD_CLI AND NOT ANOMDIFF_PYTHON STREQUAL "OFF")
+if(ANOMDIFF_SANITIZE AND ANOMDIFF_PYTHON STREQUAL "AUTO")
+  # An ASan-instrumented extension cannot be loaded by an uninstrumented python3 (the ASan
+  # runtime must come first): the sanitizer build checks the C++ only.
+  message(STATUS "anomdiff: ANOMDIFF_SANITIZE: no Python module (python3 is not instrumented)")
+elseif(ANOMDIFF_BUILD_CLI AND NOT ANOMDIFF_PYTHON STREQUAL "OFF")
   # /usr/bin/python3, the interpreter the project's Python runs on (docs/python.md)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the module and its tests")
   set(PYBIND11_FINDPYTHON ON)

@@ -3,7 +3,8 @@
 add_test(NAME package.find_package
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/find_package_test.sh ${PROJECT_BINARY_DIR}
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/find_package ${PROJECT_VERSION}
-    "$<$<BOOL:${ANOMDIFF_HAVE_PYTHON}>:${ANOMDIFF_PYTHON_INSTALL_DIR}>")
+    "$<$<BOOL:${ANOMDIFF_HAVE_PYTHON}>:${ANOMDIFF_PYTHON_INSTALL_DIR}>"
+    "$<$<BOOL:${ANOMDIFF_SANITIZE}>:-fsanitize=address,undefined>")
 add_test(NAME package.add_subdirectory_nlde_only
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/add_subdirectory_test.sh ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory)

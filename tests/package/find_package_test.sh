@@ -8,9 +8,11 @@
 # Each program must exit 0 (its L1 error is below 1e-4) and print the installed version.
 # With PYTHON_SITE (the build had the Python module), the installed package must import from
 # PREFIX/PYTHON_SITE, not from the build tree, and compute.
-#   find_package_test.sh BUILD_DIR SOURCE_DIR SCRATCH_DIR VERSION [PYTHON_SITE]
+# LINK_FLAGS: what a consumer must add to link this build's archives (the sanitizer build's
+# -fsanitize=..., which anomdiff's targets do not carry to consumers).
+#   find_package_test.sh BUILD_DIR SOURCE_DIR SCRATCH_DIR VERSION [PYTHON_SITE] [LINK_FLAGS]
 set -euo pipefail
-build=$1 src=$2 scratch=$3 version=$4 site=${5:-}
+build=$1 src=$2 scratch=$3 version=$4 site=${5:-} link_flags=${6:-}
 rm -rf "$scratch" && mkdir -p "$scratch"
 prefix=$scratch/prefix
 cmake --install "$build" --prefix "$prefix" >"$scratch/install.log"
@@ -33,7 +35,8 @@ check_run() {  # check_run PROGRAM
 }
 
 cmake -S "$src/docs/examples/consumer" -B "$scratch/consumer" -DCMAKE_PREFIX_PATH="$prefix" \
-  -DCMAKE_CXX_STANDARD=17 -DCMAKE_BUILD_TYPE=Release >"$scratch/consumer.log" 2>&1 || {
+  -DCMAKE_CXX_STANDARD=17 -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXE_LINKER_FLAGS="$link_flags" \
+  >"$scratch/consumer.log" 2>&1 || {
   cat "$scratch/consumer.log" >&2
   exit 1
 }
@@ -54,7 +57,7 @@ PKG_CONFIG_PATH=$(dirname "$(find "$prefix" -name anomdiff-nlde.pc)")
 [[ $(pkg-config --modversion anomdiff-nlde) == "$version" ]] || { echo "pc version" >&2; exit 1; }
 # shellcheck disable=SC2046  # the flags are words
 g++ -O1 "$src/docs/examples/nlde_example.cpp" -o "$scratch/nlde_example_pc" \
-  $(pkg-config --cflags --libs anomdiff-nlde)
+  $(pkg-config --cflags --libs anomdiff-nlde) $link_flags
 check_run "$scratch/nlde_example_pc"
 
 if [[ -n $site ]]; then
