@@ -10,6 +10,6 @@ target_link_libraries(make_checkpoint_seed PRIVATE anomdiff::dem)
 
 add_executable(fuzz_nlde_profile nlde_profile_fuzzer.cpp ${PROJECT_SOURCE_DIR}/cli/atomic_output.cpp)
 target_include_directories(fuzz_nlde_profile PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fuzz_nlde_profile PRIVATE anomdiff::nlde anomdiff::dem CLI11::CLI11
+target_link_libraries(fuzz_nlde_profile PRIVATE anomdiff::nlde anomdiff::stats anomdiff::dem CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_link_options(fuzz_nlde_profile PRIVATE -fsanitize=fuzzer)

@@ -1,7 +1,7 @@
 // libFuzzer target for the NLDE --profile reader (the two-column "x p" file of `anomdiff nlde
 // --profile`): any bytes must either give a profile that nlde accepts or raise
 // std::invalid_argument (exit 2, naming the file and line); a crash, a sanitizer report, a
-// hang or any other exception is a bug. The reader is file-local to cli/nlde_command.cpp, so
+// hang or any other exception is a bug. The reader is file-local to cli/nlde_report.cpp, so
 // that file is compiled into this target; the input goes through a real file as in the CLI.
 // Inputs up to 1 MiB (scripts/fuzz.sh): long lines and tokens are exercised.
 #include <unistd.h>
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/nlde_command.cpp"  // NOLINT: the reader is in its anonymous namespace
+#include "cli/nlde_report.cpp"  // NOLINT: the reader is in its anonymous namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/anomdiff_fuzz_profile_" + std::to_string(::getpid());
