@@ -1,7 +1,9 @@
 // Our CSV (id,t,x,y[,z]) and trackpy's CSV (frame, particle, x, y, other columns ignored).
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <exception>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -256,36 +258,82 @@ void parse_fast(const CsvColumns& c, bool ours, double dt, std::string_view line
   row.kind = FastRow::kOk;
 }
 
+// A batch's rows as the fast path parsed them, with the line number of the first.
+struct ParsedBatch {
+  std::vector<FastRow> rows;
+  long first_line = 0;
+};
+
+// Gives the collector a batch whose every row the fast path accepted (or skipped).
+void ingest(ParseContext& ctx, const ParsedBatch& b) {
+  for (std::size_t i = 0; i < b.rows.size(); ++i) {
+    const FastRow& r = b.rows[i];
+    if (r.kind == FastRow::kOk)
+      ctx.collector.add(r.id, r.t, r.x, r.y, b.first_line + static_cast<long>(i));
+  }
+}
+
 }  // namespace
 
 void parse_csv(ParseContext& ctx, TrajectoryFormat format, std::string_view header) {
   const CsvColumns c = parse_header(ctx, format, header);
   const bool ours = format == TrajectoryFormat::kCsv;
   // Rows are parsed in batches, in parallel, into FastRow; the collector then takes them in
-  // file order, so that every check and message is the same as for one row at a time.
+  // file order, so that every check and message is the same as for one row at a time. A batch
+  // that the fast path took whole is handed to the collector while the next one is parsed (its
+  // rows no longer need their text, which the next read may move); any other batch is finished,
+  // row by row with the checked path where needed, before the next is read. A read error of the
+  // next batch waits until the pending one is in, so errors come in file order.
   constexpr std::size_t kBatch = std::size_t{1} << 14;
   WorkerPool& pool = ctx.pool;
-  const std::size_t parts = static_cast<std::size_t>(pool.threads());
+  const std::size_t parts = 2 * static_cast<std::size_t>(pool.threads());
   std::vector<std::string_view> fields;  // of a row the checked path reads
   std::vector<std::string_view> batch;
-  std::vector<FastRow> rows;
+  ParsedBatch current, pending;
+  bool have_pending = false;
   for (;;) {
     batch.clear();
-    if (!ctx.lines.next_batch(kBatch, batch)) break;
+    std::exception_ptr read_error;
+    bool more = false;
+    try {
+      more = ctx.lines.next_batch(kBatch, batch);
+    } catch (...) {
+      read_error = std::current_exception();
+    }
+    if (read_error || !more) {
+      if (have_pending) ingest(ctx, pending);
+      if (read_error) std::rethrow_exception(read_error);
+      return;
+    }
     const long last = ctx.lines.line_number();
-    const long first = last - static_cast<long>(batch.size()) + 1;
+    current.first_line = last - static_cast<long>(batch.size()) + 1;
     const bool cut = ctx.lines.last_line_unterminated();
-    rows.resize(batch.size());
+    current.rows.resize(batch.size());
     const std::size_t used = batch.size() < 1024 ? 1 : parts;
-    pool.run(used, [&](std::size_t part) {
+    const std::size_t extra = have_pending ? 1 : 0;  // task 0 ingests the pending batch
+    pool.run(used + extra, [&](std::size_t task) {
+      if (task < extra) {
+        ingest(ctx, pending);
+        return;
+      }
+      const std::size_t part = task - extra;
       const std::size_t begin = batch.size() * part / used, end = batch.size() * (part + 1) / used;
       for (std::size_t i = begin; i < end; ++i) {
-        parse_fast(c, ours, ctx.options.dt, batch[i], rows[i]);
+        parse_fast(c, ours, ctx.options.dt, batch[i], current.rows[i]);
       }
     });
+    have_pending = false;
+    const bool whole =
+        !cut && std::none_of(current.rows.begin(), current.rows.end(),
+                             [](const FastRow& r) { return r.kind == FastRow::kCheck; });
+    if (whole) {
+      std::swap(current, pending);
+      have_pending = true;
+      continue;
+    }
     for (std::size_t i = 0; i < batch.size(); ++i) {
-      const FastRow& r = rows[i];
-      const long n = first + static_cast<long>(i);
+      const FastRow& r = current.rows[i];
+      const long n = current.first_line + static_cast<long>(i);
       const bool cut_here = cut && i + 1 == batch.size();
       if (r.kind == FastRow::kSkip) continue;
       if (r.kind == FastRow::kOk && !cut_here) {

@@ -281,6 +281,25 @@ TEST(TrajectoryReaderErrors, TruncatedLastFrameIsDroppedWithAWarningOrRefusedWhe
             "test.dat:6: wrong column count: 3 fields, the header has 4 (--strict)");
 }
 
+// The CSV reader hands a batch the fast path took whole to the collector while it reads and
+// parses the next (16384 lines); an error in the earlier batch must still win over a later
+// line's read error, as in a row-by-row read.
+TEST(TrajectoryReaderErrors, AnEarlierBatchsErrorComesBeforeALaterLinesReadError) {
+  std::string text = "id,t,x,y\n";
+  for (int i = 0; i < 20000; ++i)
+    text += std::to_string(i % 2 + 1) + "," + std::to_string(i / 2) + ",0.5,0.25\n";
+  text += "1,0,0.5,0.25\n";                  // line 20002 repeats line 2's (id, t)
+  text += std::string(2 << 20, '7') + "\n";  // a line over the 1 MiB bound, in the next batch
+  text += "2,9999999,0,0\n";
+  EXPECT_EQ(error_of(text),
+            "test.dat:20002: time decreases for id 1: t = 0 after t = 9999 at line 20000");
+  // And with the duplicate in the first batch and the long line in the second.
+  std::string early = "id,t,x,y\n1,0,0,0\n1,0,1,1\n";
+  for (int i = 0; i < 20000; ++i) early += "2," + std::to_string(i) + ",0,0\n";
+  early += std::string(2 << 20, '7') + "\n";
+  EXPECT_EQ(error_of(early), "test.dat:3: duplicated (id, t) = (1, 0), first seen at line 2");
+}
+
 TEST(TrajectoryReaderErrors, DuplicatedIdAndTime) {
   EXPECT_EQ(error_of("id,t,x,y\n1,0,0,0\n1,0,1,1\n"),
             "test.dat:3: duplicated (id, t) = (1, 0), first seen at line 2");
