@@ -58,6 +58,27 @@ void write_all(int fd, std::string_view content, const std::filesystem::path& p)
   }
 }
 
+// Writes `content` to a new file `tmp` and flushes it to disk; on any failure removes it and
+// throws naming it.
+void write_synced_file(const std::filesystem::path& tmp, std::string_view content) {
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail(tmp, "cannot create");
+  try {
+    write_all(fd, content, tmp);
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  const bool synced = ::fsync(fd) == 0;
+  const int sync_error = errno;
+  if (::close(fd) != 0 || !synced) {
+    const int error = synced ? errno : sync_error;
+    ::unlink(tmp.c_str());
+    fail(tmp, "cannot flush", error);
+  }
+}
+
 }  // namespace
 
 OutputTarget resolve_output(const std::filesystem::path& path) {
@@ -120,22 +141,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     return;
   }
   const std::filesystem::path tmp = target.path.string() + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail(tmp, "cannot create");
-  try {
-    write_all(fd, content, tmp);
-  } catch (...) {
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    throw;
-  }
-  const bool synced = ::fsync(fd) == 0;
-  const int sync_error = errno;
-  if (::close(fd) != 0 || !synced) {
-    const int error = synced ? errno : sync_error;
-    ::unlink(tmp.c_str());
-    fail(tmp, "cannot flush", error);
-  }
+  write_synced_file(tmp, content);
   if (std::rename(tmp.c_str(), target.path.c_str()) != 0) {
     const int error = errno;
     ::unlink(tmp.c_str());
@@ -145,22 +151,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 
 bool create_file_exclusively(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail(tmp, "cannot create");
-  try {
-    write_all(fd, content, tmp);
-  } catch (...) {
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    throw;
-  }
-  const bool synced = ::fsync(fd) == 0;
-  const int sync_error = errno;
-  if (::close(fd) != 0 || !synced) {
-    const int error = synced ? errno : sync_error;
-    ::unlink(tmp.c_str());
-    fail(tmp, "cannot flush", error);
-  }
+  write_synced_file(tmp, content);
   const bool linked = ::link(tmp.c_str(), path.c_str()) == 0;
   const int error = errno;
   ::unlink(tmp.c_str());
