@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "dem/checkpoint.hpp"
+#include "dem/config_json.hpp"
 #include "dem/flow_intermittency.hpp"
 #include "dem/free_surface.hpp"
 #include "dem/neighbor_list.hpp"
@@ -129,8 +130,8 @@ void ensure_pile(const Options& o, int seed, bool wait = false) {
   const StepLock lock(pile.string() + ".lock", wait);
   if (!lock || fs::exists(pile)) return;
   const auto t0 = Clock::now();
-  const nlohmann::json r = dem::prepare_pile(make_config(o, seed, o.orifices.front()), pile);
-  std::ofstream(seed_dir(o, seed) / "anomdiff_pile.json") << r.dump(2) << '\n';
+  const dem::PileSummary r = dem::prepare_pile(make_config(o, seed, o.orifices.front()), pile);
+  std::ofstream(seed_dir(o, seed) / "anomdiff_pile.json") << dem::to_json(r).dump(2) << '\n';
   log_time(o, "anomdiff pile seed " + std::to_string(seed), seconds_since(t0));
 }
 

@@ -18,6 +18,7 @@
 #include "dem/config_json.hpp"
 #include "dem/h5md_writer.hpp"
 #include "dem/params.hpp"
+#include "dem/pile.hpp"
 #include "dem/run_silo.hpp"
 
 namespace anomdiff::cli {
@@ -63,7 +64,8 @@ void prepare(SiloArgs& a, const CLI::App& cmd) {
     }
   }
   apply(a, cmd);
-  nlohmann::json r = dem::prepare_pile(a.config, a.prepare_pile);
+  const dem::PileSummary pile = dem::prepare_pile(a.config, a.prepare_pile);
+  nlohmann::json r = dem::to_json(pile);
   r["pile"] = a.prepare_pile;
   r["provenance"] = provenance(kSiloUnits);
   if (!a.json.empty()) {
@@ -74,7 +76,7 @@ void prepare(SiloArgs& a, const CLI::App& cmd) {
   if (!a.config.output.quiet) {
     std::printf("silo: pile %s: %d grains, seed %s, prepared for %.2f tau, settled %s\n",
                 a.prepare_pile.c_str(), a.config.silo.grains, r["seed"].dump().c_str(),
-                r["preparation_time"].get<double>(), r["settled"].get<bool>() ? "yes" : "no");
+                pile.preparation_time, pile.settled ? "yes" : "no");
   }
 }
 
@@ -149,8 +151,9 @@ void run(SiloArgs& a, const CLI::App& cmd) {
                                  opt.out_dir / "trajectories.h5md", a.config.output.sample_dt,
                                  kVersion);
   }
-  nlohmann::json all = r.summary;
-  for (auto it = r.timing.begin(); it != r.timing.end(); ++it) all[it.key()] = it.value();
+  nlohmann::json all = dem::to_json(r.summary);
+  const nlohmann::json timing = dem::to_json(r.timing);
+  for (auto it = timing.begin(); it != timing.end(); ++it) all[it.key()] = it.value();
   all["out"] = opt.out_dir.string();
   all["provenance"] = provenance(kSiloUnits);
   if (!a.json.empty()) {
@@ -159,23 +162,20 @@ void run(SiloArgs& a, const CLI::App& cmd) {
     out.commit();
   }
   if (!a.config.output.quiet) {
+    const dem::SiloSummary& s = r.summary;
     char rate[96] = "undefined (no grain left in the flow-rate window)";
-    if (all["flow_rate"].is_number()) {
-      std::snprintf(rate, sizeof rate, "%.4f +- %.4f grains/tau", all["flow_rate"].get<double>(),
-                    all["flow_rate_err"].get<double>());
+    if (s.flow) {
+      std::snprintf(rate, sizeof rate, "%.4f +- %.4f grains/tau", s.flow->rate, s.flow->error);
     }
-    const nlohmann::json& pile = all["pile"];
     std::printf(
-        "silo: orifice %.4g d, %d grains, %.4g tau: discharged %s, flow rate %s, fill height "
+        "silo: orifice %.4g d, %d grains, %.4g tau: discharged %ld, flow rate %s, fill height "
         "%.2f d (max change %.1f %%), airborne <= %ld, %.3g particle-steps/s\n",
-        a.config.silo.orifice, a.config.silo.grains, a.config.protocol.discharge_time,
-        all["discharged"].dump().c_str(), rate, pile["fill_height_at_opening"].get<double>(),
-        100.0 * pile["fill_height_max_relative_change"].get<double>(),
-        pile["airborne_max"].get<long>(), all["particle_steps_per_second"].get<double>());
-    if (!all["flow_rate"].is_number()) {
+        a.config.silo.orifice, a.config.silo.grains, a.config.protocol.discharge_time, s.discharged,
+        rate, s.pile.fill_height_at_opening, 100.0 * s.pile.fill_height_max_relative_change,
+        s.pile.airborne_max, r.timing.particle_steps_per_second);
+    if (!s.flow) {
       std::fprintf(stderr, "silo: warning: no grain left in [%g, %g] tau: flow rate undefined\n",
-                   all["flow_rate_window"][0].get<double>(),
-                   all["flow_rate_window"][1].get<double>());
+                   s.flow_window.t0, s.flow_window.t1);
     }
   }
 }

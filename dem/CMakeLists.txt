@@ -18,6 +18,9 @@ anomdiff_module(dem
     silo_outputs.cpp
     checkpoint.cpp
     run_silo.cpp
+    run_start.cpp
+    silo_summary.cpp
+    summary_json.cpp
     flow_intermittency.cpp
     pile.cpp
     memory_estimate.cpp

@@ -10,28 +10,11 @@
 
 #include "dem/atomic_file.hpp"
 #include "dem/config_json.hpp"
-#include "dem/floor.hpp"
 #include "dem/memory_estimate.hpp"
-#include "dem/run_silo.hpp"
 #include "dem/silo_outputs.hpp"
 #include "dem/simulation.hpp"
 
 namespace anomdiff::dem {
-
-nlohmann::json preparation_settings(const SiloConfig& config) {
-  nlohmann::json j = to_json(config);
-  j["silo"].erase("orifice");
-  // The closed floor is the same for every shared orifice; any other orifice has its own
-  // (dem/floor.hpp), and a pile prepared on it belongs to that orifice only.
-  j["silo"]["closed_floor"] = floor_owner(config.silo);
-  j["protocol"].erase("discharge_time");
-  j["protocol"].erase("reinsert");
-  j["protocol"].erase("reinsert_gap");
-  j["protocol"].erase("exit_depth");
-  j["output"] = {{"energy_dt", config.output.energy_dt}};
-  j.erase("units");
-  return j;
-}
 
 Checkpoint read_pile(const std::filesystem::path& pile, const SiloConfig& config) {
   std::optional<Checkpoint> ck = read_checkpoint_file(pile);
@@ -68,7 +51,7 @@ Checkpoint read_pile(const std::filesystem::path& pile, const SiloConfig& config
   return *std::move(ck);
 }
 
-nlohmann::json prepare_pile(const SiloConfig& config, const std::filesystem::path& pile) {
+PileSummary prepare_pile(const SiloConfig& config, const std::filesystem::path& pile) {
   validate(config);
   check_memory(config);  // before the simulation allocates anything
   if (!config.protocol.open_outlet) {
@@ -103,16 +86,15 @@ nlohmann::json prepare_pile(const SiloConfig& config, const std::filesystem::pat
   ck.simulation = sim.state();
   write_file_atomically(pile, serialize(ck));
   const double n = static_cast<double>(sim.system().particles.size());
-  nlohmann::json r;
-  r["preparation_time"] = sim.time();
-  r["settled"] = sim.settled();
-  r["ke_per_grain_at_opening"] = sim.system().kinetic_energy() / n;
-  r["grains"] = config.silo.grains;
-  r["seed"] = config.protocol.seed;
-  r["width"] = config.silo.width;
-  r["steps"] = sim.steps();
-  r["wall_seconds"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  PileSummary r;
+  r.preparation_time = sim.time();
+  r.settled = sim.settled();
+  r.ke_per_grain_at_opening = sim.system().kinetic_energy() / n;
+  r.grains = config.silo.grains;
+  r.seed = config.protocol.seed;
+  r.width = config.silo.width;
+  r.steps = sim.steps();
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 

@@ -23,7 +23,7 @@ strip_timing() {
   /usr/bin/python3 - "$1" <<'EOF'
 import json, re, sys
 path = sys.argv[1]
-clock = re.compile(r"wall|seconds|particle_steps_per_second|cpu_time|elapsed")
+clock = re.compile(r"wall|seconds|particle_steps_per_second|cpu_time|elapsed|^commit$")
 def strip(v):
     if isinstance(v, dict):
         return {k: strip(x) for k, x in v.items() if not clock.search(k)}

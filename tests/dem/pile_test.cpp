@@ -17,7 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "dem/config_json.hpp"
 #include "dem/flow_intermittency.hpp"
+#include "dem/pile.hpp"
 #include "dem/run_silo.hpp"
 
 namespace anomdiff::dem {
@@ -67,9 +69,9 @@ const char* const kFiles[] = {
 
 TEST_F(PileTest, RunsFromOnePileEqualDirectRunsForTwoOrifices) {
   const fs::path pile = dir_ / "seed7.pile";
-  const nlohmann::json info = prepare_pile(small_silo(3.8), pile);  // prepared "for" D = 3.8
-  std::printf("pile: %s\n", info.dump().c_str());
-  ASSERT_TRUE(info.at("settled").get<bool>()) << "the settled path should be exercised";
+  const PileSummary info = prepare_pile(small_silo(3.8), pile);  // prepared "for" D = 3.8
+  std::printf("pile: %s\n", to_json(info).dump().c_str());
+  ASSERT_TRUE(info.settled) << "the settled path should be exercised";
   for (double orifice : {3.8, 11.0}) {
     const SiloConfig c = small_silo(orifice);
     const fs::path direct = dir_ / ("direct_" + std::to_string(orifice));
@@ -77,18 +79,18 @@ TEST_F(PileTest, RunsFromOnePileEqualDirectRunsForTwoOrifices) {
     const RunSiloResult a = run_silo(c, {direct, false, {}});
     const RunSiloResult b = run_silo(c, {from, false, pile});
     ASSERT_TRUE(a.completed && b.completed);
-    EXPECT_GT(a.summary.at("discharged").get<long>(), 0) << "D = " << orifice;
+    EXPECT_GT(a.summary.discharged, 0) << "D = " << orifice;
     for (const char* f : kFiles) {
       EXPECT_EQ(slurp(direct / f), slurp(from / f)) << f << " differs, D = " << orifice;
     }
-    EXPECT_EQ(a.summary.at("preparation_time"), info.at("preparation_time"));
+    EXPECT_EQ(a.summary.preparation_time, info.preparation_time);
 
     // exits.csv: one row per discharged grain, in order, the first at first_exit.
     const std::vector<double> exits = read_exit_times(direct / "exits.csv");
-    EXPECT_EQ(static_cast<long>(exits.size()), a.summary.at("discharged").get<long>());
+    EXPECT_EQ(static_cast<long>(exits.size()), a.summary.discharged);
     ASSERT_FALSE(exits.empty());
     constexpr double kPrinted = 1e-9;  // exits.csv holds %.10g of t < 10
-    EXPECT_NEAR(exits.front(), a.summary.at("first_exit").get<double>(), kPrinted);
+    EXPECT_NEAR(exits.front(), a.summary.first_exit, kPrinted);
 
     // The mean displacement between consecutive samples, recomputed from trajectories.csv.
     std::ifstream in(direct / "trajectories.csv");
@@ -114,13 +116,13 @@ TEST_F(PileTest, RunsFromOnePileEqualDirectRunsForTwoOrifices) {
         ++pairs;
       }
     }
-    const nlohmann::json& d = a.summary.at("sample_displacement");
-    EXPECT_EQ(d.at("pairs_stationary").get<long>(), pairs);
+    const SampleDisplacement& d = a.summary.sample_displacement;
+    EXPECT_EQ(d.pairs_stationary, pairs);
     ASSERT_GT(pairs, 0);
     // Positions printed with 10 digits (|x| < 20: 1e-8 d each): the mean of |dr| ~ 1e-2 d
     // agrees to ~2e-8 / 1e-2.
     constexpr double kPrintedRelative = 1e-5;
-    EXPECT_NEAR(d.at("mean_stationary").get<double>() / (sum / pairs), 1.0, kPrintedRelative);
+    EXPECT_NEAR(d.mean_stationary / (sum / pairs), 1.0, kPrintedRelative);
   }
 }
 
@@ -157,11 +159,11 @@ TEST_F(PileTest, FollowedGrainsAreWrittenBeyondTheWindowForFollowTime) {
   c.output.follow_time = kFollow;
   const RunSiloResult followed = run_silo(c, {dir_ / "followed", false, pile});
   ASSERT_TRUE(plain.completed && followed.completed);
-  const nlohmann::json& w = followed.summary.at("trajectory_window");
+  const nlohmann::json w = to_json(followed.summary).at("trajectory_window");
   EXPECT_EQ(w.at("follow_time").get<double>(), kFollow);
   nlohmann::json plain_window = w;
   plain_window["follow_time"] = 0.0;
-  EXPECT_EQ(plain.summary.at("trajectory_window"), plain_window);
+  EXPECT_EQ(to_json(plain.summary).at("trajectory_window"), plain_window);
   const double x0 = w.at("x0"), x1 = w.at("x1"), y0 = w.at("y0"), y1 = w.at("y1");
   auto inside = [&](const Row& r) { return r.x >= x0 && r.x < x1 && r.y >= y0 && r.y < y1; };
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "dem/config_json.hpp"
 #include "dem/run_silo.hpp"
 
 namespace anomdiff::dem {
@@ -33,8 +34,9 @@ TEST(WholeRunPaperScale, SixteenDiameterDischargeKeepsThePileAndHasNoRain) {
   fs::remove_all(dir);
   const RunSiloResult r = run_silo(c, {dir, false, {}});
   ASSERT_TRUE(r.completed);
-  const nlohmann::json& pile = r.summary.at("pile");
-  std::printf("%s\nflow rate %s\n", pile.dump(1).c_str(), r.summary.at("flow_rate").dump().c_str());
+  const nlohmann::json summary = to_json(r.summary);
+  const nlohmann::json& pile = summary.at("pile");
+  std::printf("%s\nflow rate %s\n", pile.dump(1).c_str(), summary.at("flow_rate").dump().c_str());
   // (a) the figure.
   EXPECT_LE(pile.at("airborne_max_fraction").get<double>(), 0.01);
   // (c) the figure: landings exactly, any other collision through the grain speeds.

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "dem/config_json.hpp"
 #include "dem/run_silo.hpp"
 
 namespace anomdiff::dem {
@@ -38,7 +39,7 @@ TEST(WholeRun, ThePileKeepsItsGrainsAndHeightAndReinsertedGrainsLandGently) {
   fs::remove_all(dir);
   const RunSiloResult r = run_silo(c, {dir, false, {}});
   ASSERT_TRUE(r.completed);
-  const nlohmann::json& s = r.summary;
+  const nlohmann::json s = to_json(r.summary);
   const nlohmann::json& pile = s.at("pile");
   std::printf("%s\n", pile.dump(1).c_str());
   std::printf("discharged %ld, flow rate %s\n", s.at("discharged").get<long>(),

@@ -19,7 +19,9 @@
 #include <vector>
 
 #include "dem/atomic_file.hpp"
+#include "dem/config_json.hpp"
 #include "dem/floor.hpp"
+#include "dem/pile.hpp"
 #include "dem/run_silo.hpp"
 #include "nlde/errors.hpp"
 #include "validation/campaign/campaign_merge.hpp"
@@ -182,14 +184,14 @@ void ensure_pile(const CampaignSpec& spec,
   config.output.threads = exec.threads_per_run;
   config.output.quiet = !show_progress;
   std::filesystem::create_directories(pile.parent_path());
-  nlohmann::json info;
+  dem::PileSummary info;
   {
     const DefaultSignals stop_at_once;
     info = dem::prepare_pile(config, pile);
   }
   std::filesystem::path record = pile;
   record.replace_extension(".json");
-  dem::write_file_atomically(record, info.dump(2) + "\n");
+  dem::write_file_atomically(record, dem::to_json(info).dump(2) + "\n");
 }
 
 // Runs, resumes or skips one run. Returns false when a signal interrupted it (checkpointed).
