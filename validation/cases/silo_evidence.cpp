@@ -333,17 +333,12 @@ double stationary_time(const VelocitySeries& series, double duration, bool* reso
   return t_stat;
 }
 
-OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
-  if (runs.empty()) throw InvalidParameter("analyse_runs", "runs", 0.0, "need at least one run");
-  OrificeEvidence ev;
-  ev.orifice = orifice;
-  ev.runs = static_cast<int>(runs.size());
-  ev.duration = std::numeric_limits<double>::infinity();
-  for (const RunData& r : runs) ev.duration = std::min(ev.duration, r.duration);
+namespace {
 
-  // Stationary time per run, and the start of the stationary regime (every run stationary).
-  std::vector<stats::TrackSet> raw;
-  for (const RunData& r : runs) raw.push_back(r.tracks);
+// Stationary time per run, and the start of the stationary regime (every run stationary).
+double stationary_start(OrificeEvidence& ev,
+                        std::span<const RunData> runs,
+                        std::span<const stats::TrackSet> raw) {
   ev.velocity = vertical_velocity_series(pool_runs(raw), kVelocityBin);
   double t_from = 0.0;
   ev.t_stat_resolved = true;
@@ -356,43 +351,45 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
     t_from = std::max(t_from, t);
     if (t > r.duration / 2 - kVelocityBin + 1e-9) ev.t_stat_resolved = false;
   }
-  {
-    double mean = 0.0;
-    for (double t : ev.t_stat_runs) mean += t;
-    mean /= static_cast<double>(ev.t_stat_runs.size());
-    ev.t_stat = combine(mean, kVelocityBin / std::sqrt(12.0), ev.t_stat_runs);
-  }
+  double mean = 0.0;
+  for (double t : ev.t_stat_runs) mean += t;
+  mean /= static_cast<double>(ev.t_stat_runs.size());
+  ev.t_stat = combine(mean, kVelocityBin / std::sqrt(12.0), ev.t_stat_runs);
   if (!ev.t_stat_resolved) {
     ev.notes.push_back(
         "a run did not reach a stationary flow before T/2 = " + format_number(ev.duration / 2) +
         " tau; its 'stationary' analyses use the second half");
     t_from = std::min(t_from, ev.duration / 2);
   }
+  return t_from;
+}
 
-  // Velocity field: per window (fig. 1) and the stationary average (claim 6).
+// Velocity field: per window (fig. 1) and the stationary average (claim 6).
+void velocity_field_evidence(OrificeEvidence& ev,
+                             std::span<const RunData> runs,
+                             double orifice,
+                             double t_from) {
   std::vector<std::vector<FieldCell>> fields;
   for (const RunData& r : runs) fields.push_back(r.field);
-  {
-    long windows = 0;
+  long windows = 0;
+  for (const auto& f : fields) {
+    for (const FieldCell& c : f) windows = std::max(windows, c.window + 1);
+  }
+  for (long w = 0; w < windows; ++w) {
+    std::vector<std::vector<FieldCell>> per_run;
+    FieldWindow fw;
     for (const auto& f : fields) {
-      for (const FieldCell& c : f) windows = std::max(windows, c.window + 1);
-    }
-    for (long w = 0; w < windows; ++w) {
-      std::vector<std::vector<FieldCell>> per_run;
-      FieldWindow fw;
-      for (const auto& f : fields) {
-        std::vector<FieldCell> cells;
-        for (const FieldCell& c : f) {
-          if (c.window != w) continue;
-          cells.push_back(c);
-          fw.t_start = c.t_start;
-          fw.t_end = c.t_end;
-        }
-        per_run.push_back(std::move(cells));
+      std::vector<FieldCell> cells;
+      for (const FieldCell& c : f) {
+        if (c.window != w) continue;
+        cells.push_back(c);
+        fw.t_start = c.t_start;
+        fw.t_end = c.t_end;
       }
-      fw.cells = average_field(per_run, -std::numeric_limits<double>::infinity());
-      ev.field_windows.push_back(std::move(fw));
+      per_run.push_back(std::move(cells));
     }
+    fw.cells = average_field(per_run, -std::numeric_limits<double>::infinity());
+    ev.field_windows.push_back(std::move(fw));
   }
   // Claim 6 on the whole silo's field: the Gaussian band must start within one orifice width of
   // the outlet (silo_velocity_profile.hpp); B's error also from the per-run fits over that band.
@@ -401,22 +398,27 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
   for (const AveragedCell& c : ev.stationary_field) x_max = std::max(x_max, std::abs(c.x));
   x_max -= kFlowCell / 2;  // leave out the cells against the rough walls
   ev.profile = fit_velocity_profile(ev.stationary_field, x_max, orifice);
-  if (ev.profile.width.ok) {
-    const WidthGrowthFit& w = ev.profile.width;
-    for (const auto& f : fields) {
-      const std::vector<FieldCell>* one = &f;
-      const std::vector<ProfileRow> rows = fit_profile_rows(
-          average_field(std::span<const std::vector<FieldCell>>(one, 1), t_from), x_max);
-      const WidthGrowthFit p = fit_width_growth(rows, w.y_low, w.y_high);
-      ev.B_runs.push_back(p.ok ? p.B : kNaN);
-    }
-    ev.B = combine(w.B, w.B_err, ev.B_runs);
+  if (!ev.profile.width.ok) return;
+  const WidthGrowthFit& w = ev.profile.width;
+  for (const auto& f : fields) {
+    const std::vector<FieldCell>* one = &f;
+    const std::vector<ProfileRow> rows = fit_profile_rows(
+        average_field(std::span<const std::vector<FieldCell>>(one, 1), t_from), x_max);
+    const WidthGrowthFit p = fit_width_growth(rows, w.y_low, w.y_high);
+    ev.B_runs.push_back(p.ok ? p.B : kNaN);
   }
+  ev.B = combine(w.B, w.B_err, ev.B_runs);
+}
 
-  // Stationary tracks, stride; the readings of the mean flow (window_start_msd.hpp).
+// The stationary tracks of every run from t_from, every ev.stride-th frame: the stride gives
+// a mean displacement of kStepDisplacement per frame at the runs' mean speed in the window.
+std::vector<stats::TrackSet> stationary_tracks(OrificeEvidence& ev,
+                                               std::span<const RunData> runs,
+                                               std::span<const stats::TrackSet> raw,
+                                               double t_from,
+                                               std::vector<double>& run_speed) {
   const long k_stat = std::lround(t_from / raw[0].frame_dt);
   std::vector<stats::TrackSet> stat_raw;
-  std::vector<double> run_speed;
   for (std::size_t r = 0; r < raw.size(); ++r) {
     stat_raw.push_back(frame_range(raw[r], k_stat, raw[r].n_frames - 1));
     double v = kNaN;
@@ -426,30 +428,34 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
     }
     run_speed.push_back(v);
   }
-  {
-    double sum = 0.0;
-    int n = 0;
-    for (double v : run_speed) {
-      if (!std::isfinite(v)) continue;
-      sum += v;
-      ++n;
-    }
-    if (n > 0) ev.stationary_speed = sum / n;
-    if (n == 0) ev.notes.push_back("no stationary step inside the window");
+  double sum = 0.0;
+  int n = 0;
+  for (double v : run_speed) {
+    if (!std::isfinite(v)) continue;
+    sum += v;
+    ++n;
   }
-  {
-    const double per_frame = ev.stationary_speed * raw[0].frame_dt;
-    const long max_stride = std::max(1L, (raw[0].n_frames - k_stat) / kMinStationaryFrames);
-    ev.stride = per_frame > 0.0
-                    ? std::clamp(std::lround(kStepDisplacement / per_frame), 1L, max_stride)
-                    : max_stride;
-    ev.frame_dt = raw[0].frame_dt * static_cast<double>(ev.stride);
-  }
+  if (n > 0) ev.stationary_speed = sum / n;
+  if (n == 0) ev.notes.push_back("no stationary step inside the window");
+  const double per_frame = ev.stationary_speed * raw[0].frame_dt;
+  const long max_stride = std::max(1L, (raw[0].n_frames - k_stat) / kMinStationaryFrames);
+  ev.stride = per_frame > 0.0
+                  ? std::clamp(std::lround(kStepDisplacement / per_frame), 1L, max_stride)
+                  : max_stride;
+  ev.frame_dt = raw[0].frame_dt * static_cast<double>(ev.stride);
   std::vector<stats::TrackSet> stat_strided;
   for (stats::TrackSet& r : stat_raw) {
     stat_strided.push_back(every_nth_frame(r, ev.stride));
     r = stats::TrackSet{};  // the strided copy is all that is needed from here on
   }
+  return stat_strided;
+}
+
+// The stationary MSD under every reading of the mean flow (window_start_msd.hpp).
+void stationary_readings(OrificeEvidence& ev,
+                         std::span<const RunData> runs,
+                         std::span<const stats::TrackSet> stat_strided,
+                         const std::vector<double>& run_speed) {
   // The longest lag: half the stationary span, and no longer than every run follows its grains.
   long max_lag = std::max(2L, stat_strided[0].n_frames / 2);
   for (const RunData& r : runs) {
@@ -468,176 +474,228 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
     ev.readings.push_back(std::move(s));
   }
   ev.stationary = ev.readings.front();
+}
 
-  // Stationary PDFs over short and long windows (the default reading), from non-overlapping
-  // windows that start inside the trajectory window.
-  if (ev.stationary.ok && ev.stationary_speed > 0.0) {
-    const long span = stat_strided[0].n_frames;
-    const long usable = std::lround(ev.stationary.max_lag_time / ev.frame_dt);
-    std::vector<stats::TrackSet> removed;
-    for (std::size_t r = 0; r < stat_strided.size(); ++r) {
-      removed.push_back(removed_for(stat_strided[r], FlowRemoval::kStripVelocity, runs[r].window));
-    }
-    for (int which = 0; which < 2; ++which) {
-      const double target = which == 0 ? kShortDisplacement : kLongDisplacement;
-      const long lag = std::max(1L, std::lround(target / (ev.stationary_speed * ev.frame_dt)));
-      for (stats::Axis axis : stats::kAxes) {
-        PdfEvidence& e =
-            which == 0 ? ev.short_pdf[static_cast<int>(axis)] : ev.long_pdf[static_cast<int>(axis)];
-        if (lag > span / 4 || lag > usable) {
-          e.lag_time = ev.frame_dt * static_cast<double>(lag);
-          e.mean_displacement = target;
-          e.message = "the window of mean displacement " + format_number(target) + " d needs " +
-                      format_number(e.lag_time) + " tau, more than " +
-                      (lag > usable ? "the longest lag whose grains are followed"
-                                    : "a quarter of the stationary span");
-          continue;
-        }
-        std::vector<double> pooled;
-        std::vector<std::vector<double>> per_run;
-        for (std::size_t r = 0; r < stat_strided.size(); ++r) {
-          StartSelection starts;
-          starts.window = runs[r].window;
-          starts.last = std::numeric_limits<long>::max();
-          starts.stride = lag;  // non-overlapping windows
-          per_run.push_back(window_start_displacements(stat_strided[r], removed[r], axis,
-                                                       FlowRemoval::kStripVelocity, starts, lag));
-          pooled.insert(pooled.end(), per_run.back().begin(), per_run.back().end());
-        }
-        e = pdf_evidence(pooled, per_run, ev.frame_dt * static_cast<double>(lag),
-                         ev.stationary_speed, false);
+// Stationary PDFs over short and long windows (the default reading), from non-overlapping
+// windows that start inside the trajectory window.
+void stationary_pdfs(OrificeEvidence& ev,
+                     std::span<const RunData> runs,
+                     std::span<const stats::TrackSet> stat_strided) {
+  if (!ev.stationary.ok || !(ev.stationary_speed > 0.0)) return;
+  const long span = stat_strided[0].n_frames;
+  const long usable = std::lround(ev.stationary.max_lag_time / ev.frame_dt);
+  std::vector<stats::TrackSet> removed;
+  for (std::size_t r = 0; r < stat_strided.size(); ++r) {
+    removed.push_back(removed_for(stat_strided[r], FlowRemoval::kStripVelocity, runs[r].window));
+  }
+  for (int which = 0; which < 2; ++which) {
+    const double target = which == 0 ? kShortDisplacement : kLongDisplacement;
+    const long lag = std::max(1L, std::lround(target / (ev.stationary_speed * ev.frame_dt)));
+    for (stats::Axis axis : stats::kAxes) {
+      PdfEvidence& e =
+          which == 0 ? ev.short_pdf[static_cast<int>(axis)] : ev.long_pdf[static_cast<int>(axis)];
+      if (lag > span / 4 || lag > usable) {
+        e.lag_time = ev.frame_dt * static_cast<double>(lag);
+        e.mean_displacement = target;
+        e.message = "the window of mean displacement " + format_number(target) + " d needs " +
+                    format_number(e.lag_time) + " tau, more than " +
+                    (lag > usable ? "the longest lag whose grains are followed"
+                                  : "a quarter of the stationary span");
+        continue;
       }
+      std::vector<double> pooled;
+      std::vector<std::vector<double>> per_run;
+      for (std::size_t r = 0; r < stat_strided.size(); ++r) {
+        StartSelection starts;
+        starts.window = runs[r].window;
+        starts.last = std::numeric_limits<long>::max();
+        starts.stride = lag;  // non-overlapping windows
+        per_run.push_back(window_start_displacements(stat_strided[r], removed[r], axis,
+                                                     FlowRemoval::kStripVelocity, starts, lag));
+        pooled.insert(pooled.end(), per_run.back().begin(), per_run.back().end());
+      }
+      e = pdf_evidence(pooled, per_run, ev.frame_dt * static_cast<double>(lag), ev.stationary_speed,
+                       false);
     }
   }
-  stat_strided.clear();
+}
 
-  // Early regime: from the opening until the mean vertical displacement reaches 2 d, for the
-  // grains inside the window at the opening (followed beyond it: every track present at frame
-  // 0 started inside).
+// The early window: the strided tracks from the opening, and the frames until the pooled mean
+// vertical displacement reaches kEarlyDisplacement (only lags whose ends are in the data for
+// kMinSurvival of the grains of the opening). Sets early.lag_end, t_end, reached and returns
+// the first fitted lag (from kEarlyFitStart of displacement on).
+long early_window(OrificeEvidence& ev,
+                  std::span<const stats::TrackSet> raw,
+                  const stats::MsdOptions& aging,
+                  std::vector<stats::TrackSet>& early_raw) {
+  EarlyMsd& early = ev.early;
+  // The pooled mean vertical displacement and the tracks left, per lag, summed over runs.
+  std::vector<double> sum_dy, pairs;
+  for (const stats::TrackSet& r : raw) {
+    early_raw.push_back(every_nth_frame(r, ev.stride));
+    const stats::MsdCurve c = stats::compute_msd(early_raw.back(), stats::Axis::kY, aging);
+    if (sum_dy.size() < c.lags.size()) {
+      sum_dy.resize(c.lags.size(), 0.0);
+      pairs.resize(c.lags.size(), 0.0);
+    }
+    for (std::size_t i = 0; i < c.lags.size(); ++i) {
+      sum_dy[i] += c.mean_displacement[i] * c.pairs[i];
+      pairs[i] += c.pairs[i];
+    }
+  }
+  long k_end = 0;
+  std::vector<double> mean_dy(sum_dy.size(), 0.0);
+  for (std::size_t i = 0; i < sum_dy.size(); ++i) {
+    if (!(pairs[i] >= kMinSurvival * pairs.front())) break;
+    mean_dy[i] = sum_dy[i] / pairs[i];
+    k_end = static_cast<long>(i) + 1;
+    if (std::abs(mean_dy[i]) >= kEarlyDisplacement) {
+      early.reached = true;
+      break;
+    }
+  }
+  if (k_end < 4)
+    throw InvalidParameter("early regime", "frames", static_cast<double>(k_end),
+                           "need at least 4 frames from the opening");
+  const auto i_end = static_cast<std::size_t>(k_end - 1);
+  early.lag_end = k_end;
+  early.t_end = ev.frame_dt * static_cast<double>(k_end);
+  early.mean_displacement_end = std::abs(mean_dy[i_end]);
+  if (!early.reached) {
+    ev.notes.push_back("the early window ends at t = " + format_number(early.t_end) +
+                       " tau with a mean displacement of " +
+                       format_number(early.mean_displacement_end) + " d < 2 d");
+  }
+  long k_lo = 1;
+  for (std::size_t i = 0; i < i_end; ++i) {
+    if (std::abs(mean_dy[i]) >= kEarlyFitStart) break;
+    k_lo = static_cast<long>(i) + 2;
+  }
+  return std::min(k_lo, k_end / 4);
+}
+
+// Both readings of the mean flow over the early window: one velocity per x strip (static), and
+// the mean displacement of the grains of the same 2 d cell at each lag (per lag), which follows
+// the acceleration from rest. The per-lag means are the ensemble's (every run's grains of a
+// cell): the runs repeat one protocol, and a 2 d cell of one run holds ~4 grains, whose own
+// motion would be a quarter of its mean. Each run's tracks, with those means removed, give its
+// own gamma.
+struct EarlyReadings {
+  std::vector<stats::TrackSet> static_runs, per_lag_runs;
+  stats::TrackSet pooled_static, pooled_per_lag;
+};
+
+EarlyReadings early_readings(std::span<const RunData> runs,
+                             std::span<const stats::TrackSet> early_raw,
+                             long k_end) {
+  EarlyReadings e;
+  std::vector<stats::TrackSet> early_cut;
+  for (std::size_t r = 0; r < early_raw.size(); ++r) {
+    stats::TrackSet cut = frame_range(early_raw[r], 0, k_end);
+    stats::TrackSet st = cut;
+    remove_flow_profile(st, kFlowCell, &runs[r].window);
+    e.static_runs.push_back(std::move(st));
+    early_cut.push_back(std::move(cut));
+  }
+  e.pooled_static = pool_runs(e.static_runs);
+  e.pooled_per_lag = remove_mean_displacement_per_lag(pool_runs(early_cut), 0, kFlowCell);
+  // Split back by run: the removal keeps the order of the tracks present at frame 0.
+  std::size_t next = 0;
+  for (const stats::TrackSet& r : early_cut) {
+    stats::TrackSet one;
+    one.t0 = r.t0;
+    one.frame_dt = r.frame_dt;
+    one.n_frames = r.n_frames;
+    one.source = r.source;
+    for (const stats::Track& t : r.tracks) {
+      if (t.first_frame != 0) continue;
+      one.tracks.push_back(e.pooled_per_lag.tracks.at(next++));
+    }
+    e.per_lag_runs.push_back(std::move(one));
+  }
+  return e;
+}
+
+// Early regime: from the opening until the mean vertical displacement reaches 2 d, for the
+// grains inside the window at the opening (followed beyond it: every track present at frame
+// 0 started inside).
+void early_evidence(OrificeEvidence& ev,
+                    std::span<const RunData> runs,
+                    std::span<const stats::TrackSet> raw) {
+  EarlyMsd& early = ev.early;
+  stats::MsdOptions aging;
+  aging.kind = stats::MsdKind::kAging;
+  aging.reference_frame = 0;
+  std::vector<stats::TrackSet> early_raw;
+  const long k_lo = early_window(ev, raw, aging, early_raw);
+  const long k_end = early.lag_end;
+  const EarlyReadings e = early_readings(runs, early_raw, k_end);
+  early_raw.clear();
+  stats::ExponentOptions options;
+  options.lags = log_lags(std::max(1L, k_lo), k_end, kExponentLags);
+  aging.max_lag = k_end;
+  const double early_speed = early.mean_displacement_end / early.t_end;
+  auto fit_all = [&](const stats::TrackSet& pooled, std::span<const stats::TrackSet> each,
+                     stats::Axis axis, stats::ExponentFit& fit, Estimate& gamma) {
+    fit = stats::fit_exponent(pooled, axis, aging, options);
+    std::vector<double> per_run;
+    for (const stats::TrackSet& r : each) {
+      try {
+        per_run.push_back(stats::fit_exponent(r, axis, aging, options).gamma);
+      } catch (const std::exception&) {
+        per_run.push_back(kNaN);
+      }
+    }
+    gamma = combine(fit.gamma, fit.gamma_err, per_run);
+  };
+  double end_msd[2][2] = {{0, 0}, {0, 0}};  // [reading][axis]
+  for (stats::Axis axis : stats::kAxes) {
+    const int a = static_cast<int>(axis);
+    const stats::MsdCurve curve = stats::compute_msd(e.pooled_per_lag, axis, aging);
+    early.curve[a] = pick(curve, log_lags(1, k_end, kMsdPoints), early_speed);
+    fit_all(e.pooled_per_lag, e.per_lag_runs, axis, early.fit[a], early.gamma[a]);
+    fit_all(e.pooled_static, e.static_runs, axis, early.fit_static[a], early.gamma_static[a]);
+    if (!curve.msd.empty()) end_msd[0][a] = curve.msd.back();
+    const stats::MsdCurve st = stats::compute_msd(e.pooled_static, axis, aging);
+    if (!st.msd.empty()) end_msd[1][a] = st.msd.back();
+  }
+  if (end_msd[0][0] > 0.0) early.msd_ratio_z_over_x = end_msd[0][1] / end_msd[0][0];
+  if (end_msd[1][0] > 0.0) early.msd_ratio_static = end_msd[1][1] / end_msd[1][0];
+  early.ok = true;
+  for (stats::Axis axis : stats::kAxes) {
+    std::vector<std::vector<double>> per_run;
+    for (const stats::TrackSet& r : e.per_lag_runs) {
+      per_run.push_back(stats::displacements(r, axis, aging, k_end));
+    }
+    ev.early_pdf[static_cast<int>(axis)] =
+        pdf_evidence(stats::displacements(e.pooled_per_lag, axis, aging, k_end), per_run,
+                     early.t_end, early_speed, true);
+  }
+}
+
+}  // namespace
+
+OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
+  if (runs.empty()) throw InvalidParameter("analyse_runs", "runs", 0.0, "need at least one run");
+  OrificeEvidence ev;
+  ev.orifice = orifice;
+  ev.runs = static_cast<int>(runs.size());
+  ev.duration = std::numeric_limits<double>::infinity();
+  for (const RunData& r : runs) ev.duration = std::min(ev.duration, r.duration);
+  std::vector<stats::TrackSet> raw;
+  for (const RunData& r : runs) raw.push_back(r.tracks);
+
+  const double t_from = stationary_start(ev, runs, raw);
+  velocity_field_evidence(ev, runs, orifice, t_from);
+  {
+    std::vector<double> run_speed;
+    const std::vector<stats::TrackSet> stat_strided =
+        stationary_tracks(ev, runs, raw, t_from, run_speed);
+    stationary_readings(ev, runs, stat_strided, run_speed);
+    stationary_pdfs(ev, runs, stat_strided);
+  }
   try {
-    EarlyMsd& early = ev.early;
-    stats::MsdOptions aging;
-    aging.kind = stats::MsdKind::kAging;
-    aging.reference_frame = 0;
-    // The pooled mean vertical displacement and the tracks left, per lag, summed over runs.
-    std::vector<double> sum_dy, pairs;
-    std::vector<stats::TrackSet> early_raw;
-    for (const stats::TrackSet& r : raw) {
-      early_raw.push_back(every_nth_frame(r, ev.stride));
-      const stats::MsdCurve c = stats::compute_msd(early_raw.back(), stats::Axis::kY, aging);
-      if (sum_dy.size() < c.lags.size()) {
-        sum_dy.resize(c.lags.size(), 0.0);
-        pairs.resize(c.lags.size(), 0.0);
-      }
-      for (std::size_t i = 0; i < c.lags.size(); ++i) {
-        sum_dy[i] += c.mean_displacement[i] * c.pairs[i];
-        pairs[i] += c.pairs[i];
-      }
-    }
-    long k_end = 0;
-    std::vector<double> mean_dy(sum_dy.size(), 0.0);
-    for (std::size_t i = 0; i < sum_dy.size(); ++i) {
-      // Only lags whose ends are in the data for kMinSurvival of the grains of the opening.
-      if (!(pairs[i] >= kMinSurvival * pairs.front())) break;
-      mean_dy[i] = sum_dy[i] / pairs[i];
-      k_end = static_cast<long>(i) + 1;
-      if (std::abs(mean_dy[i]) >= kEarlyDisplacement) {
-        early.reached = true;
-        break;
-      }
-    }
-    if (k_end < 4)
-      throw InvalidParameter("early regime", "frames", static_cast<double>(k_end),
-                             "need at least 4 frames from the opening");
-    const auto i_end = static_cast<std::size_t>(k_end - 1);
-    early.lag_end = k_end;
-    early.t_end = ev.frame_dt * static_cast<double>(k_end);
-    early.mean_displacement_end = std::abs(mean_dy[i_end]);
-    if (!early.reached) {
-      ev.notes.push_back("the early window ends at t = " + format_number(early.t_end) +
-                         " tau with a mean displacement of " +
-                         format_number(early.mean_displacement_end) + " d < 2 d");
-    }
-    long k_lo = 1;
-    for (std::size_t i = 0; i < i_end; ++i) {
-      if (std::abs(mean_dy[i]) >= kEarlyFitStart) break;
-      k_lo = static_cast<long>(i) + 2;
-    }
-    k_lo = std::min(k_lo, k_end / 4);
-    // Both readings of the mean flow: one velocity per x strip (static), and the mean
-    // displacement of the grains of the same 2 d cell at each lag (per lag), which follows the
-    // acceleration from rest.
-    std::vector<stats::TrackSet> early_static, early_per_lag;
-    std::vector<stats::TrackSet> early_cut;
-    for (std::size_t r = 0; r < early_raw.size(); ++r) {
-      stats::TrackSet cut = frame_range(early_raw[r], 0, k_end);
-      stats::TrackSet st = cut;
-      remove_flow_profile(st, kFlowCell, &runs[r].window);
-      early_static.push_back(std::move(st));
-      early_cut.push_back(std::move(cut));
-    }
-    early_raw.clear();
-    // The per-lag means are the ensemble's (every run's grains of a cell): the runs repeat one
-    // protocol, and a 2 d cell of one run holds ~4 grains, whose own motion would be a quarter
-    // of its mean. Each run's tracks, with those means removed, give its own gamma.
-    const stats::TrackSet pooled_static = pool_runs(early_static);
-    const stats::TrackSet pooled_per_lag =
-        remove_mean_displacement_per_lag(pool_runs(early_cut), 0, kFlowCell);
-    {  // Split back by run: the removal keeps the order of the tracks present at frame 0.
-      std::size_t next = 0;
-      for (const stats::TrackSet& r : early_cut) {
-        stats::TrackSet one;
-        one.t0 = r.t0;
-        one.frame_dt = r.frame_dt;
-        one.n_frames = r.n_frames;
-        one.source = r.source;
-        for (const stats::Track& t : r.tracks) {
-          if (t.first_frame != 0) continue;
-          one.tracks.push_back(pooled_per_lag.tracks.at(next++));
-        }
-        early_per_lag.push_back(std::move(one));
-      }
-    }
-    stats::ExponentOptions options;
-    options.lags = log_lags(std::max(1L, k_lo), k_end, kExponentLags);
-    aging.max_lag = k_end;
-    const double early_speed = early.mean_displacement_end / early.t_end;
-    auto fit_all = [&](const stats::TrackSet& pooled, std::span<const stats::TrackSet> each,
-                       stats::Axis axis, stats::ExponentFit& fit, Estimate& gamma) {
-      fit = stats::fit_exponent(pooled, axis, aging, options);
-      std::vector<double> per_run;
-      for (const stats::TrackSet& r : each) {
-        try {
-          per_run.push_back(stats::fit_exponent(r, axis, aging, options).gamma);
-        } catch (const std::exception&) {
-          per_run.push_back(kNaN);
-        }
-      }
-      gamma = combine(fit.gamma, fit.gamma_err, per_run);
-    };
-    double end_msd[2][2] = {{0, 0}, {0, 0}};  // [reading][axis]
-    for (stats::Axis axis : stats::kAxes) {
-      const int a = static_cast<int>(axis);
-      const stats::MsdCurve curve = stats::compute_msd(pooled_per_lag, axis, aging);
-      early.curve[a] = pick(curve, log_lags(1, k_end, kMsdPoints), early_speed);
-      fit_all(pooled_per_lag, early_per_lag, axis, early.fit[a], early.gamma[a]);
-      fit_all(pooled_static, early_static, axis, early.fit_static[a], early.gamma_static[a]);
-      if (!curve.msd.empty()) end_msd[0][a] = curve.msd.back();
-      const stats::MsdCurve st = stats::compute_msd(pooled_static, axis, aging);
-      if (!st.msd.empty()) end_msd[1][a] = st.msd.back();
-    }
-    if (end_msd[0][0] > 0.0) early.msd_ratio_z_over_x = end_msd[0][1] / end_msd[0][0];
-    if (end_msd[1][0] > 0.0) early.msd_ratio_static = end_msd[1][1] / end_msd[1][0];
-    early.ok = true;
-    for (stats::Axis axis : stats::kAxes) {
-      std::vector<std::vector<double>> per_run;
-      for (const stats::TrackSet& r : early_per_lag) {
-        per_run.push_back(stats::displacements(r, axis, aging, k_end));
-      }
-      ev.early_pdf[static_cast<int>(axis)] =
-          pdf_evidence(stats::displacements(pooled_per_lag, axis, aging, k_end), per_run,
-                       early.t_end, early_speed, true);
-    }
+    early_evidence(ev, runs, raw);
   } catch (const std::exception& e) {
     ev.early.message = e.what();
   }
@@ -651,7 +709,6 @@ OrificeEvidence analyse_runs(double orifice, std::span<const RunData> runs) {
     flow_from = ev.exit_rate.t_stat.value + (ev.exit_rate.resolved ? 0.0 : ev.exit_rate.window / 2);
   }
   ev.flow = flow_evidence(runs, flow_from);
-
   return ev;
 }
 
