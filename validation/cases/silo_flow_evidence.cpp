@@ -216,65 +216,71 @@ ExitRateStationarity exit_rate_stationarity(std::span<const RunData> runs, doubl
   return s;
 }
 
-FlowEvidence flow_evidence(std::span<const RunData> runs, double t_from) {
-  FlowEvidence f;
-  f.t_from = t_from;
-  f.from_exit_times =
-      std::all_of(runs.begin(), runs.end(), [](const RunData& r) { return r.has_exit_times; });
-  f.method =
-      "from the exit rate's t_stat (unresolved: the end of its first window) on: Fano factor "
-      "var/mean of the exit counts in bins of 0.25-8 tau, gaps longer than 5 mean gaps against "
-      "a Poisson stream's";
-  f.method += f.from_exit_times
-                  ? " (exits.csv, dem::flow_intermittency: delta-method error)"
-                  : " (no exits.csv: flow_rate.csv's 1 tau bins only, error F sqrt(2/(M-1)); "
-                    "paused fraction = share of empty bins)";
+namespace {
+
+// One run's Fano factor of its exit counts, with its error, paused fraction and rate; NaN where
+// the run has too few exits after t_from.
+struct RunFano {
+  double fano = kNaN, err = kNaN, paused = kNaN, rate = 0.0;
+  bool used = false;
+};
+
+RunFano fano_from_exit_times(const RunData& run, double t_from) {
+  RunFano r;
+  if (run.exit_times.size() < 3 ||
+      run.duration - std::max(run.exit_times.front(), t_from) < 2 * kFlowBin) {
+    return r;
+  }
+  const double t0 = std::max(run.exit_times.front(), t_from);
+  const double mean_gap =
+      (run.exit_times.back() - t0) / static_cast<double>(run.exit_times.size() - 1);
+  const dem::Intermittency in = dem::flow_intermittency(run.exit_times, t0, run.duration, kFlowBin,
+                                                        kPausedFraction * std::max(mean_gap, 1e-9));
+  r.fano = in.fano_factor;
+  r.err = in.fano_factor_err;
+  r.paused = in.paused_fraction;
+  r.rate = in.rate;
+  r.used = true;
+  return r;
+}
+
+// Without exits.csv: flow_rate.csv's 1 tau bins, from the first bin with an exit at t_from on.
+RunFano fano_from_bins(const RunData& run, double t_from) {
+  RunFano r;
+  std::vector<long> counts;
+  bool started = false;
+  for (const FlowBin& b : run.flow) {
+    started = started || (b.discharged > 0 && b.t_start >= t_from - 1e-9);
+    if (started && b.t_end <= run.duration + 1e-9) counts.push_back(b.discharged);
+  }
+  const auto n = static_cast<double>(counts.size());
+  if (counts.size() < 3) return r;
+  double sum = 0.0, sum_sq = 0.0, empty = 0.0;
+  for (long c : counts) {
+    sum += static_cast<double>(c);
+    sum_sq += static_cast<double>(c) * static_cast<double>(c);
+    if (c == 0) empty += 1.0;
+  }
+  const double mean = sum / n, var = (sum_sq - n * mean * mean) / (n - 1.0);
+  r.rate = mean / kFlowBin;
+  r.fano = mean > 0.0 ? var / mean : kNaN;
+  r.err = mean > 0.0 ? var / mean * std::sqrt(2.0 / (n - 1.0)) : kNaN;
+  r.paused = empty / n;
+  r.used = true;
+  return r;
+}
+
+// The runs' Fano factors and paused fractions, pooled (f.fano, f.paused_fraction, f.rate).
+void pool_fano(FlowEvidence& f, std::span<const RunData> runs, double t_from) {
   std::vector<double> fano, fano_err, paused;
   double rate_sum = 0.0;
   for (const RunData& run : runs) {
-    if (f.from_exit_times) {
-      if (run.exit_times.size() < 3 ||
-          run.duration - std::max(run.exit_times.front(), t_from) < 2 * kFlowBin) {
-        fano.push_back(kNaN);
-        fano_err.push_back(kNaN);
-        paused.push_back(kNaN);
-        continue;
-      }
-      const double t0 = std::max(run.exit_times.front(), t_from);
-      const double mean_gap =
-          (run.exit_times.back() - t0) / static_cast<double>(run.exit_times.size() - 1);
-      const dem::Intermittency in = dem::flow_intermittency(
-          run.exit_times, t0, run.duration, kFlowBin, kPausedFraction * std::max(mean_gap, 1e-9));
-      fano.push_back(in.fano_factor);
-      fano_err.push_back(in.fano_factor_err);
-      paused.push_back(in.paused_fraction);
-      rate_sum += in.rate;
-      continue;
-    }
-    std::vector<long> counts;
-    bool started = false;
-    for (const FlowBin& b : run.flow) {
-      started = started || (b.discharged > 0 && b.t_start >= t_from - 1e-9);
-      if (started && b.t_end <= run.duration + 1e-9) counts.push_back(b.discharged);
-    }
-    const auto n = static_cast<double>(counts.size());
-    if (counts.size() < 3) {
-      fano.push_back(kNaN);
-      fano_err.push_back(kNaN);
-      paused.push_back(kNaN);
-      continue;
-    }
-    double sum = 0.0, sum_sq = 0.0, empty = 0.0;
-    for (long c : counts) {
-      sum += static_cast<double>(c);
-      sum_sq += static_cast<double>(c) * static_cast<double>(c);
-      if (c == 0) empty += 1.0;
-    }
-    const double mean = sum / n, var = (sum_sq - n * mean * mean) / (n - 1.0);
-    rate_sum += mean / kFlowBin;
-    fano.push_back(mean > 0.0 ? var / mean : kNaN);
-    fano_err.push_back(mean > 0.0 ? var / mean * std::sqrt(2.0 / (n - 1.0)) : kNaN);
-    paused.push_back(empty / n);
+    const RunFano r =
+        f.from_exit_times ? fano_from_exit_times(run, t_from) : fano_from_bins(run, t_from);
+    fano.push_back(r.fano);
+    fano_err.push_back(r.err);
+    paused.push_back(r.paused);
+    if (r.used) rate_sum += r.rate;
   }
   int k = 0;
   double mean_f = 0.0, err_sq = 0.0, mean_p = 0.0;
@@ -293,14 +299,16 @@ FlowEvidence flow_evidence(std::span<const RunData> runs, double t_from) {
     f.rate = rate_sum / k;
   }
   f.fano_runs = fano;
-  if (!f.from_exit_times) return f;
+}
 
-  // The Fano curve and the pauses (claim 14).
-  struct Span {
-    std::span<const double> exits;  // in [t0, t1)
-    double t0, t1, mean_gap;
-  };
-  std::vector<Span> spans;
+// A run's exits in [t_from, duration), with its mean gap.
+struct ExitSpan {
+  std::span<const double> exits;
+  double t0, t1, mean_gap;
+};
+
+std::vector<ExitSpan> exit_spans(std::span<const RunData> runs, double t_from) {
+  std::vector<ExitSpan> spans;
   for (const RunData& run : runs) {
     const std::vector<double>& t = run.exit_times;
     const auto first = std::lower_bound(t.begin(), t.end(), t_from);
@@ -310,10 +318,14 @@ FlowEvidence flow_evidence(std::span<const RunData> runs, double t_from) {
     spans.push_back(
         {e, e.front(), run.duration, (e.back() - e.front()) / static_cast<double>(e.size() - 1)});
   }
-  if (spans.empty()) return f;
+  return spans;
+}
+
+// The pauses (gaps longer than kPauseGaps mean gaps) against a Poisson stream's (claim 14).
+void count_pauses(FlowEvidence& f, std::span<const ExitSpan> spans) {
   double gap_sum = 0.0;
   std::vector<double> ratio_runs;
-  for (const Span& s : spans) {
+  for (const ExitSpan& s : spans) {
     gap_sum += s.mean_gap;
     long pauses = 0;
     double longest = 0.0;
@@ -337,6 +349,10 @@ FlowEvidence flow_evidence(std::span<const RunData> runs, double t_from) {
   f.pause_ratio =
       combine(pauses / f.pauses_poisson,
               std::sqrt(std::max(pauses, f.pauses_poisson)) / f.pauses_poisson, ratio_runs);
+}
+
+// The Fano factor against the bin width (claim 14).
+void fano_curve(FlowEvidence& f, std::span<const ExitSpan> spans) {
   for (double bin : kFanoBins) {
     FanoPoint p;
     p.bin = bin;
@@ -344,7 +360,7 @@ FlowEvidence flow_evidence(std::span<const RunData> runs, double t_from) {
     std::vector<double> values;
     double sum = 0.0, err2 = 0.0;
     int used = 0;
-    for (const Span& s : spans) {
+    for (const ExitSpan& s : spans) {
       const dem::Intermittency in =
           dem::flow_intermittency(s.exits, s.t0, s.t1, bin, kPauseGaps * s.mean_gap);
       if (in.bins < kMinFanoBins || !std::isfinite(in.fano_factor) ||
@@ -361,6 +377,29 @@ FlowEvidence flow_evidence(std::span<const RunData> runs, double t_from) {
     p.fano = combine(sum / used, std::sqrt(err2) / used, values);
     f.fano_curve.push_back(p);
   }
+}
+
+}  // namespace
+
+FlowEvidence flow_evidence(std::span<const RunData> runs, double t_from) {
+  FlowEvidence f;
+  f.t_from = t_from;
+  f.from_exit_times =
+      std::all_of(runs.begin(), runs.end(), [](const RunData& r) { return r.has_exit_times; });
+  f.method =
+      "from the exit rate's t_stat (unresolved: the end of its first window) on: Fano factor "
+      "var/mean of the exit counts in bins of 0.25-8 tau, gaps longer than 5 mean gaps against "
+      "a Poisson stream's";
+  f.method += f.from_exit_times
+                  ? " (exits.csv, dem::flow_intermittency: delta-method error)"
+                  : " (no exits.csv: flow_rate.csv's 1 tau bins only, error F sqrt(2/(M-1)); "
+                    "paused fraction = share of empty bins)";
+  pool_fano(f, runs, t_from);
+  if (!f.from_exit_times) return f;
+  const std::vector<ExitSpan> spans = exit_spans(runs, t_from);
+  if (spans.empty()) return f;
+  count_pauses(f, spans);
+  fano_curve(f, spans);
   return f;
 }
 
