@@ -122,26 +122,18 @@ void assign_errors(AxisAnalysis& r,
 
 }  // namespace
 
-FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
+namespace {
+
+void validate_settings(const FitSettings& s) {
   if (!(s.level > 0.0 && s.level < 1.0))
     throw InvalidParameter("fit", "level", s.level, "must be in (0, 1)");
   if (s.bootstrap < 0) throw InvalidParameter("fit", "--bootstrap", s.bootstrap, "must be >= 0");
   if (s.local_flow_cell < 0.0)
     throw InvalidParameter("fit", "--local-flow", s.local_flow_cell, "must be >= 0");
-  auto progress = [&s](const std::string& stage) {
-    if (s.progress) s.progress(stage);
-  };
-  progress(std::to_string(tracks.tracks.size()) + " tracks, " +
-           std::to_string(tracks.sample_count()) + " samples, " + std::to_string(tracks.n_frames) +
-           " frames read");
-  FitAnalysis a;
-  a.source = tracks.source;
-  a.tracks = static_cast<long>(tracks.tracks.size());
-  a.frames = tracks.n_frames;
-  a.t0 = tracks.t0;
-  a.frame_dt = tracks.frame_dt;
-  a.samples = tracks.sample_count();
+}
 
+// The MSD of the settings' kind, from the aging reference frame --t-ref names.
+MsdOptions msd_options(const TrackSet& tracks, const FitSettings& s) {
   MsdOptions msd;
   msd.kind = s.kind;
   msd.threads = s.threads;
@@ -157,6 +149,102 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
     }
     msd.reference_frame = std::lround(k);
   }
+  return msd;
+}
+
+double sample_sd(const std::vector<double>& d) {
+  double mean = 0.0, ss = 0.0;
+  for (double v : d) mean += v;
+  mean /= static_cast<double>(d.size());
+  for (double v : d) ss += (v - mean) * (v - mean);
+  return std::sqrt(ss / static_cast<double>(d.size() - 1));
+}
+
+// The q fit of the normalised displacements, their histograms and the histogram fit.
+void fit_displacement_pdf(AxisAnalysis& r, const std::vector<double>& d, const FitSettings& s) {
+  const std::vector<double> u = normalise_by_sd(d);
+  r.displacement_sd = sample_sd(d);
+  QFitOptions qo;
+  qo.threads = s.threads;
+  r.q_fit = fit_qgaussian_ml(u, qo);
+  double umax = 0.0;
+  for (double v : u) umax = std::max(umax, std::abs(v));
+  const double range = std::max(1.0, std::ceil(umax));
+  constexpr int kLinearBins = 60;  // ~ the seed paper's resolution over +-6 sd
+  constexpr int kLogBins = 30;
+  r.linear_pdf = linear_histogram(u, kLinearBins, -range, range);
+  r.log_pdf = log_histogram(u, kLogBins, 1e-2, range);
+  r.histogram_fit = fit_qgaussian_histogram(r.linear_pdf);
+  r.q_regular = r.q_fit.q > 0.0;
+}
+
+// One axis: MSD, gamma, local slope and crossover, the displacement PDF's q, their errors and
+// the link.
+AxisAnalysis analyse_axis(Axis axis,
+                          const TrackSet& tracks,
+                          const MsdOptions& msd,
+                          const ExponentOptions& eo,
+                          const FitAnalysis& a,
+                          const FitSettings& s) {
+  auto progress = [&s](const std::string& stage) {
+    if (s.progress) s.progress(stage);
+  };
+  AxisAnalysis r;
+  r.axis = axis;
+  progress(std::string("axis ") + axis_name(axis) + ": MSD and gamma");
+  r.msd = compute_msd(tracks, axis, msd);
+  Eigen::MatrixXd rows;  // the per-track MSDs gamma was fitted to, resampled below
+  r.exponent = fit_exponent(tracks, axis, msd, eo, &rows);
+  r.slope = local_slope(r.msd);
+  if (r.msd.tau.size() >= 5) {
+    bool positive =
+        std::all_of(r.msd.msd.begin(), r.msd.msd.end(), [](double v) { return v > 0.0; });
+    if (positive) r.crossover = fit_two_regimes(r.msd.tau, r.msd.msd);
+  }
+  const std::vector<double> d = displacements(tracks, axis, msd, a.displacement_lag);
+  r.displacement_count = static_cast<long>(d.size());
+  constexpr std::size_t kMinimumDisplacements = 10;  // the q fit's own minimum
+  if (d.size() < kMinimumDisplacements) {
+    throw InvalidParameter("fit", "--lag", static_cast<double>(a.displacement_lag),
+                           "gives only " + std::to_string(d.size()) + " displacements on axis " +
+                               axis_name(axis) + " (need >= 10)");
+  }
+  progress(std::string("axis ") + axis_name(axis) + ": q fit to " + std::to_string(d.size()) +
+           " displacements" +
+           (s.bootstrap > 0 ? ", then " + std::to_string(s.bootstrap) + " track resamples"
+                            : std::string()));
+  fit_displacement_pdf(r, d, s);
+  r.fitted_msd.resize(static_cast<std::size_t>(rows.cols()));
+  for (Eigen::Index j = 0; j < rows.cols(); ++j)
+    r.fitted_msd[static_cast<std::size_t>(j)] = rows.col(j).mean();
+  assign_errors(r, tracks, msd, rows, d, a.displacement_lag, s);
+  const std::vector<long>& lags = eo.lags;
+  r.link.basis =
+      std::string(msd_kind_name(s.kind)) + " MSD" +
+      (s.kind == MsdKind::kAging ? " from t_ref = " + format_double(a.t_ref) : std::string()) +
+      ", gamma fitted over lags " + std::to_string(lags.front()) + ".." +
+      std::to_string(lags.back()) + " frames, q fitted to displacements at lag " +
+      std::to_string(a.displacement_lag) + " frames";
+  return r;
+}
+
+}  // namespace
+
+FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
+  validate_settings(s);
+  if (s.progress) {
+    s.progress(std::to_string(tracks.tracks.size()) + " tracks, " +
+               std::to_string(tracks.sample_count()) + " samples, " +
+               std::to_string(tracks.n_frames) + " frames read");
+  }
+  FitAnalysis a;
+  a.source = tracks.source;
+  a.tracks = static_cast<long>(tracks.tracks.size());
+  a.frames = tracks.n_frames;
+  a.t0 = tracks.t0;
+  a.frame_dt = tracks.frame_dt;
+  a.samples = tracks.sample_count();
+  const MsdOptions msd = msd_options(tracks, s);
   a.reference_frame = msd.reference_frame;
   a.t_ref = tracks.time_of_frame(msd.reference_frame);
 
@@ -172,77 +260,20 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
   }
 
   ExponentOptions eo;
-  eo.lags = s.lags;
   eo.level = s.level;
-  std::vector<long> lags =
-      s.lags.empty() ? automatic_lags(tracks, msd, eo.automatic_count) : s.lags;
-  if (lags.size() < 2) {
-    throw InvalidParameter("fit", "fit lags", static_cast<double>(lags.size()),
+  eo.lags = s.lags.empty() ? automatic_lags(tracks, msd, eo.automatic_count) : s.lags;
+  if (eo.lags.size() < 2) {
+    throw InvalidParameter("fit", "fit lags", static_cast<double>(eo.lags.size()),
                            "the tracks are too short for an MSD fit (need >= 2 lags)");
   }
-  eo.lags = lags;
   a.displacement_lag =
       s.displacement_lag > 0
           ? s.displacement_lag
-          : std::max(1L, std::lround(std::sqrt(static_cast<double>(lags.front() * lags.back()))));
-
+          : std::max(1L,
+                     std::lround(std::sqrt(static_cast<double>(eo.lags.front() * eo.lags.back()))));
   for (Axis axis : kAxes) {
-    AxisAnalysis r;
-    r.axis = axis;
-    progress(std::string("axis ") + axis_name(axis) + ": MSD and gamma");
-    r.msd = compute_msd(tracks, axis, msd);
-    r.mean_flow_displacement = flow;
-    Eigen::MatrixXd rows;  // the per-track MSDs gamma was fitted to, resampled below
-    r.exponent = fit_exponent(tracks, axis, msd, eo, &rows);
-    r.slope = local_slope(r.msd);
-    if (r.msd.tau.size() >= 5) {
-      bool positive =
-          std::all_of(r.msd.msd.begin(), r.msd.msd.end(), [](double v) { return v > 0.0; });
-      if (positive) r.crossover = fit_two_regimes(r.msd.tau, r.msd.msd);
-    }
-    const std::vector<double> d = displacements(tracks, axis, msd, a.displacement_lag);
-    r.displacement_count = static_cast<long>(d.size());
-    constexpr std::size_t kMinimumDisplacements = 10;  // the q fit's own minimum
-    if (d.size() < kMinimumDisplacements) {
-      throw InvalidParameter("fit", "--lag", static_cast<double>(a.displacement_lag),
-                             "gives only " + std::to_string(d.size()) + " displacements on axis " +
-                                 axis_name(axis) + " (need >= 10)");
-    }
-    const std::vector<double> u = normalise_by_sd(d);
-    {
-      double mean = 0.0, ss = 0.0;
-      for (double v : d) mean += v;
-      mean /= static_cast<double>(d.size());
-      for (double v : d) ss += (v - mean) * (v - mean);
-      r.displacement_sd = std::sqrt(ss / static_cast<double>(d.size() - 1));
-    }
-    progress(std::string("axis ") + axis_name(axis) + ": q fit to " + std::to_string(d.size()) +
-             " displacements" +
-             (s.bootstrap > 0 ? ", then " + std::to_string(s.bootstrap) + " track resamples"
-                              : std::string()));
-    QFitOptions qo;
-    qo.threads = s.threads;
-    r.q_fit = fit_qgaussian_ml(u, qo);
-    double umax = 0.0;
-    for (double v : u) umax = std::max(umax, std::abs(v));
-    const double range = std::max(1.0, std::ceil(umax));
-    constexpr int kLinearBins = 60;  // ~ the seed paper's resolution over +-6 sd
-    constexpr int kLogBins = 30;
-    r.linear_pdf = linear_histogram(u, kLinearBins, -range, range);
-    r.log_pdf = log_histogram(u, kLogBins, 1e-2, range);
-    r.histogram_fit = fit_qgaussian_histogram(r.linear_pdf);
-    r.fitted_msd.resize(static_cast<std::size_t>(rows.cols()));
-    for (Eigen::Index j = 0; j < rows.cols(); ++j)
-      r.fitted_msd[static_cast<std::size_t>(j)] = rows.col(j).mean();
-    r.q_regular = r.q_fit.q > 0.0;
-    assign_errors(r, tracks, msd, rows, d, a.displacement_lag, s);
-    r.link.basis =
-        std::string(msd_kind_name(s.kind)) + " MSD" +
-        (s.kind == MsdKind::kAging ? " from t_ref = " + format_double(a.t_ref) : std::string()) +
-        ", gamma fitted over lags " + std::to_string(lags.front()) + ".." +
-        std::to_string(lags.back()) + " frames, q fitted to displacements at lag " +
-        std::to_string(a.displacement_lag) + " frames";
-    a.axes.push_back(std::move(r));
+    a.axes.push_back(analyse_axis(axis, tracks, msd, eo, a, s));
+    a.axes.back().mean_flow_displacement = flow;
   }
   return a;
 }

@@ -130,12 +130,7 @@ void SampleCollector::add(long id, double t, double x, double y, long line) {
   keep(p, t, x, y);
 }
 
-TrackSet SampleCollector::finish(ReadSummary& summary, long last_line) {
-  summary.samples_read = samples_read_;
-  summary.samples_kept = samples_kept_;
-  if (samples_read_ == 0) {
-    throw TrajectoryInputError(source_, last_line, "no data rows (empty file or header only)");
-  }
+SampleCollector::FrameGrid SampleCollector::frame_grid() const {
   std::vector<std::pair<double, long>> times(first_line_of_time_.begin(),
                                              first_line_of_time_.end());
   std::sort(times.begin(), times.end());
@@ -161,6 +156,94 @@ TrackSet SampleCollector::finish(ReadSummary& summary, long last_line) {
               ", dt = " + format_double(spacing) + "): the MSD needs a uniform sampling interval");
     }
   }
+  return {t0, spacing, std::lround((times.back().first - t0) / spacing) + 1};
+}
+
+std::vector<std::pair<long, std::uint32_t>> SampleCollector::particles_in_id_order() const {
+  std::vector<std::pair<long, std::uint32_t>> order;  // (id, slot) of particles with samples
+  order.reserve(particles_.size());
+  for (std::size_t s = 0; s < particles_.size(); ++s) {
+    if (!particles_[s].x.empty()) order.emplace_back(particles_[s].id, s);
+  }
+  std::sort(order.begin(), order.end());
+  return order;
+}
+
+void SampleCollector::track_starts(const Particle& p,
+                                   double spacing,
+                                   ReadSummary& summary,
+                                   std::vector<std::size_t>& starts) const {
+  const double max_jump_sq = options_.max_jump * options_.max_jump;
+  const bool check_jumps = std::isfinite(options_.max_jump);
+  const std::size_t n = p.x.size();
+  // Where tracks start: at sample 0 and at every gap or jump, in the order of the samples.
+  starts.assign(1, 0);
+  auto split_at = [&](std::size_t i, double step) {
+    if (std::lround(step / spacing) != 1) {
+      ++summary.splits_at_gaps;
+    } else if (check_jumps) {
+      const double dx = p.x[i] - p.x[i - 1];
+      const double dy = p.y[i] - p.y[i - 1];
+      if (!(dx * dx + dy * dy > max_jump_sq)) return;
+      ++summary.splits_at_jumps;
+    } else {
+      return;
+    }
+    starts.push_back(i);
+  };
+  for (std::size_t r = 0; r < p.runs.size(); ++r) {
+    const Run& run = p.runs[r];
+    const std::size_t end = r + 1 < p.runs.size() ? p.runs[r + 1].begin : n;
+    if (run.begin > 0) split_at(run.begin, run.step_in);
+    if (end - run.begin < 2 || (std::lround(run.step / spacing) == 1 && !check_jumps)) continue;
+    for (std::size_t i = run.begin + 1; i < end; ++i) split_at(i, run.step);
+  }
+  starts.push_back(n);
+}
+
+void SampleCollector::append_tracks(Particle& p,
+                                    const std::vector<std::size_t>& starts,
+                                    const FrameGrid& grid,
+                                    ReadSummary& summary,
+                                    TrackSet& set) {
+  const std::size_t n = p.x.size();
+  std::size_t run = 0;
+  for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
+    const std::size_t begin = starts[k], end = starts[k + 1];
+    if (end - begin < 2) {
+      ++summary.dropped_short_tracks;
+      continue;
+    }
+    while (run + 1 < p.runs.size() && p.runs[run + 1].begin <= begin) ++run;
+    const Run& r = p.runs[run];
+    const double t_begin = r.t_begin + static_cast<double>(begin - r.begin) * r.step;
+    Track track;
+    track.id = p.id;
+    track.first_frame = std::lround((t_begin - grid.t0) / grid.spacing);
+    if (begin == 0 && end == n) {
+      // The usual case: the whole particle, without a copy (unless a hint left it with more
+      // than an eighth of spare capacity: then returned, at the cost of one track's copy).
+      if (p.x.capacity() > n + n / 8) {
+        p.x.shrink_to_fit();
+        p.y.shrink_to_fit();
+      }
+      track.x = std::move(p.x);
+      track.y = std::move(p.y);
+    } else {
+      track.x.assign(p.x.begin() + static_cast<long>(begin), p.x.begin() + static_cast<long>(end));
+      track.y.assign(p.y.begin() + static_cast<long>(begin), p.y.begin() + static_cast<long>(end));
+    }
+    set.tracks.push_back(std::move(track));
+  }
+}
+
+TrackSet SampleCollector::finish(ReadSummary& summary, long last_line) {
+  summary.samples_read = samples_read_;
+  summary.samples_kept = samples_kept_;
+  if (samples_read_ == 0) {
+    throw TrajectoryInputError(source_, last_line, "no data rows (empty file or header only)");
+  }
+  const FrameGrid grid = frame_grid();
   if (samples_kept_ == 0) {
     throw TrajectoryInputError(
         source_, last_line,
@@ -170,84 +253,24 @@ TrackSet SampleCollector::finish(ReadSummary& summary, long last_line) {
   dense_slot_ = {};
   sparse_slot_ = {};
 
-  std::vector<std::pair<long, std::uint32_t>> order;  // (id, slot) of particles with samples
-  order.reserve(particles_.size());
-  for (std::size_t s = 0; s < particles_.size(); ++s) {
-    if (!particles_[s].x.empty()) order.emplace_back(particles_[s].id, s);
-  }
-  std::sort(order.begin(), order.end());
+  const std::vector<std::pair<long, std::uint32_t>> order = particles_in_id_order();
   summary.particles = static_cast<long>(order.size());
   if (order.size() < 2) {
     throw TrajectoryInputError(source_, last_line,
                                "a single particle (id " + std::to_string(order.front().first) +
                                    "): the ensemble averages need at least two");
   }
-
   TrackSet set;
   set.source = source_;
-  set.t0 = t0;
-  set.frame_dt = spacing;
-  set.n_frames = std::lround((times.back().first - t0) / spacing) + 1;
+  set.t0 = grid.t0;
+  set.frame_dt = grid.spacing;
+  set.n_frames = grid.n_frames;
   set.tracks.reserve(order.size());
-  const double max_jump_sq = options_.max_jump * options_.max_jump;
-  const bool check_jumps = std::isfinite(options_.max_jump);
   std::vector<std::size_t> starts;
   for (const auto& [id, slot] : order) {
     Particle& p = particles_[slot];
-    const std::size_t n = p.x.size();
-    // Where tracks start: at sample 0 and at every gap or jump, in the order of the samples.
-    starts.assign(1, 0);
-    auto split_at = [&](std::size_t i, double step) {
-      if (std::lround(step / spacing) != 1) {
-        ++summary.splits_at_gaps;
-      } else if (check_jumps) {
-        const double dx = p.x[i] - p.x[i - 1];
-        const double dy = p.y[i] - p.y[i - 1];
-        if (!(dx * dx + dy * dy > max_jump_sq)) return;
-        ++summary.splits_at_jumps;
-      } else {
-        return;
-      }
-      starts.push_back(i);
-    };
-    for (std::size_t r = 0; r < p.runs.size(); ++r) {
-      const Run& run = p.runs[r];
-      const std::size_t end = r + 1 < p.runs.size() ? p.runs[r + 1].begin : n;
-      if (run.begin > 0) split_at(run.begin, run.step_in);
-      if (end - run.begin < 2 || (std::lround(run.step / spacing) == 1 && !check_jumps)) continue;
-      for (std::size_t i = run.begin + 1; i < end; ++i) split_at(i, run.step);
-    }
-    starts.push_back(n);
-    std::size_t run = 0;
-    for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
-      const std::size_t begin = starts[k], end = starts[k + 1];
-      if (end - begin < 2) {
-        ++summary.dropped_short_tracks;
-        continue;
-      }
-      while (run + 1 < p.runs.size() && p.runs[run + 1].begin <= begin) ++run;
-      const Run& r = p.runs[run];
-      const double t_begin = r.t_begin + static_cast<double>(begin - r.begin) * r.step;
-      Track track;
-      track.id = id;
-      track.first_frame = std::lround((t_begin - t0) / spacing);
-      if (begin == 0 && end == n) {
-        // The usual case: the whole particle, without a copy (unless a hint left it with more
-        // than an eighth of spare capacity: then returned, at the cost of one track's copy).
-        if (p.x.capacity() > n + n / 8) {
-          p.x.shrink_to_fit();
-          p.y.shrink_to_fit();
-        }
-        track.x = std::move(p.x);
-        track.y = std::move(p.y);
-      } else {
-        track.x.assign(p.x.begin() + static_cast<long>(begin),
-                       p.x.begin() + static_cast<long>(end));
-        track.y.assign(p.y.begin() + static_cast<long>(begin),
-                       p.y.begin() + static_cast<long>(end));
-      }
-      set.tracks.push_back(std::move(track));
-    }
+    track_starts(p, grid.spacing, summary, starts);
+    append_tracks(p, starts, grid, summary, set);
     p = Particle{};  // release the memory as we go
   }
   particles_ = {};

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "stats/trajectory.hpp"
@@ -62,6 +63,25 @@ class SampleCollector {
 
   Particle& particle(long id);
   void keep(Particle& p, double t, double x, double y);
+
+  // The pieces of finish(): the frame grid of every distinct time (or why there is none), the
+  // slots of the particles with samples in id order, where a particle's tracks start (at sample
+  // 0, at every gap and every jump), and its tracks appended to `set`.
+  struct FrameGrid {
+    double t0 = 0.0, spacing = 0.0;
+    long n_frames = 0;
+  };
+  [[nodiscard]] FrameGrid frame_grid() const;
+  [[nodiscard]] std::vector<std::pair<long, std::uint32_t>> particles_in_id_order() const;
+  void track_starts(const Particle& p,
+                    double spacing,
+                    ReadSummary& summary,
+                    std::vector<std::size_t>& starts) const;
+  static void append_tracks(Particle& p,
+                            const std::vector<std::size_t>& starts,
+                            const FrameGrid& grid,
+                            ReadSummary& summary,
+                            TrackSet& set);
 
   std::string source_;
   ReadOptions options_;
