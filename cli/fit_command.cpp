@@ -217,7 +217,8 @@ void run_fit(const FitArgs& args) {
       std::fprintf(stderr, "fit: %s\n", stage.c_str());
     };
   }
-  const stats::FitAnalysis a = stats::analyse_trajectories(args.file, settings);
+  stats::FitAnalysis a = stats::analyse_trajectories(args.file, settings);
+  name_flags(a);
   for (const std::string& w : a.read.warnings) std::cerr << "anomdiff: warning: " << w << '\n';
   print_table(args, a);
   if (!args.json_path.empty()) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cli/field_flags.hpp"
 #include "nlde/errors.hpp"
 
 namespace anomdiff::cli {
@@ -62,6 +63,14 @@ nlohmann::json histogram_json(const stats::Histogram& h) {
 }
 
 }  // namespace
+
+void name_flags(stats::FitAnalysis& a) {
+  for (std::string& w : a.read.warnings) w = with_flag_names(w);
+  for (stats::AxisAnalysis& r : a.axes) {
+    r.link.note = with_flag_names(r.link.note);
+    r.link.undetermined_reason = with_flag_names(r.link.undetermined_reason);
+  }
+}
 
 nlohmann::json fit_json(const FitArgs& args, const stats::FitAnalysis& a) {
   nlohmann::json j;

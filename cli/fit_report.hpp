@@ -41,6 +41,10 @@ struct FitArgs {
 [[nodiscard]] stats::FitSettings fit_settings(const FitArgs& args);
 
 // The document `anomdiff fit --json` writes.
+// The texts the analysis carries into the report (the read's warnings, the link's notes and
+// reasons) with the command's flag names for the options fields they cite (cli/field_flags.hpp).
+void name_flags(stats::FitAnalysis& a);
+
 [[nodiscard]] nlohmann::json fit_json(const FitArgs& args, const stats::FitAnalysis& analysis);
 
 }  // namespace anomdiff::cli

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cli/exit_codes.hpp"
+#include "cli/field_flags.hpp"
 #include "cli/preflight.hpp"
 #include "nlde/errors.hpp"
 
@@ -22,7 +23,7 @@ constexpr std::size_t kMaxMessage = 2000;  // [bytes] of one stderr line
 constexpr std::string_view kStreamSuffix = ": iostream error";
 
 int report(const char* kind, std::string_view message, int code) {
-  std::cerr << "anomdiff: " << kind << ": " << printable_message(message) << '\n';
+  std::cerr << "anomdiff: " << kind << ": " << printable_message(with_flag_names(message)) << '\n';
   return code;
 }
 

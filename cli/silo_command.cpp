@@ -145,7 +145,15 @@ void run(SiloArgs& a, const CLI::App& cmd) {
     apply(a, cmd);
   }
   const dem::RunSiloResult r = dem::run_silo(a.config, opt);
-  if (!r.completed) std::exit(kInterrupted);
+  if (!r.completed) {
+    if (!a.config.output.quiet) {
+      std::fprintf(stderr,
+                   "silo: signal %d at t = %.4f tau: checkpoint written; continue with "
+                   "--resume %s\n",
+                   r.signal, r.stopped_at, opt.out_dir.c_str());
+    }
+    std::exit(kInterrupted);
+  }
   if (a.h5md) {
     dem::write_h5md_trajectories(opt.out_dir / "trajectories.csv",
                                  opt.out_dir / "trajectories.h5md", a.config.output.sample_dt,

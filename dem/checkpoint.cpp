@@ -242,7 +242,7 @@ std::vector<std::pair<std::string, Checkpoint>> read_checkpoints(const std::file
     if (auto c = read_checkpoint_file(dir / name)) found.emplace_back(name, *std::move(c));
   }
   if (found.empty()) {
-    throw std::invalid_argument("--resume " + dir.string() +
+    throw std::invalid_argument("RunSiloOptions.resume " + dir.string() +
                                 ": no valid checkpoint (checkpoint.bin or checkpoint.prev.bin)");
   }
   return found;

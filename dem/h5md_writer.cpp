@@ -43,7 +43,7 @@ bool parse_row(std::string_view line, Row& row) {
 template <class F>
 void for_each_row(const std::filesystem::path& csv, F&& f) {
   std::ifstream in(csv);
-  if (!in) throw std::ios_base::failure("--h5md: cannot read " + csv.string());
+  if (!in) throw std::ios_base::failure("write_h5md_trajectories: cannot read " + csv.string());
   std::string line;
   long number = 0;
   while (std::getline(in, line)) {
@@ -61,14 +61,16 @@ void for_each_row(const std::filesystem::path& csv, F&& f) {
     }
     f(row, number);
   }
-  if (in.bad()) throw std::ios_base::failure("--h5md: reading " + csv.string() + " failed");
+  if (in.bad())
+    throw std::ios_base::failure("write_h5md_trajectories: reading " + csv.string() + " failed");
 }
 
 class Hid {
  public:
   using Closer = herr_t (*)(hid_t);
   Hid(hid_t id, Closer close, const std::string& what) : id_(id), close_(close) {
-    if (id_ < 0) throw std::ios_base::failure("--h5md: HDF5 cannot create " + what);
+    if (id_ < 0)
+      throw std::ios_base::failure("write_h5md_trajectories: HDF5 cannot create " + what);
   }
   Hid(const Hid&) = delete;
   Hid& operator=(const Hid&) = delete;
@@ -81,7 +83,8 @@ class Hid {
 };
 
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::ios_base::failure("--h5md: HDF5 failed to write " + what);
+  if (status < 0)
+    throw std::ios_base::failure("write_h5md_trajectories: HDF5 failed to write " + what);
 }
 
 void string_attribute(hid_t where, const char* name, const std::string& value) {

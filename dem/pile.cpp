@@ -19,18 +19,18 @@ namespace anomdiff::dem {
 Checkpoint read_pile(const std::filesystem::path& pile, const SiloConfig& config) {
   std::optional<Checkpoint> ck = read_checkpoint_file(pile);
   if (!ck) {
-    throw std::invalid_argument("--from-pile " + pile.string() +
+    throw std::invalid_argument("RunSiloOptions.from_pile " + pile.string() +
                                 ": missing, truncated, corrupted or of another version");
   }
   if (ck->simulation.phase != static_cast<int>(Phase::kPreparation)) {
-    throw std::invalid_argument("--from-pile " + pile.string() +
-                                ": a run checkpoint, not a prepared pile (--prepare-pile)");
+    throw std::invalid_argument("RunSiloOptions.from_pile " + pile.string() +
+                                ": a run checkpoint, not a prepared pile (prepare_pile)");
   }
   nlohmann::json theirs;
   try {
     theirs = preparation_settings(config_from_json(nlohmann::json::parse(ck->config_json)));
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument("--from-pile " + pile.string() +
+    throw std::invalid_argument("RunSiloOptions.from_pile " + pile.string() +
                                 ": bad configuration: " + e.what());
   }
   const nlohmann::json ours = preparation_settings(config);
@@ -45,7 +45,7 @@ Checkpoint read_pile(const std::filesystem::path& pile, const SiloConfig& config
     }
   }
   if (!diffs.empty()) {
-    throw std::invalid_argument("--from-pile " + pile.string() +
+    throw std::invalid_argument("RunSiloOptions.from_pile " + pile.string() +
                                 ": prepared with other settings:" + diffs);
   }
   return *std::move(ck);

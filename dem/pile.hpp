@@ -19,8 +19,8 @@ namespace anomdiff::dem {
 PileSummary prepare_pile(const SiloConfig& config, const std::filesystem::path& pile);
 
 // Reads the pile and checks it against config; throws std::invalid_argument naming the file
-// and every differing setting ("--from-pile P: prepared with other settings: silo.grains
-// (pile: 300, run: 200)"), or saying that the file is not a valid pile.
+// and every differing setting ("RunSiloOptions.from_pile P: prepared with other settings:
+// silo.grains (pile: 300, run: 200)"), or saying that the file is not a valid pile.
 [[nodiscard]] Checkpoint read_pile(const std::filesystem::path& pile, const SiloConfig& config);
 
 }  // namespace anomdiff::dem

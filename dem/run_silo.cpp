@@ -169,12 +169,7 @@ class StepLoop {
       if (checkpoint_steps_ && sim_.steps() % checkpoint_steps_ == 0) save();
       if (g_signal != 0) {
         save();
-        if (!config_.output.quiet) {
-          std::fprintf(stderr,
-                       "silo: signal %d at t = %.4f tau: checkpoint written; continue with "
-                       "--resume %s\n",
-                       static_cast<int>(g_signal), sim_.time(), dir_.c_str());
-        }
+        signal_ = static_cast<int>(g_signal);
         return false;
       }
       if (!config_.output.quiet && sim_.steps() % 1000 == 0) report_progress();
@@ -182,6 +177,8 @@ class StepLoop {
     save();  // the final state: resuming a finished run only rewrites the summary
     return true;
   }
+
+  [[nodiscard]] int signal() const noexcept { return signal_; }
 
   [[nodiscard]] SiloTiming timing() const {
     SiloTiming t;
@@ -242,6 +239,7 @@ class StepLoop {
   long discharge_steps_;
   double discharge_wall_;
   long checkpoint_steps_ = 0;
+  int signal_ = 0;
 };
 
 }  // namespace
@@ -265,7 +263,11 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
   StepLoop loop(config, dir, sim, outputs, ck);
   RunSiloResult r;
   r.completed = loop.run();
-  if (!r.completed) return r;
+  if (!r.completed) {
+    r.signal = loop.signal();
+    r.stopped_at = sim.time();
+    return r;
+  }
 
   outputs.finish();
   write_flow_csv(dir, sim.exit_times(), sim.discharge_time(), config.output.flow_bin);

@@ -22,9 +22,11 @@ struct RunSiloOptions {
 };
 
 struct RunSiloResult {
-  bool completed = false;  // false: interrupted by a signal, a checkpoint was written
-  SiloSummary summary;     // summary.json's content (deterministic); valid when completed
-  SiloTiming timing;       // timing.json's content (wall clock)
+  bool completed = false;   // false: interrupted by a signal, a checkpoint was written
+  int signal = 0;           // the signal that interrupted it
+  double stopped_at = 0.0;  // the simulated time of that checkpoint [tau]
+  SiloSummary summary;      // summary.json's content (deterministic); valid when completed
+  SiloTiming timing;        // timing.json's content (wall clock)
 };
 
 // Throws std::invalid_argument for bad settings, for an out_dir that already holds a run (when

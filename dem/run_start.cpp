@@ -41,9 +41,9 @@ void remove_unstarted_run(const std::filesystem::path& dir) {
 }
 
 [[noreturn]] void refuse_existing_run(const std::filesystem::path& dir) {
-  throw std::invalid_argument("--out " + dir.string() +
-                              ": already holds a run (config.json); use --resume " + dir.string() +
-                              " or another directory");
+  throw std::invalid_argument("RunSiloOptions.out_dir " + dir.string() +
+                              ": already holds a run (config.json); use RunSiloOptions.resume " +
+                              dir.string() + " or another directory");
 }
 
 }  // namespace
@@ -51,13 +51,13 @@ void remove_unstarted_run(const std::filesystem::path& dir) {
 std::optional<RunSiloResult> finished_run(const std::filesystem::path& dir,
                                           const SiloConfig& config) {
   if (!std::filesystem::is_directory(dir)) {
-    throw std::invalid_argument("--resume " + dir.string() + ": not a directory");
+    throw std::invalid_argument("RunSiloOptions.resume " + dir.string() + ": not a directory");
   }
   if (!std::filesystem::exists(dir / "summary.json")) return std::nullopt;
   std::ifstream sin(dir / "summary.json"), tin(dir / "timing.json");
   const nlohmann::json summary = nlohmann::json::parse(sin);
   if (summary.at("settings") != summary_settings(config)) {
-    throw std::invalid_argument("--resume " + dir.string() +
+    throw std::invalid_argument("RunSiloOptions.resume " + dir.string() +
                                 ": settings differ from the finished run's");
   }
   RunSiloResult done;
@@ -129,11 +129,12 @@ Checkpoint resume_run(const std::filesystem::path& dir,
     try {
       old = nlohmann::json::parse(found.front().second.config_json);
     } catch (const nlohmann::json::exception& e) {
-      throw std::invalid_argument("--resume " + dir.string() + ": " + found.front().first +
-                                  ": bad configuration: " + e.what());
+      throw std::invalid_argument("RunSiloOptions.resume " + dir.string() + ": " +
+                                  found.front().first + ": bad configuration: " + e.what());
     }
-    throw std::invalid_argument("--resume " + dir.string() + ": settings differ from the run's:" +
-                                describe_difference(old, to_json(config)));
+    throw std::invalid_argument(
+        "RunSiloOptions.resume " + dir.string() +
+        ": settings differ from the run's:" + describe_difference(old, to_json(config)));
   }
   const bool quiet = config.output.quiet;
   std::string first_reason;

@@ -156,7 +156,7 @@ std::string SiloOutputs::verify_streams(const State& s) const {
 
 void SiloOutputs::resume(const State& s) {
   if (const std::string why = verify_streams(s); !why.empty()) {
-    throw std::invalid_argument("--resume " + dir_.string() + ": " + why);
+    throw std::invalid_argument("RunSiloOptions.resume " + dir_.string() + ": " + why);
   }
   state_ = s;
   hash_.assign(kStreams, kFnvOffset);

@@ -24,7 +24,8 @@ std::string accuracy_shortfall(const NldeResult& r) {
     return format(
         "the absolute tolerance %.3g over the solver's domain of length %.3g lets a step err by "
         "%.3g in L1, more than a tenth of the mass: the time integration does not control this "
-        "solution (its values are below atol; rescale, give a smaller --atol or use --accuracy)",
+        "solution (its values are below atol; rescale, give a smaller SolverOptions.atol or use "
+        "SolverOptions.accuracy)",
         r.atol, length, footprint);
   }
   const NldeOutput& last = r.outputs.back();
@@ -34,7 +35,7 @@ std::string accuracy_shortfall(const NldeResult& r) {
                "tenth: not one correct digit): ",
                last.t, last.error_l1, last.error_l1 / mass) +
            "the mesh of " + std::to_string(r.mesh.cells) +
-           " cells does not resolve the solution (use --accuracy or more cells)";
+           " cells does not resolve the solution (use SolverOptions.accuracy or more cells)";
   }
   if (r.accuracy > 0.0 && r.exact_known && !(last.error_l1 <= kEstimateFactor * r.accuracy)) {
     return format(

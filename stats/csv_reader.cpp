@@ -50,7 +50,7 @@ CsvColumns parse_header(ParseContext& ctx, TrajectoryFormat format, std::string_
         throw TrajectoryInputError(ctx.source, line,
                                    "unknown column '" + std::string(n) +
                                        "' in the header (our CSV has id,t,x,y and optionally z; "
-                                       "use --format trackpy for trackpy files)");
+                                       "use ReadOptions.format trackpy for trackpy files)");
     } else {
       if (n == "particle")
         slot = &c.id;
@@ -148,7 +148,7 @@ bool read_row_checked(ParseContext& ctx,
         throw TrajectoryInputError(
             ctx.source, n,
             "column 'frame' = '" + std::string(fields[static_cast<std::size_t>(c.time)]) +
-                "' times --dt = " + format_double(ctx.options.dt) +
+                "' times ReadOptions.dt = " + format_double(ctx.options.dt) +
                 " is a time of magnitude above 1e100 (its powers overflow a double)");
       }
     }

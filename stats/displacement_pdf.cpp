@@ -12,8 +12,7 @@ std::vector<double> displacements(const TrackSet& tracks,
                                   const MsdOptions& msd,
                                   long lag) {
   if (lag < 1)
-    throw InvalidParameter("displacements", "--lag", static_cast<double>(lag),
-                           "must be >= 1 frame");
+    throw InvalidParameter("displacements", "lag", static_cast<double>(lag), "must be >= 1 frame");
   std::vector<double> d;
   const long r = msd.reference_frame;
   for (const Track& t : tracks.tracks) {

@@ -13,7 +13,7 @@ namespace anomdiff::stats {
 std::vector<long> parse_lags(std::string_view text) {
   const std::string shown(text);
   auto bad = [&](const char* why) {
-    return std::invalid_argument("--lags '" + shown + "': " + why +
+    return std::invalid_argument("FitSettings.lags '" + shown + "': " + why +
                                  " (expected A:B or a list 1,2,4,8 of frames)");
   };
   std::vector<long> lags;
@@ -107,9 +107,10 @@ void assign_errors(AxisAnalysis& r,
     mark_undetermined(r.link, "track bootstrap: " + r.bootstrap.message);
   }
   if (s.bootstrap == 0 && msd.kind == MsdKind::kTimeAveraged) {
-    mark_undetermined(r.link,
-                      "the time-averaged displacements overlap, and q's observed information "
-                      "counts each window as independent: use the track bootstrap (--bootstrap)");
+    mark_undetermined(
+        r.link,
+        "the time-averaged displacements overlap, and q's observed information "
+        "counts each window as independent: use the track bootstrap (FitSettings.bootstrap)");
   }
   if (r.q_fit.status != FitStatus::kConverged)
     mark_undetermined(r.link, "q fit " + r.q_fit.message);
@@ -127,9 +128,10 @@ namespace {
 void validate_settings(const FitSettings& s) {
   if (!(s.level > 0.0 && s.level < 1.0))
     throw InvalidParameter("fit", "level", s.level, "must be in (0, 1)");
-  if (s.bootstrap < 0) throw InvalidParameter("fit", "--bootstrap", s.bootstrap, "must be >= 0");
+  if (s.bootstrap < 0)
+    throw InvalidParameter("fit", "FitSettings.bootstrap", s.bootstrap, "must be >= 0");
   if (s.local_flow_cell < 0.0)
-    throw InvalidParameter("fit", "--local-flow", s.local_flow_cell, "must be >= 0");
+    throw InvalidParameter("fit", "FitSettings.local_flow_cell", s.local_flow_cell, "must be >= 0");
 }
 
 // The MSD of the settings' kind, from the aging reference frame --t-ref names.
@@ -142,7 +144,7 @@ MsdOptions msd_options(const TrackSet& tracks, const FitSettings& s) {
     constexpr double kGridTolerance = 1e-6;  // as for the file's own times
     if (std::abs(k - std::round(k)) > kGridTolerance || k < 0.0 ||
         k > static_cast<double>(tracks.n_frames - 1)) {
-      throw InvalidParameter("fit", "--t-ref", *s.t_ref,
+      throw InvalidParameter("fit", "FitSettings.t_ref", *s.t_ref,
                              "must be a frame time in [" + format_double(tracks.t0) + ", " +
                                  format_double(tracks.time_of_frame(tracks.n_frames - 1)) +
                                  "] (dt = " + format_double(tracks.frame_dt) + ")");
@@ -205,7 +207,8 @@ AxisAnalysis analyse_axis(Axis axis,
   r.displacement_count = static_cast<long>(d.size());
   constexpr std::size_t kMinimumDisplacements = 10;  // the q fit's own minimum
   if (d.size() < kMinimumDisplacements) {
-    throw InvalidParameter("fit", "--lag", static_cast<double>(a.displacement_lag),
+    throw InvalidParameter("fit", "FitSettings.displacement_lag",
+                           static_cast<double>(a.displacement_lag),
                            "gives only " + std::to_string(d.size()) + " displacements on axis " +
                                axis_name(axis) + " (need >= 10)");
   }

@@ -362,14 +362,15 @@ class DumpParser {
       ctx_.summary.warnings.push_back(
           ctx_.source + ":" + std::to_string(header_line) +
           ": positions are wrapped into the box and there are no image flags (ix iy): a "
-          "crossing of a periodic boundary looks like a jump; set --max-jump to split there");
+          "crossing of a periodic boundary looks like a jump; set ReadOptions.max_jump to split "
+          "there");
       warned_wrapped_ = true;
     }
     const double time =
         frame_.time ? *frame_.time : static_cast<double>(*frame_.step) * ctx_.options.dt;
     if (!(std::abs(time) <= kMaxInputMagnitude)) {
       fail(frame_.step_line, "TIMESTEP " + std::to_string(*frame_.step) +
-                                 " times --dt = " + format_double(ctx_.options.dt) +
+                                 " times ReadOptions.dt = " + format_double(ctx_.options.dt) +
                                  " is a time of magnitude above 1e100 (its powers overflow a "
                                  "double)");
     }

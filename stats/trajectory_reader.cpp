@@ -19,7 +19,7 @@ TrajectoryFormat parse_format_name(std::string_view name) {
   if (name == "lammps") return TrajectoryFormat::kLammps;
   if (name == "xyz") return TrajectoryFormat::kXyz;
   if (name == "h5md") return TrajectoryFormat::kH5md;
-  throw std::invalid_argument("--format '" + std::string(name) +
+  throw std::invalid_argument("ReadOptions.format '" + std::string(name) +
                               "' is not one of auto, csv, trackpy, lammps, xyz, h5md");
 }
 
@@ -44,7 +44,7 @@ const char* format_name(TrajectoryFormat format) noexcept {
 Window parse_window(std::string_view text) {
   const std::string shown(text);
   auto bad = [&](const char* why) {
-    return std::invalid_argument("--window '" + shown + "': " + why +
+    return std::invalid_argument("ReadOptions.window '" + shown + "': " + why +
                                  " (expected x0:x1,y0:y1, e.g. -5:5,10:20)");
   };
   const std::size_t comma = text.find(',');
@@ -67,18 +67,20 @@ Window parse_window(std::string_view text) {
 
 void validate(const ReadOptions& options) {
   if (!(std::isfinite(options.dt) && options.dt > 0.0)) {
-    throw InvalidParameter("read_trajectories", "--dt", options.dt, "must be finite and > 0");
+    throw InvalidParameter("read_trajectories", "ReadOptions.dt", options.dt,
+                           "must be finite and > 0");
   }
   if (!(options.dt >= 1.0 / kMaxInputMagnitude && options.dt <= kMaxInputMagnitude)) {
-    throw InvalidParameter("read_trajectories", "--dt", options.dt,
+    throw InvalidParameter("read_trajectories", "ReadOptions.dt", options.dt,
                            "must be in [1e-100, 1e100] (stats/number_parsing.hpp)");
   }
   if (!(options.length_scale > 0.0) || !std::isfinite(options.length_scale)) {
-    throw InvalidParameter("read_trajectories", "--mpp", options.length_scale,
+    throw InvalidParameter("read_trajectories", "ReadOptions.length_scale", options.length_scale,
                            "must be finite and > 0");
   }
   if (!(options.max_jump > 0.0)) {
-    throw InvalidParameter("read_trajectories", "--max-jump", options.max_jump, "must be > 0");
+    throw InvalidParameter("read_trajectories", "ReadOptions.max_jump", options.max_jump,
+                           "must be > 0");
   }
   if (options.window &&
       !(options.window->x1 > options.window->x0 && options.window->y1 > options.window->y0)) {
@@ -107,7 +109,7 @@ TrajectoryFormat detect_format(std::string_view first_line) {
 namespace detail {
 void truncated_record(ParseContext& ctx, long line, const std::string& what) {
   if (ctx.options.strict) {
-    throw TrajectoryInputError(ctx.source, line, what + " (--strict)");
+    throw TrajectoryInputError(ctx.source, line, what + " (ReadOptions.strict)");
   }
   ctx.summary.warnings.push_back(ctx.source + ":" + std::to_string(line) + ": " + what +
                                  "; dropped");

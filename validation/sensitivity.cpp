@@ -78,8 +78,8 @@ SensitivityTable run_sensitivity(const SensitivityOptions& options) {
     }
   }
   if (options.runs < 0) {
-    throw std::invalid_argument("sensitivity: --runs " + std::to_string(options.runs) +
-                                ": must be >= 0");
+    throw std::invalid_argument("sensitivity: SensitivityOptions.runs " +
+                                std::to_string(options.runs) + ": must be >= 0");
   }
   SensitivityTable t;
   t.runs = options.runs > 0 ? std::min(options.runs, fewest) : fewest;
@@ -133,8 +133,9 @@ void write_sensitivity(const SensitivityTable& t, const std::filesystem::path& d
       std::to_string(t.runs) +
       " runs per orifice (the first in seed order) under one reading; only the reading "
       "differs between columns. A claim **flips** when one reading holds and another fails; "
-      "such a claim is marked *depends on the reading* in the main report (`validate "
-      "--sensitivity sensitivity.json`). An inconclusive cell contradicts nothing.\n\n";
+      "such a claim is marked *depends on the reading* in the main report when the report is "
+      "given this table (docs/validation.md \"Sensitivity\"). An inconclusive cell "
+      "contradicts nothing.\n\n";
   md += "| column | settings |\n|---|---|\n";
   for (std::size_t c = 0; c < t.columns.size(); ++c) {
     md += "| " + t.columns[c] + " | " + t.settings[c] + " |\n";
@@ -170,7 +171,9 @@ void write_sensitivity(const SensitivityTable& t, const std::filesystem::path& d
 
 void apply_sensitivity(std::vector<Claim>& claims, const std::filesystem::path& json) {
   std::ifstream in(json);
-  if (!in) throw std::invalid_argument("--sensitivity " + json.string() + ": cannot be read");
+  if (!in)
+    throw std::invalid_argument("ValidationOptions.sensitivity " + json.string() +
+                                ": cannot be read");
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
     const int runs = j.at("runs_per_orifice").get<int>();
@@ -192,7 +195,7 @@ void apply_sensitivity(std::vector<Claim>& claims, const std::filesystem::path& 
       }
     }
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument("--sensitivity " + json.string() + ": " + e.what());
+    throw std::invalid_argument("ValidationOptions.sensitivity " + json.string() + ": " + e.what());
   }
 }
 

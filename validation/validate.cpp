@@ -81,11 +81,12 @@ void validate_options(const ValidationOptions& options) {
     throw InvalidParameter("validate", "out_dir", 0.0, "must name a directory");
   }
   if (!options.campaign_dir.empty() && !std::filesystem::is_directory(options.campaign_dir)) {
-    throw std::invalid_argument("validate: --campaign " + options.campaign_dir.string() +
-                                " is not a directory");
+    throw std::invalid_argument("validate: ValidationOptions.campaign_dir " +
+                                options.campaign_dir.string() + " is not a directory");
   }
   if (!options.sensitivity.empty() && !std::filesystem::is_regular_file(options.sensitivity)) {
-    throw std::invalid_argument("validate: --sensitivity " + options.sensitivity.string() +
+    throw std::invalid_argument("validate: ValidationOptions.sensitivity " +
+                                options.sensitivity.string() +
                                 " is not a file (anomdiff sensitivity writes sensitivity.json)");
   }
   if (!options.campaign_dir.empty() && options.silo_claims) {

@@ -91,7 +91,8 @@ std::string fit_table(const std::string& columns,
   {
     py::gil_scoped_release release;
     std::istringstream in(std::move(text));
-    const stats::FitAnalysis analysis = stats::analyse_trajectories(in, source, settings);
+    stats::FitAnalysis analysis = stats::analyse_trajectories(in, source, settings);
+    cli::name_flags(analysis);
     json = cli::fit_json(args, analysis).dump();
   }
   return json;

@@ -15,6 +15,7 @@
 
 #include "anomdiff_version.hpp"
 #include "bindings/bindings.hpp"
+#include "cli/field_flags.hpp"
 #include "cli/provenance.hpp"
 
 PYBIND11_MODULE(_anomdiff, m) {
@@ -27,6 +28,11 @@ PYBIND11_MODULE(_anomdiff, m) {
       PyErr_SetString(PyExc_OSError, e.what());
     } catch (const std::ios_base::failure& e) {
       PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const std::invalid_argument& e) {
+      // The command's message: the modules name their options fields, the command its flags.
+      PyErr_SetString(PyExc_ValueError, anomdiff::cli::with_flag_names(e.what()).c_str());
+    } catch (const std::domain_error& e) {
+      PyErr_SetString(PyExc_ValueError, anomdiff::cli::with_flag_names(e.what()).c_str());
     }
   });
   m.attr("__version__") = anomdiff::kVersionString;

@@ -85,3 +85,6 @@ grep -q '^.SH \"EXIT STATUS\"' $m; grep -q 'numerical failure' $m" _
       ${PROJECT_BINARY_DIR}/cli/anomdiff.1)
   set_tests_properties(cli.man_page PROPERTIES LABELS unit)
 endif()
+
+# The flag names of module fields in messages (cli/field_flags.hpp).
+anomdiff_test_suite(cli SOURCES field_flags_test.cpp DEPENDS anomdiff_cli_reports)

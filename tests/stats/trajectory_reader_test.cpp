@@ -278,7 +278,7 @@ TEST(TrajectoryReaderErrors, TruncatedLastFrameIsDroppedWithAWarningOrRefusedWhe
   (void)read("id,t,x,y\n1,0,0,0\n2,0,1,1\n1,1,0,0\n2,1,1,1\n2,2,1", {}, &csv_summary);
   EXPECT_EQ(csv_summary.warnings.size(), 1u);
   EXPECT_EQ(error_of("id,t,x,y\n1,0,0,0\n2,0,1,1\n1,1,0,0\n2,1,1,1\n2,2,1", strict),
-            "test.dat:6: wrong column count: 3 fields, the header has 4 (--strict)");
+            "test.dat:6: wrong column count: 3 fields, the header has 4 (ReadOptions.strict)");
 }
 
 // The CSV reader hands a batch the fast path took whole to the collector while it reads and

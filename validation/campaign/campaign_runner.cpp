@@ -338,8 +338,8 @@ std::filesystem::path worker_binary(const CampaignExecution& exec) {
   // Started with `campaign --worker ...`, any other program (a test executable, say) would do
   // something else entirely, e.g. run itself again K times.
   if (self.filename() != "anomdiff") {
-    throw std::invalid_argument("campaign: --jobs " + std::to_string(exec.jobs) + " from " +
-                                self.string() +
+    throw std::invalid_argument("campaign: CampaignExecution.jobs " + std::to_string(exec.jobs) +
+                                " from " + self.string() +
                                 ", which is not anomdiff: set "
                                 "CampaignExecution.worker_executable to an anomdiff binary");
   }

@@ -164,7 +164,7 @@ RunState inspect_run(const CampaignSpec& spec, const CampaignRun& run) {
     throw std::invalid_argument(
         "campaign run " + run_name(run) + " (" + run.dir.string() +
         ") was made with other settings: " + first_difference(disk, expected) +
-        "; use another --out or the settings it was made with");
+        "; use another campaign directory or the settings it was made with");
   }
   if (std::filesystem::exists(run.dir / "summary.json")) {
     // A finished run is never recomputed: one that lost an output would make validate fail
