@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
 #include "dem/params.hpp"
 #include "validation/campaign/campaign.hpp"
 #include "validation/campaign/campaign_mpi.hpp"
@@ -21,11 +22,9 @@ namespace anomdiff::cli {
 
 namespace {
 
-constexpr int kInterrupted = 130;  // 128 + SIGINT, as `anomdiff silo` (docs/cli.md)
-
 struct CampaignArgs {
   bool quick = false, full = false, quiet = false, no_png = false, clamp_normal_force = false;
-  std::string out, worker, floor;
+  std::string out, floor;
   std::vector<double> orifices;
   int runs = 0, grains = 0, jobs = 1, threads_per_run = 1;
   unsigned long long seed = 0;
@@ -59,13 +58,6 @@ validation::CampaignSpec build_spec(const CampaignArgs& a, const CLI::App& cmd) 
   return s;
 }
 
-void parse_worker(const std::string& text, int& k, int& n) {
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &tail) != 2) {
-    throw std::invalid_argument("--worker " + text + ": expects k/K");
-  }
-}
-
 void run(const CampaignArgs& a, const CLI::App& cmd) {
   if (a.out.empty()) throw std::invalid_argument("--out DIR is required");
   validation::CampaignExecution exec;
@@ -73,12 +65,6 @@ void run(const CampaignArgs& a, const CLI::App& cmd) {
   exec.threads_per_run = a.threads_per_run;
   exec.quiet = a.quiet;
   try {
-    if (!a.worker.empty()) {
-      int k = 0, n = 0;
-      parse_worker(a.worker, k, n);
-      validation::run_campaign_worker(a.out, k, n, exec);
-      return;
-    }
     const validation::CampaignSpec spec = build_spec(a, cmd);
     validation::run_campaign(spec, a.out, exec);
     if (validation::mpi_world().rank != 0 || a.quiet) return;
@@ -93,8 +79,7 @@ void run(const CampaignArgs& a, const CLI::App& cmd) {
                   o["flow_rate_mean"].get<double>(), o["flow_rate_sem"].get<double>());
     }
   } catch (const validation::CampaignInterrupted& e) {
-    std::fprintf(stderr, "anomdiff: %s\n", e.what());
-    std::exit(kInterrupted);
+    throw Interrupted(e.what());
   }
 }
 
@@ -136,8 +121,6 @@ void add_campaign_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr, no table on stdout");
   cmd->add_flag("--no-png", args->no_png, "no per-run heat map (the merged ones are drawn)");
-  cmd->add_option("--worker", args->worker, "internal: run share k/K of --out's spec")
-      ->group("");  // hidden: started by the campaign itself
   cmd->callback([args, cmd]() { run(*args, *cmd); });
 }
 

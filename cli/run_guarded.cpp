@@ -57,6 +57,9 @@ int run(CLI::App& app, int argc, char** argv) {
     for (const CLI::App* sub : app.get_subcommands()) where = " " + sub->get_name();
     return report("usage error", std::string(e.what()) + " (see anomdiff" + where + " --help)",
                   kUsageError);
+  } catch (const Interrupted& e) {
+    if (*e.what() != '\0') std::cerr << "anomdiff: " << e.what() << '\n';
+    return kInterrupted;
   } catch (const std::invalid_argument& e) {
     return report("error", e, kUsageError);
   } catch (const std::domain_error& e) {

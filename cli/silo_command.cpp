@@ -13,6 +13,7 @@
 
 #include "cli/atomic_output.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
 #include "cli/provenance.hpp"
 #include "cli/version.hpp"
 #include "dem/config_json.hpp"
@@ -24,9 +25,6 @@
 namespace anomdiff::cli {
 
 namespace {
-
-// 128 + SIGINT: the shell's convention for a run stopped by a signal; the checkpoint is there.
-constexpr int kInterrupted = 130;
 
 struct SiloArgs {
   dem::SiloConfig config;
@@ -152,7 +150,7 @@ void run(SiloArgs& a, const CLI::App& cmd) {
                    "--resume %s\n",
                    r.signal, r.stopped_at, opt.out_dir.c_str());
     }
-    std::exit(kInterrupted);
+    throw Interrupted("");
   }
   if (a.h5md) {
     dem::write_h5md_trajectories(opt.out_dir / "trajectories.csv",

@@ -1,6 +1,6 @@
-// run_campaign's refusals, which happen before any run starts. The real runs (serial, --jobs,
-// mpirun, resume) are exercised through the CLI by campaign_jobs_test.sh and
-// campaign_mpi_test.sh.
+// run_campaign's refusals, which happen before any run starts, and a forked worker's failure.
+// The real runs (serial, --jobs, mpirun, resume) are exercised through the CLI by
+// campaign_jobs_test.sh and campaign_mpi_test.sh.
 #include "validation/campaign/campaign_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -44,21 +44,33 @@ TEST(RunCampaign, RefusesBadExecutionSettings) {
   e.jobs = 1;
   e.threads_per_run = 0;
   EXPECT_THROW(run_campaign(quick_campaign_spec(), dir, e), std::invalid_argument);
-  EXPECT_THROW(run_campaign_worker(dir, 2, 2, CampaignExecution{}), std::invalid_argument);
   EXPECT_FALSE(std::filesystem::exists(dir / "runs"));
 }
 
-TEST(RunCampaign, JobsFromAnotherProgramThanAnomdiffAreRefused) {
-  // This test executable is not anomdiff: starting it K times as "workers" would rerun the
-  // tests instead. The refusal comes before any run starts.
-  const auto dir = std::filesystem::temp_directory_path() / "anomdiff_campaign_not_anomdiff";
+TEST(RunCampaign, JobsRunInAnyProgramAndReportAWorkersFailureWithItsKind) {
+  // Workers are forks of the calling process (this test executable is not anomdiff). A run
+  // whose prepared pile is damaged fails in its worker: the parent rethrows that as invalid
+  // input, naming the worker and the worker's own message.
+  const auto dir = std::filesystem::temp_directory_path() / "anomdiff_campaign_forked";
   std::filesystem::remove_all(dir);
   CampaignSpec s = quick_campaign_spec();
-  s.runs = 1;
+  s.runs = 2;
+  s.orifices = {11.0};
+  std::filesystem::create_directories(dir / "piles");
+  for (const char* pile : {"seed0001.pile", "seed0002.pile"}) {
+    std::ofstream(dir / "piles" / pile) << "not a pile";
+  }
   CampaignExecution e;
   e.jobs = 2;
-  EXPECT_THROW(run_campaign(s, dir, e), std::invalid_argument);
-  EXPECT_FALSE(std::filesystem::exists(dir / "runs"));
+  try {
+    run_campaign(s, dir, e);
+    FAIL() << "ran from a damaged pile";
+  } catch (const std::invalid_argument& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("campaign: worker 0/2 failed: "), std::string::npos) << what;
+    EXPECT_NE(what.find("seed0001.pile: missing, truncated, corrupted"), std::string::npos)
+        << what;
+  }
   std::filesystem::remove_all(dir);
 }
 

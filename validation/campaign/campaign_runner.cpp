@@ -1,10 +1,10 @@
 #include "validation/campaign/campaign_runner.hpp"
 
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -27,16 +27,16 @@
 #include "validation/campaign/campaign_merge.hpp"
 #include "validation/campaign/campaign_mpi.hpp"
 
-extern char** environ;
-
 namespace anomdiff::validation {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kInterruptedExit = 130;  // 128 + SIGINT: what `anomdiff campaign` exits with
-constexpr int kUsageExit = 2, kNumericalExit = 3, kIoExit = 4;  // docs/cli.md
+// A worker's outcome is one kind byte and the message of its exception, cut to this length so
+// that it always fits the pipe's buffer (the worker writes it before it exits, the parent reads
+// it after).
+constexpr std::size_t kMaxOutcome = 4000;
 constexpr auto kPollInterval = std::chrono::milliseconds(200);  // jobs parent: child status
 
 volatile std::sig_atomic_t g_campaign_signal = 0;
@@ -332,20 +332,6 @@ void check_execution(const CampaignExecution& exec) {
   }
 }
 
-std::filesystem::path worker_binary(const CampaignExecution& exec) {
-  if (!exec.worker_executable.empty()) return exec.worker_executable;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
-  // Started with `campaign --worker ...`, any other program (a test executable, say) would do
-  // something else entirely, e.g. run itself again K times.
-  if (self.filename() != "anomdiff") {
-    throw std::invalid_argument("campaign: CampaignExecution.jobs " + std::to_string(exec.jobs) +
-                                " from " + self.string() +
-                                ", which is not anomdiff: set "
-                                "CampaignExecution.worker_executable to an anomdiff binary");
-  }
-  return self;
-}
-
 // The names of the unfinished runs of worker k of n, for its failure message.
 std::string unfinished_of(const std::vector<CampaignRun>& runs, int k, int n) {
   std::string names;
@@ -357,46 +343,124 @@ std::string unfinished_of(const std::vector<CampaignRun>& runs, int k, int n) {
   return names.empty() ? "none" : names;
 }
 
-// `jobs` local worker processes, each `EXE campaign --worker k/K`; waits for all of them.
-void run_jobs(const std::vector<CampaignRun>& runs,
+// How a worker's share ended, as it sends it to the parent: "0" done, "i" interrupted (its
+// running run wrote a checkpoint), else a kind byte (u: invalid input, n: numerical failure,
+// o: I/O, e: anything else) and the message.
+std::string run_share_outcome(const CampaignSpec& spec,
+                              const std::filesystem::path& dir,
+                              const std::vector<CampaignRun>& runs,
+                              const CampaignExecution& exec,
+                              int k,
+                              int n) {
+  try {
+    const Progress quiet(runs, true, "");
+    const ShareOutcome mine = run_share(spec, dir, runs, exec, k, n, quiet, false);
+    if (mine.failure) std::rethrow_exception(mine.failure);
+    return mine.interrupted ? "i" : "0";
+  } catch (const std::invalid_argument& e) {
+    return std::string("u") + e.what();
+  } catch (const NumericalFailure& e) {
+    return std::string("n") + e.what();
+  } catch (const std::filesystem::filesystem_error& e) {
+    return std::string("o") + e.what();
+  } catch (const std::ios_base::failure& e) {
+    return std::string("o") + e.what();
+  } catch (const std::exception& e) {
+    return std::string("e") + e.what();
+  } catch (...) {
+    return "eunknown exception";
+  }
+}
+
+// The child of fork(): runs share k of n, writes its outcome to fd and leaves without the
+// parent's exit handlers or buffered output.
+[[noreturn]] void run_worker_child(int fd,
+                                   const CampaignSpec& spec,
+                                   const std::filesystem::path& dir,
+                                   const std::vector<CampaignRun>& runs,
+                                   const CampaignExecution& exec,
+                                   int k,
+                                   int n) {
+  std::string outcome = run_share_outcome(spec, dir, runs, exec, k, n);
+  outcome.resize(std::min(outcome.size(), kMaxOutcome));
+  std::size_t written = 0;
+  while (written < outcome.size()) {
+    const ssize_t w = ::write(fd, outcome.data() + written, outcome.size() - written);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) break;
+    written += static_cast<std::size_t>(w);
+  }
+  ::close(fd);
+  std::fflush(stderr);
+  ::_exit(0);
+}
+
+std::string read_outcome(int fd) {
+  std::string outcome;
+  char buffer[512];
+  while (true) {
+    const ssize_t r = ::read(fd, buffer, sizeof buffer);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    outcome.append(buffer, static_cast<std::size_t>(r));
+  }
+  ::close(fd);
+  return outcome;
+}
+
+struct Worker {
+  pid_t pid = -1;
+  int fd = -1;
+  std::string outcome;  // empty: it died without saying (a signal)
+  int signal = 0;
+};
+
+// `jobs` local worker processes (fork), each running its share of the runs (k, k + K, ...);
+// waits for all of them, forwarding SIGINT/SIGTERM, and rethrows the first failure as the
+// exception kind the worker met.
+void run_jobs(const CampaignSpec& spec,
+              const std::vector<CampaignRun>& runs,
               const std::filesystem::path& dir,
               const CampaignExecution& exec,
               const Progress& progress) {
-  const std::string exe = worker_binary(exec).string();
   const int n = exec.jobs;
   CampaignSignals signals;
-  std::vector<pid_t> pids(static_cast<std::size_t>(n), -1);
-  std::vector<int> codes(static_cast<std::size_t>(n), 0);
+  std::vector<Worker> workers(static_cast<std::size_t>(n));
+  std::fflush(nullptr);  // nothing buffered is written twice by the children
   for (int k = 0; k < n; ++k) {
-    std::vector<std::string> args = {
-        "anomdiff", "campaign",   "--worker",          std::to_string(k) + "/" + std::to_string(n),
-        "--out",    dir.string(), "--threads-per-run", std::to_string(exec.threads_per_run),
-        "--quiet"};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
+    int fds[2];
     pid_t pid = -1;
-    const int rc = posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ);
-    if (rc != 0) {
-      for (int j = 0; j < k; ++j) ::kill(pids[static_cast<std::size_t>(j)], SIGTERM);
-      for (int j = 0; j < k; ++j) ::waitpid(pids[static_cast<std::size_t>(j)], nullptr, 0);
-      throw std::runtime_error("campaign: cannot start worker " + exe + ": " + std::strerror(rc));
+    if (::pipe(fds) == 0) {
+      pid = ::fork();
+      if (pid == 0) {
+        ::close(fds[0]);
+        run_worker_child(fds[1], spec, dir, runs, exec, k, n);
+      }
+      ::close(fds[1]);
+      if (pid < 0) ::close(fds[0]);
     }
-    pids[static_cast<std::size_t>(k)] = pid;
+    if (pid < 0) {
+      const int error = errno;
+      for (int j = 0; j < k; ++j) ::kill(workers[static_cast<std::size_t>(j)].pid, SIGTERM);
+      for (int j = 0; j < k; ++j) ::waitpid(workers[static_cast<std::size_t>(j)].pid, nullptr, 0);
+      throw std::runtime_error(std::string("campaign: cannot start a worker: ") +
+                               std::strerror(error));
+    }
+    workers[static_cast<std::size_t>(k)].pid = pid;
+    workers[static_cast<std::size_t>(k)].fd = fds[0];
   }
   int running = n;
   long last_done = progress.finished_at_start();
   bool forwarded = false;
   while (running > 0) {
-    for (int k = 0; k < n; ++k) {
-      pid_t& pid = pids[static_cast<std::size_t>(k)];
-      if (pid < 0) continue;
+    for (Worker& w : workers) {
+      if (w.pid < 0) continue;
       int status = 0;
-      const pid_t r = ::waitpid(pid, &status, WNOHANG);
-      if (r == pid) {
-        codes[static_cast<std::size_t>(k)] =
-            WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-        pid = -1;
+      const pid_t r = ::waitpid(w.pid, &status, WNOHANG);
+      if (r == w.pid) {
+        w.outcome = read_outcome(w.fd);
+        if (WIFSIGNALED(status)) w.signal = WTERMSIG(status);
+        w.pid = -1;
         --running;
       } else if (r < 0 && errno != EINTR) {
         throw std::runtime_error(std::string("campaign: waitpid: ") + std::strerror(errno));
@@ -404,8 +468,8 @@ void run_jobs(const std::vector<CampaignRun>& runs,
     }
     if (g_campaign_signal != 0 && !forwarded) {
       // A terminal's Ctrl-C reached the workers already; a kill of this process alone did not.
-      for (pid_t pid : pids) {
-        if (pid > 0) ::kill(pid, SIGTERM);
+      for (const Worker& w : workers) {
+        if (w.pid > 0) ::kill(w.pid, SIGTERM);
       }
       forwarded = true;
     }
@@ -416,20 +480,22 @@ void run_jobs(const std::vector<CampaignRun>& runs,
   }
   bool interrupted = forwarded;
   for (int k = 0; k < n; ++k) {
-    const int code = codes[static_cast<std::size_t>(k)];
-    if (code == 0) continue;
-    if (code == kInterruptedExit || code == 128 + SIGTERM) {
+    const Worker& w = workers[static_cast<std::size_t>(k)];
+    if (w.outcome == "0") continue;
+    if (w.outcome == "i" || (w.outcome.empty() && (w.signal == SIGTERM || w.signal == SIGINT))) {
       interrupted = true;
       continue;
     }
-    const std::string msg =
-        "campaign: worker " + std::to_string(k) + "/" + std::to_string(n) +
-        " failed with exit code " + std::to_string(code) +
-        " (its message is above); its unfinished runs: " + unfinished_of(runs, k, n) +
-        "; finished runs are kept, run the same command again to continue";
-    if (code == kUsageExit) throw std::invalid_argument(msg);
-    if (code == kNumericalExit) throw NumericalFailure(msg);
-    if (code == kIoExit) throw std::ios_base::failure(msg);
+    const std::string why =
+        w.outcome.empty() ? "killed by signal " + std::to_string(w.signal) : w.outcome.substr(1);
+    const std::string msg = "campaign: worker " + std::to_string(k) + "/" + std::to_string(n) +
+                            " failed: " + why +
+                            "; its unfinished runs: " + unfinished_of(runs, k, n) +
+                            "; finished runs are kept, run the same command again to continue";
+    const char kind = w.outcome.empty() ? 'e' : w.outcome[0];
+    if (kind == 'u') throw std::invalid_argument(msg);
+    if (kind == 'n') throw NumericalFailure(msg);
+    if (kind == 'o') throw std::ios_base::failure(msg);
     throw std::runtime_error(msg);
   }
   if (interrupted) {
@@ -455,7 +521,6 @@ void run_campaign(const CampaignSpec& spec,
   const MpiWorld world = mpi_world();
   const std::vector<CampaignRun> runs = campaign_runs(spec, dir);
   inspect_all(spec, runs);
-  if (!world.active && execution.jobs > 1) static_cast<void>(worker_binary(execution));
 
   if (world.active) {
     const std::string who =
@@ -497,7 +562,7 @@ void run_campaign(const CampaignSpec& spec,
     if (!execution.quiet) {
       progress.report("starting " + std::to_string(execution.jobs) + " worker processes");
     }
-    run_jobs(runs, dir, execution, progress);
+    run_jobs(spec, runs, dir, execution, progress);
   } else {
     const ShareOutcome all =
         run_share(spec, dir, runs, execution, 0, 1, progress, !execution.quiet);
@@ -512,33 +577,6 @@ void run_campaign(const CampaignSpec& spec,
   write_timing(spec, runs, dir, execution.jobs > 1 ? "jobs" : "serial", execution.jobs, execution,
                static_cast<long>(runs.size()) - progress.finished_at_start(), seconds_since(t0));
   if (!execution.quiet) progress.report("merged into " + (dir / "merged").string());
-}
-
-void run_campaign_worker(const std::filesystem::path& dir,
-                         int worker,
-                         int workers,
-                         const CampaignExecution& execution) {
-  check_execution(execution);
-  if (workers < 1 || worker < 0 || worker >= workers) {
-    throw std::invalid_argument("--worker " + std::to_string(worker) + "/" +
-                                std::to_string(workers) + ": expects k/K with 0 <= k < K");
-  }
-  const std::filesystem::path spec_file = dir / "campaign_spec.json";
-  std::ifstream in(spec_file);
-  if (!in) throw std::invalid_argument("campaign worker: no " + spec_file.string());
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument("campaign worker: " + spec_file.string() + ": " + e.what());
-  }
-  const CampaignSpec spec = campaign_spec_from_json(j);
-  validate(spec);
-  const std::vector<CampaignRun> runs = campaign_runs(spec, dir);
-  const Progress progress(runs, true, "");
-  const ShareOutcome mine = run_share(spec, dir, runs, execution, worker, workers, progress, false);
-  if (mine.failure) std::rethrow_exception(mine.failure);
-  if (mine.interrupted) throw CampaignInterrupted("campaign worker interrupted");
 }
 
 }  // namespace anomdiff::validation

@@ -1,5 +1,6 @@
 // Runs a campaign: every unfinished run of the spec, distributed over MPI ranks (when built with
-// MPI and launched by mpirun) or over `jobs` local worker processes, then the merge on rank 0.
+// MPI and launched by mpirun) or over `jobs` local worker processes (fork: each runs its share
+// in a copy of this process and reports how it ended through a pipe), then the merge on rank 0.
 // Static assignment: the runs of seed index k (all orifices: one prepared pile, DIR/piles/,
 // serves them) go to rank/worker k mod N, so the division of work depends only on the spec and
 // N, and the merge (in seed order) not at all.
@@ -16,10 +17,6 @@ struct CampaignExecution {
   int jobs = 1;             // local worker processes when not under mpirun
   int threads_per_run = 1;  // OpenMP threads of each run (dem::OutputParams::threads)
   bool quiet = true;        // no progress on stderr
-  // The binary a worker is started from (`EXE campaign --worker k/K --out DIR ...`); empty:
-  // this process's own executable (/proc/self/exe), which must then be named `anomdiff`
-  // (anything else is refused with std::invalid_argument when jobs > 1).
-  std::filesystem::path worker_executable;
 };
 
 // Thrown when SIGINT or SIGTERM stopped the campaign: every interrupted run wrote a checkpoint;
@@ -38,12 +35,5 @@ struct CampaignInterrupted : std::runtime_error {
 void run_campaign(const CampaignSpec& spec,
                   const std::filesystem::path& dir,
                   const CampaignExecution& execution);
-
-// The worker side of `jobs`: reads DIR/campaign_spec.json (written by run_campaign) and runs
-// the unfinished runs k, k + K, k + 2K, ... of it; no merge.
-void run_campaign_worker(const std::filesystem::path& dir,
-                         int worker,
-                         int workers,
-                         const CampaignExecution& execution);
 
 }  // namespace anomdiff::validation
