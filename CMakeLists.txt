@@ -143,6 +143,7 @@ include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(anomdiff_module)  # anomdiff_module(NAME SOURCES ... DEPENDS ...) -> anomdiff::NAME
 
+add_subdirectory(core)
 add_subdirectory(nlde)
 if(ANOMDIFF_BUILD_STATS)
   add_subdirectory(stats)

@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 #include "nlde/qgaussian.hpp"
 #include "nlde/qgaussian_sampling.hpp"
 #include "stats/fit_analysis.hpp"
@@ -186,8 +186,8 @@ int fit_generate(const std::string& file,
   constexpr double kBox = 100.0;
   std::vector<double> x(static_cast<std::size_t>(n)), y(static_cast<std::size_t>(n));
   for (long i = 0; i < n; ++i) {
-    x[static_cast<std::size_t>(i)] = kBox * anomdiff::nlde::uniform_open01(rng);
-    y[static_cast<std::size_t>(i)] = kBox * anomdiff::nlde::uniform_open01(rng);
+    x[static_cast<std::size_t>(i)] = kBox * anomdiff::core::uniform_open01(rng);
+    y[static_cast<std::size_t>(i)] = kBox * anomdiff::core::uniform_open01(rng);
   }
   std::string out;
   char num[64];
@@ -201,8 +201,8 @@ int fit_generate(const std::string& file,
   for (long k = 0; k < t; ++k) {
     if (k > 0) {
       for (long i = 0; i < n; ++i) {
-        x[static_cast<std::size_t>(i)] += kStep * anomdiff::nlde::standard_normal(rng);
-        y[static_cast<std::size_t>(i)] += kDrift + kStep * anomdiff::nlde::standard_normal(rng);
+        x[static_cast<std::size_t>(i)] += kStep * anomdiff::core::standard_normal(rng);
+        y[static_cast<std::size_t>(i)] += kDrift + kStep * anomdiff::core::standard_normal(rng);
       }
     }
     if (lammps) {

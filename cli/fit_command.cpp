@@ -20,7 +20,7 @@
 #include "cli/fit_report.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/provenance.hpp"
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "nlde/qgaussian.hpp"
 #include "stats/fit_analysis.hpp"
 

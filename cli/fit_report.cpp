@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "cli/field_flags.hpp"
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::cli {
 

@@ -24,9 +24,9 @@
 #include "cli/commands.hpp"
 #include "cli/nlde_report.hpp"
 #include "cli/provenance.hpp"
+#include "core/errors.hpp"
 #include "dem/memory_estimate.hpp"
 #include "nlde/accuracy_verdict.hpp"
-#include "nlde/errors.hpp"
 #include "nlde/memory_estimate.hpp"
 #include "nlde/nlde_solve.hpp"
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::cli {
 

@@ -12,7 +12,7 @@
 #include "cli/atomic_output.hpp"
 #include "cli/commands.hpp"
 #include "cli/provenance.hpp"
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "nlde/q_maps.hpp"
 #include "nlde/qgaussian.hpp"
 

@@ -11,7 +11,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/field_flags.hpp"
 #include "cli/preflight.hpp"
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::cli {
 

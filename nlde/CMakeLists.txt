@@ -1,11 +1,9 @@
 anomdiff_module(nlde
   SOURCES
-    errors.cpp
     q_exponential.cpp
     q_maps.cpp
     qgaussian.cpp
     qgaussian_sampling.cpp
-    portable_random.cpp
     barenblatt.cpp
     grid.cpp
     mol_rhs.cpp
@@ -17,7 +15,7 @@ anomdiff_module(nlde
     accuracy_verdict.cpp
     memory_estimate.cpp
     manufactured_solution.cpp
-  DEPENDS Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  DEPENDS anomdiff::core Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared
   PACKAGES "SUNDIALS 6.4" "Boost 1.74"
   PC_LIBS -lsundials_cvode -lsundials_nvecserial -lsundials_sunlinsolband

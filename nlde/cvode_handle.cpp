@@ -1,6 +1,6 @@
 #include "nlde/cvode_handle.hpp"
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::nlde::detail {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::nlde {
 

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <utility>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "nlde/mol_solver.hpp"
 #include "nlde/richardson.hpp"
 

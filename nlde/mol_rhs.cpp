@@ -4,7 +4,7 @@
 #include <cassert>
 #include <cmath>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::nlde {
 

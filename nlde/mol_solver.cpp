@@ -10,8 +10,8 @@
 #include <exception>
 #include <string>
 
+#include "core/errors.hpp"
 #include "nlde/cvode_handle.hpp"
-#include "nlde/errors.hpp"
 
 namespace anomdiff::nlde {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/errors.hpp"
 #include "nlde/barenblatt.hpp"
-#include "nlde/errors.hpp"
 
 namespace anomdiff::nlde {
 

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <map>
 
+#include "core/errors.hpp"
 #include "nlde/barenblatt.hpp"
-#include "nlde/errors.hpp"
 #include "nlde/qgaussian.hpp"
 #include "nlde/richardson.hpp"
 #include "nlde/self_similar.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::nlde {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::nlde {
 

@@ -7,7 +7,7 @@
 #include <limits>
 #include <numbers>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::nlde {
 

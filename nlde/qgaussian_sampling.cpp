@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 
 namespace anomdiff::nlde {
 
@@ -11,16 +11,16 @@ double sample(const QGaussian& g, std::mt19937_64& rng) {
   const double q = g.q();
   double u;
   if (q == 1.0) {
-    u = standard_normal(rng) * std::numbers::sqrt2 * 0.5;
+    u = core::standard_normal(rng) * std::numbers::sqrt2 * 0.5;
   } else if (q > 1.0) {
     const double n = (3.0 - q) / (q - 1.0);
-    const double z = standard_normal(rng);
-    const double chi2_over_n = 2.0 * gamma_variate(0.5 * n, rng) / n;
+    const double z = core::standard_normal(rng);
+    const double chi2_over_n = 2.0 * core::gamma_variate(0.5 * n, rng) / n;
     u = z / std::sqrt(chi2_over_n) / std::sqrt(3.0 - q);
   } else {
     const double a = (2.0 - q) / (1.0 - q);
-    const double g1 = gamma_variate(a, rng);
-    const double g2 = gamma_variate(a, rng);
+    const double g1 = core::gamma_variate(a, rng);
+    const double g2 = core::gamma_variate(a, rng);
     u = ((g1 - g2) / (g1 + g2)) / std::sqrt(1.0 - q);  // 2B - 1 = (G1 - G2)/(G1 + G2)
   }
   return g.location() + g.scale() * u;

@@ -1,6 +1,6 @@
 // Exact sampling from the q-Gaussian family through its exact equivalences
 // (nlde/qgaussian.hpp): Student-t for 1 < q < 3, symmetric Beta for q < 1, Gaussian at q = 1,
-// each built from nlde/portable_random.hpp so that a seed gives the same numbers everywhere.
+// each built from core/portable_random.hpp so that a seed gives the same numbers everywhere.
 #pragma once
 
 #include <cstddef>

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::nlde {
 

@@ -28,7 +28,7 @@ anomdiff_module(stats
     track_bootstrap.cpp
     fit_analysis.cpp
     interval_coverage.cpp
-  DEPENDS anomdiff::nlde Eigen3::Eigen Boost::headers GSL::gsl PkgConfig::FFTW3 Threads::Threads
+  DEPENDS anomdiff::core anomdiff::nlde Eigen3::Eigen Boost::headers GSL::gsl PkgConfig::FFTW3 Threads::Threads
     ZLIB::ZLIB PkgConfig::ANOMDIFF_HDF5
   PACKAGES "Eigen3 3.4 CONFIG" "Boost 1.74" "GSL" "pkg-config:FFTW3:fftw3" "Threads" "ZLIB"
     "pkg-config:ANOMDIFF_HDF5:hdf5"

@@ -8,7 +8,7 @@
 #include <system_error>
 #include <vector>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "stats/format_parsers.hpp"
 #include "stats/input_error.hpp"
 #include "stats/number_parsing.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::stats {
 

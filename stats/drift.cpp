@@ -4,7 +4,7 @@
 #include <map>
 #include <utility>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::stats {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <span>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "stats/number_parsing.hpp"
 
 namespace anomdiff::stats {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "nlde/qgaussian.hpp"
 #include "nlde/qgaussian_sampling.hpp"
 #include "stats/anomalous_exponent.hpp"

@@ -5,7 +5,7 @@
 #include <numeric>
 #include <thread>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "stats/fft_autocorrelation.hpp"
 #include "stats/worker_pool.hpp"
 

@@ -4,7 +4,7 @@
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "nlde/q_maps.hpp"
 
 namespace anomdiff::stats {

@@ -12,8 +12,8 @@
 #include <random>
 #include <vector>
 
-#include "nlde/errors.hpp"
-#include "nlde/portable_random.hpp"
+#include "core/errors.hpp"
+#include "core/portable_random.hpp"
 #include "nlde/qgaussian.hpp"
 #include "stats/qgaussian_cdf_table.hpp"
 #include "stats/worker_pool.hpp"
@@ -431,7 +431,7 @@ QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& opti
       for (std::size_t j = 0; j < count; ++j) {
         for (double& v : resamples[j]) {
           const auto i =
-              static_cast<std::size_t>(nlde::uniform_open01(rng) * static_cast<double>(x.size()));
+              static_cast<std::size_t>(core::uniform_open01(rng) * static_cast<double>(x.size()));
           v = x[std::min(i, x.size() - 1)];
         }
       }

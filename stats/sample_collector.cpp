@@ -5,7 +5,7 @@
 #include <limits>
 #include <utility>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "stats/input_error.hpp"
 
 namespace anomdiff::stats::detail {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <mutex>
 
+#include "core/errors.hpp"
+#include "core/portable_random.hpp"
 #include "nlde/barenblatt.hpp"
-#include "nlde/errors.hpp"
-#include "nlde/portable_random.hpp"
 #include "nlde/qgaussian.hpp"
 #include "nlde/qgaussian_sampling.hpp"
 #include "stats/fft_autocorrelation.hpp"
@@ -40,8 +40,8 @@ Track start_track(long id, long n_frames, std::mt19937_64& rng) {
   t.x.assign(static_cast<std::size_t>(n_frames), 0.0);
   t.y.assign(static_cast<std::size_t>(n_frames), 0.0);
   constexpr double kBoxSize = 100.0;  // a start offset exercises the MSD's shift invariance
-  t.x[0] = kBoxSize * nlde::uniform_open01(rng);
-  t.y[0] = kBoxSize * nlde::uniform_open01(rng);
+  t.x[0] = kBoxSize * core::uniform_open01(rng);
+  t.y[0] = kBoxSize * core::uniform_open01(rng);
   return t;
 }
 
@@ -58,8 +58,8 @@ TrackSet brownian_tracks(
   for (long i = 0; i < n_tracks; ++i) {
     Track t = start_track(i, n_frames, rng);
     for (std::size_t k = 1; k < t.x.size(); ++k) {
-      t.x[k] = t.x[k - 1] + step * nlde::standard_normal(rng);
-      t.y[k] = t.y[k - 1] + step * nlde::standard_normal(rng);
+      t.x[k] = t.x[k - 1] + step * core::standard_normal(rng);
+      t.y[k] = t.y[k - 1] + step * core::standard_normal(rng);
     }
     s.tracks.push_back(std::move(t));
   }
@@ -75,8 +75,8 @@ TrackSet ballistic_tracks(
   TrackSet s = empty_set(n_frames, dt);
   for (long i = 0; i < n_tracks; ++i) {
     Track t = start_track(i, n_frames, rng);
-    const double vx = speed_sd * nlde::standard_normal(rng);
-    const double vy = speed_sd * nlde::standard_normal(rng);
+    const double vx = speed_sd * core::standard_normal(rng);
+    const double vy = speed_sd * core::standard_normal(rng);
     for (std::size_t k = 1; k < t.x.size(); ++k) {
       t.x[k] = t.x[0] + vx * dt * static_cast<double>(k);
       t.y[k] = t.y[0] + vy * dt * static_cast<double>(k);
@@ -95,8 +95,8 @@ TrackSet student_t_walk_tracks(
   TrackSet s = empty_set(n_frames, dt);
   // t = Z / sqrt(G/dof), G ~ chi^2_dof = 2 Gamma(dof/2).
   auto step = [&] {
-    const double z = nlde::standard_normal(rng);
-    return z / std::sqrt(2.0 * nlde::gamma_variate(0.5 * dof, rng) / dof);
+    const double z = core::standard_normal(rng);
+    return z / std::sqrt(2.0 * core::gamma_variate(0.5 * dof, rng) / dof);
   };
   for (long i = 0; i < n_tracks; ++i) {
     Track t = start_track(i, n_frames, rng);
@@ -147,8 +147,8 @@ TrackSet nlde_process_tracks(
         for (std::size_t i = 0; i < x.size(); ++i) {
           const double dx = base * (1.0 + (q - 1.0) * x[i] * x[i] * inv_s2);
           const double dy = base * (1.0 + (q - 1.0) * y[i] * y[i] * inv_s2);
-          x[i] += std::sqrt(dx * h) * nlde::standard_normal(rng);
-          y[i] += std::sqrt(dy * h) * nlde::standard_normal(rng);
+          x[i] += std::sqrt(dx * h) * core::standard_normal(rng);
+          y[i] += std::sqrt(dy * h) * core::standard_normal(rng);
         }
       }
     }
@@ -189,12 +189,12 @@ std::vector<double> fractional_gaussian_noise(long n, double hurst, std::mt19937
     // lambda_k is real and >= 0 up to rounding; clip a tiny negative rounding residue.
     const double lambda = std::max(spectrum[k][0], 0.0);
     if (k == 0 || k == un) {
-      spectrum[k][0] = std::sqrt(lambda / md) * nlde::standard_normal(rng);
+      spectrum[k][0] = std::sqrt(lambda / md) * core::standard_normal(rng);
       spectrum[k][1] = 0.0;
     } else {
       const double a = std::sqrt(lambda / (2.0 * md));
-      spectrum[k][0] = a * nlde::standard_normal(rng);
-      spectrum[k][1] = a * nlde::standard_normal(rng);
+      spectrum[k][0] = a * core::standard_normal(rng);
+      spectrum[k][1] = a * core::standard_normal(rng);
     }
   }
   fftw_execute(inverse);  // x_j = sum_k W_k e^{2 pi i jk/M}, Hermitian W: real, cov c(|j-l|)

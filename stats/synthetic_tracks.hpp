@@ -1,5 +1,5 @@
 // Synthetic trajectories with exactly known MSD, the ground truth of the tests and benchmarks.
-// All draws come from nlde/portable_random.hpp, so a seed fixes the data on every platform.
+// All draws come from core/portable_random.hpp, so a seed fixes the data on every platform.
 //
 //   Brownian:   x_{k+1} = x_k + sqrt(2 D dt) Z          MSD(tau) = 2 D tau       (gamma = 1)
 //   ballistic:  x_k = x_0 + v k dt, v ~ N(0, s_v^2)      MSD(tau) = s_v^2 tau^2   (gamma = 2)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "stats/format_parsers.hpp"
 #include "stats/h5md_reader.hpp"
 #include "stats/input_source.hpp"

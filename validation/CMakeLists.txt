@@ -29,7 +29,7 @@ anomdiff_module(validation
     cases/dem_verification.cpp
     reference/two_disk_collision.cpp
     reference/random_packing.cpp
-  DEPENDS anomdiff::nlde anomdiff::stats anomdiff::dem GSL::gsl Boost::headers
+  DEPENDS anomdiff::core anomdiff::nlde anomdiff::stats anomdiff::dem GSL::gsl Boost::headers
     nlohmann_json::nlohmann_json
   PACKAGES "GSL" "Boost 1.74" "nlohmann_json 3.10"
   PC_REQUIRES gsl nlohmann_json)

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "validation/campaign/campaign.hpp"
 #include "validation/cases/dem_verification.hpp"
 #include "validation/cases/nlde_claims_cases.hpp"

@@ -11,8 +11,8 @@
 
 #include "bindings/bindings.hpp"
 #include "cli/nlde_report.hpp"
+#include "core/errors.hpp"
 #include "nlde/accuracy_verdict.hpp"
-#include "nlde/errors.hpp"
 #include "nlde/nlde_solve.hpp"
 
 namespace anomdiff::python {

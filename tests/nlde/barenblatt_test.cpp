@@ -12,7 +12,7 @@
 #include <functional>
 #include <vector>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "tests/nlde/barenblatt_reference.hpp"
 #include "tests/testing/near.hpp"
 

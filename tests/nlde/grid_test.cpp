@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "tests/testing/near.hpp"
 
 namespace anomdiff::nlde {

@@ -8,7 +8,7 @@
 #include <numeric>
 #include <vector>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "nlde/grid.hpp"
 #include "tests/testing/near.hpp"
 

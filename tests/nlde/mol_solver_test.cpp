@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "nlde/nlde_solve.hpp"
 #include "tests/testing/near.hpp"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "tests/testing/near.hpp"
 
 namespace anomdiff::nlde {

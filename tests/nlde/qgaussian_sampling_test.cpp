@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <random>
 
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 #include "stats/kolmogorov_smirnov.hpp"
 #include "validation/reference/boost_qgaussian.hpp"
 
@@ -67,7 +67,7 @@ TEST(PortableRandom, GammaVariatesHaveTheRightMoments) {
     std::mt19937_64 rng(static_cast<std::uint64_t>(k * 1000));
     double sum = 0.0, sum2 = 0.0;
     for (int i = 0; i < kDraws; ++i) {
-      const double x = gamma_variate(k, rng);
+      const double x = core::gamma_variate(k, rng);
       sum += x;
       sum2 += x * x;
     }
@@ -82,7 +82,7 @@ TEST(PortableRandom, GammaVariatesHaveTheRightMoments) {
 TEST(PortableRandom, UniformsAreInTheOpenInterval) {
   std::mt19937_64 rng(1);
   for (int i = 0; i < 100000; ++i) {
-    const double u = uniform_open01(rng);
+    const double u = core::uniform_open01(rng);
     ASSERT_GT(u, 0.0);
     ASSERT_LT(u, 1.0);
   }

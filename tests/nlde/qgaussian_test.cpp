@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "tests/testing/near.hpp"
 #include "validation/reference/boost_qgaussian.hpp"
 

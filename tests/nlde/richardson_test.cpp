@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "nlde/manufactured_solution.hpp"
 #include "nlde/nlde_solve.hpp"
 #include "nlde/observed_order.hpp"

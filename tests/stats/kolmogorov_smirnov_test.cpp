@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 
 namespace anomdiff::stats {
 namespace {
@@ -38,7 +38,7 @@ TEST(KolmogorovSmirnovTest, HasTheNominalSizeOnUniformSamples) {
   int rejections = 0;
   for (int r = 0; r < kRepetitions; ++r) {
     std::vector<double> sample(200);
-    for (double& x : sample) x = nlde::uniform_open01(rng);
+    for (double& x : sample) x = core::uniform_open01(rng);
     const KsResult result = kolmogorov_smirnov_test(sample, [](double x) { return x; });
     if (result.p_value < 0.05) ++rejections;
   }
@@ -49,7 +49,7 @@ TEST(KolmogorovSmirnovTest, HasTheNominalSizeOnUniformSamples) {
 TEST(KolmogorovSmirnovTest, RejectsAWrongDistribution) {
   std::mt19937_64 rng(7);
   std::vector<double> sample(2000);
-  for (double& x : sample) x = nlde::uniform_open01(rng);
+  for (double& x : sample) x = core::uniform_open01(rng);
   // Against F(x) = x^2 the sup distance is 1/4 (at x = 1/2): lambda ~ 11, p ~ 0.
   const KsResult result = kolmogorov_smirnov_test(sample, [](double x) { return x * x; });
   EXPECT_NEAR(result.statistic, 0.25, 0.05);

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <random>
 
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 #include "stats/drift.hpp"
 #include "stats/synthetic_tracks.hpp"
 #include "tests/testing/near.hpp"
@@ -51,7 +51,7 @@ TEST(SquaredDisplacementSums, FftEqualsTheDirectSumForEveryShortLength) {
   std::mt19937_64 rng(5);
   for (long n = 1; n <= 40; ++n) {
     std::vector<double> x(static_cast<std::size_t>(n));
-    for (double& v : x) v = 10.0 + nlde::standard_normal(rng);
+    for (double& v : x) v = 10.0 + core::standard_normal(rng);
     const auto fft = squared_displacement_sums_fft(x, n - 1);
     const auto direct = squared_displacement_sums_direct(x, n - 1);
     for (long m = 1; m < n; ++m) {

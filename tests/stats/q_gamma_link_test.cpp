@@ -8,7 +8,7 @@
 #include <random>
 #include <utility>
 
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 #include "stats/fit_analysis.hpp"
 #include "stats/interval_coverage.hpp"
 #include "stats/synthetic_tracks.hpp"
@@ -160,8 +160,8 @@ TEST(FitAnalysis, FlagsANonRegularQAtOrBelowZero) {
   std::mt19937_64 rng(8);
   for (Track& t : s.tracks) {
     for (std::size_t k = 1; k < t.x.size(); ++k) {
-      t.x[k] = t.x[0] + (nlde::uniform_open01(rng) - 0.5) * static_cast<double>(k);
-      t.y[k] = t.y[0] + (nlde::uniform_open01(rng) - 0.5) * static_cast<double>(k);
+      t.x[k] = t.x[0] + (core::uniform_open01(rng) - 0.5) * static_cast<double>(k);
+      t.y[k] = t.y[0] + (core::uniform_open01(rng) - 0.5) * static_cast<double>(k);
     }
   }
   FitSettings f = aging_settings();

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 #include "stats/anomalous_exponent.hpp"
 #include "stats/displacement_pdf.hpp"
 #include "stats/interval_coverage.hpp"
@@ -52,7 +52,7 @@ TEST(HillTailIndex, RecoversTheParetoIndexWithinItsStatisticalError) {
   std::mt19937_64 rng(3);
   for (double alpha : {0.8, 1.5, 3.0}) {
     std::vector<double> v(200000);
-    for (double& x : v) x = std::pow(nlde::uniform_open01(rng), -1.0 / alpha);
+    for (double& x : v) x = std::pow(core::uniform_open01(rng), -1.0 / alpha);
     const double a = hill_tail_index(v, 2000);
     EXPECT_NEAR(a, alpha, 4.0 * alpha / std::sqrt(2000.0)) << alpha;
   }

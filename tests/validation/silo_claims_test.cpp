@@ -13,7 +13,7 @@
 #include <set>
 #include <vector>
 
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 #include "nlde/qgaussian.hpp"
 #include "validation/report.hpp"
 
@@ -203,10 +203,10 @@ RunData synthetic_run(bool anomalous, std::uint64_t seed) {
   for (int i = 0; i < kTracks; ++i) {
     stats::Track t;
     t.id = i;
-    const double x0 = -10.0 + 20.0 * nlde::uniform_open01(rng);
-    const double y0 = 10.0 + 20.0 * nlde::uniform_open01(rng);
-    const double zx = nlde::quantile(law, nlde::uniform_open01(rng));
-    const double zy = nlde::quantile(law, nlde::uniform_open01(rng));
+    const double x0 = -10.0 + 20.0 * core::uniform_open01(rng);
+    const double y0 = 10.0 + 20.0 * core::uniform_open01(rng);
+    const double zx = nlde::quantile(law, core::uniform_open01(rng));
+    const double zy = nlde::quantile(law, core::uniform_open01(rng));
     double bx = 0.0, by = 0.0;
     for (int k = 0; k < kFrames; ++k) {
       const double time = kDt * k;
@@ -214,8 +214,8 @@ RunData synthetic_run(bool anomalous, std::uint64_t seed) {
         bx = kAmplitude * zx * std::pow(time, 2.0 / 3.0);
         by = kAmplitude * zy * std::pow(time, 2.0 / 3.0);
       } else if (k > 0) {
-        bx += std::sqrt(2 * 0.05 * kDt) * nlde::standard_normal(rng);
-        by += std::sqrt(2 * 0.05 * kDt) * nlde::standard_normal(rng);
+        bx += std::sqrt(2 * 0.05 * kDt) * core::standard_normal(rng);
+        by += std::sqrt(2 * 0.05 * kDt) * core::standard_normal(rng);
       }
       t.x.push_back(x0 + bx);
       t.y.push_back(y0 - kDrift * time + by);
@@ -284,7 +284,7 @@ std::vector<FieldCell> synthetic_field(FieldShape shape, double duration, std::u
         c.t_end = window * (w + 1);
         c.x = x;
         c.y = y;
-        c.vy = -(speed + kFieldNoise * nlde::standard_normal(rng));
+        c.vy = -(speed + kFieldNoise * core::standard_normal(rng));
         c.samples = 50;
         cells.push_back(c);
       }

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 #include "validation/cases/silo_claims.hpp"
 
 namespace anomdiff::validation {
@@ -24,7 +24,7 @@ namespace {
 constexpr double kT = 50.0;  // [tau] the full campaign's discharge
 
 double exponential(double mean, std::mt19937_64& rng) {
-  return -mean * std::log(nlde::uniform_open01(rng));
+  return -mean * std::log(core::uniform_open01(rng));
 }
 
 RunData run_of(std::vector<double> exits) {
@@ -41,7 +41,7 @@ RunData relaxing_poisson(double rate, double tau0, std::mt19937_64& rng) {
   std::vector<double> t;
   for (double s = exponential(1.0 / rate, rng); s < kT; s += exponential(1.0 / rate, rng)) {
     const double accept = tau0 > 0.0 ? 1.0 - std::exp(-s / tau0) : 1.0;
-    if (nlde::uniform_open01(rng) < accept) t.push_back(s);
+    if (core::uniform_open01(rng) < accept) t.push_back(s);
   }
   return run_of(std::move(t));
 }
@@ -53,8 +53,8 @@ RunData on_off(double rate, double shape, double on, double off, std::mt19937_64
   double s = 0.0;
   while (s < kT) {
     const double burst_end = off > 0.0 ? s + exponential(on, rng) : kT;
-    for (s += nlde::gamma_variate(shape, rng) / (shape * rate); s < std::min(burst_end, kT);
-         s += nlde::gamma_variate(shape, rng) / (shape * rate)) {
+    for (s += core::gamma_variate(shape, rng) / (shape * rate); s < std::min(burst_end, kT);
+         s += core::gamma_variate(shape, rng) / (shape * rate)) {
       t.push_back(s);
     }
     if (off > 0.0) s = burst_end + exponential(off, rng);

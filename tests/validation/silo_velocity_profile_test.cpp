@@ -17,7 +17,7 @@
 #include <random>
 #include <vector>
 
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 
 namespace anomdiff::validation {
 namespace {
@@ -61,7 +61,7 @@ std::vector<FieldCell> field(const std::function<double(double, double)>& speed,
         c.t_end = 2.0 * w + 2.0;
         c.x = x;
         c.y = y;
-        c.vy = -(speed(x, y) + kNoise * nlde::standard_normal(rng));
+        c.vy = -(speed(x, y) + kNoise * core::standard_normal(rng));
         c.samples = 50;
         cells.push_back(c);
       }

@@ -18,12 +18,12 @@
 #include <thread>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "dem/atomic_file.hpp"
 #include "dem/config_json.hpp"
 #include "dem/floor.hpp"
 #include "dem/pile.hpp"
 #include "dem/run_silo.hpp"
-#include "nlde/errors.hpp"
 #include "validation/campaign/campaign_merge.hpp"
 #include "validation/campaign/campaign_mpi.hpp"
 

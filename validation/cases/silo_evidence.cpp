@@ -5,7 +5,7 @@
 #include <exception>
 #include <limits>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 #include "nlde/qgaussian.hpp"
 #include "stats/drift.hpp"
 #include "stats/msd.hpp"

@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/errors.hpp"
+#include "core/portable_random.hpp"
 #include "dem/flow_intermittency.hpp"
-#include "nlde/errors.hpp"
-#include "nlde/portable_random.hpp"
 
 namespace anomdiff::validation {
 
@@ -186,7 +186,7 @@ ExitRateStationarity exit_rate_stationarity(std::span<const RunData> runs, doubl
   for (int b = 0; b < kBootstrapReplicas && runs.size() >= 2; ++b) {
     std::fill(weight.begin(), weight.end(), 0.0);
     for (std::size_t i = 0; i < runs.size(); ++i) {
-      weight[std::min(runs.size() - 1, static_cast<std::size_t>(nlde::uniform_open01(rng) * n))] +=
+      weight[std::min(runs.size() - 1, static_cast<std::size_t>(core::uniform_open01(rng) * n))] +=
           1.0;
     }
     const RateOutcome o = stationary_from(pooled, weight);

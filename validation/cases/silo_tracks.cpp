@@ -5,7 +5,7 @@
 #include <iterator>
 #include <map>
 
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 namespace anomdiff::validation {
 

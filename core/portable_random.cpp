@@ -1,10 +1,10 @@
-#include "nlde/portable_random.hpp"
+#include "core/portable_random.hpp"
 
 #include <cassert>
 #include <cmath>
 #include <numbers>
 
-namespace anomdiff::nlde {
+namespace anomdiff::core {
 
 double uniform_open01(std::mt19937_64& rng) noexcept {
   constexpr double kTwoToMinus53 = 1.0 / 9007199254740992.0;  // 2^-53
@@ -41,4 +41,4 @@ double gamma_variate(double shape, std::mt19937_64& rng) noexcept {
   }
 }
 
-}  // namespace anomdiff::nlde
+}  // namespace anomdiff::core

@@ -1,4 +1,4 @@
-#include "nlde/errors.hpp"
+#include "core/errors.hpp"
 
 #include <cmath>
 #include <cstdio>

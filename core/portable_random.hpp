@@ -9,7 +9,7 @@
 
 #include <random>
 
-namespace anomdiff::nlde {
+namespace anomdiff::core {
 
 // Uniform on the open interval (0, 1): (k + 1/2) 2^-53 with k the top 53 bits of one draw.
 [[nodiscard]] double uniform_open01(std::mt19937_64& rng) noexcept;
@@ -22,4 +22,4 @@ namespace anomdiff::nlde {
 // Gamma(shape) = Gamma(shape + 1) U^(1/shape) of the same paper. Requires shape > 0.
 [[nodiscard]] double gamma_variate(double shape, std::mt19937_64& rng) noexcept;
 
-}  // namespace anomdiff::nlde
+}  // namespace anomdiff::core
