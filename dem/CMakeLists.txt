@@ -15,6 +15,7 @@ anomdiff_module(dem
     simulation.cpp
     config_json.cpp
     atomic_file.cpp
+    gnuplot_runner.cpp
     silo_outputs.cpp
     checkpoint.cpp
     run_silo.cpp

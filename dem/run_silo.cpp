@@ -24,6 +24,7 @@
 #include "dem/run_start.hpp"
 #include "dem/silo_outputs.hpp"
 #include "dem/simulation.hpp"
+#include "dem/velocity_field_plot.hpp"
 
 namespace anomdiff::dem {
 
@@ -80,50 +81,30 @@ void write_flow_csv(const std::filesystem::path& dir,
   write_file_atomically(dir / "flow_rate.csv", out);
 }
 
-// Reads velocity_field.csv back and draws each time window (up to 8) as a heat map.
+// Reads velocity_field.csv back and draws its first time windows (up to 8) as heat maps, through
+// the shared runner (dem/velocity_field_plot.hpp). Not drawn, a warning names the reason and
+// where the data and the script were kept; the run itself has succeeded.
 void write_png(const std::filesystem::path& dir, bool quiet) {
-  std::ifstream in(dir / "velocity_field.csv");
-  std::string line;
-  std::getline(in, line);  // header
-  std::ostringstream dat;
-  long current = -1, windows = 0;
-  std::vector<std::string> titles;
-  while (std::getline(in, line)) {
-    long w;
-    double t0, t1, x, y, vy;
-    long n;
-    if (std::sscanf(line.c_str(), "%ld,%lf,%lf,%lf,%lf,%lf,%ld", &w, &t0, &t1, &x, &y, &vy, &n) !=
-        7) {
-      continue;
+  constexpr long kMaxPanels = 8;
+  try {
+    const std::vector<VelocityFieldRow> rows = read_velocity_field(dir / "velocity_field.csv");
+    VelocityFieldPlot plot;
+    plot.title = "coarse-grained v_y [d/tau]";
+    for (const VelocityFieldRow& r : rows) {
+      if (r.window < kMaxPanels && (plot.windows.empty() || plot.windows.back() != r.window)) {
+        plot.windows.push_back(r.window);
+      }
     }
-    if (w >= 8) break;
-    if (w != current) {
-      if (current >= 0) dat << "\n\n";
-      current = w;
-      ++windows;
-      char title[64];
-      std::snprintf(title, sizeof title, "t = %.3g-%.3g", t0, t1);
-      titles.emplace_back(title);
+    if (plot.windows.empty()) return;
+    const GnuplotResult drawn = plot_velocity_field(dir, "velocity_field", rows, plot);
+    if (!drawn.ok && !quiet) {
+      std::fprintf(stderr, "silo: warning: velocity_field.png not written: %s\n",
+                   drawn.error.c_str());
     }
-    dat << x << ' ' << y << ' ' << vy << '\n';
-  }
-  if (windows == 0) return;
-  write_file_atomically(dir / "velocity_field_plot.dat", dat.str());
-  std::ostringstream gp;
-  gp << "set terminal png size " << 320 * windows << ",640\n"
-     << "set output 'velocity_field.png'\n"
-     << "set multiplot layout 1," << windows << " title 'coarse-grained v_y [d/tau]'\n"
-     << "set palette defined (0 'blue', 1 'white', 2 'red')\nset size ratio -1\n"
-     << "set xlabel 'x [d]'\nset ylabel 'y [d]'\n";
-  for (long w = 0; w < windows; ++w) {
-    gp << "set title '" << titles[w] << "'\nplot 'velocity_field_plot.dat' index " << w
-       << " using 1:2:3 with image notitle\n";
-  }
-  gp << "unset multiplot\n";
-  write_file_atomically(dir / "velocity_field.gp", gp.str());
-  const std::string cmd = "cd '" + dir.string() + "' && gnuplot velocity_field.gp 2>/dev/null";
-  if (std::system(cmd.c_str()) != 0 && !quiet) {
-    std::fprintf(stderr, "silo: warning: gnuplot failed; velocity_field.png not written\n");
+  } catch (const std::exception& e) {
+    if (!quiet) {
+      std::fprintf(stderr, "silo: warning: velocity_field.png not written: %s\n", e.what());
+    }
   }
 }
 

@@ -73,7 +73,9 @@ std::vector<VelocityFieldRow> write_velocity_field_average(
   }
   std::filesystem::create_directories(out_dir);
   write_file_atomically(out_dir / (stem + ".csv"), velocity_field_csv(rows));
-  plot_velocity_field(out_dir, stem, rows, plot);
+  // Not drawn (no gnuplot): the PNG is absent, which the caller sees (campaign.json records it
+  // as null); the CSV is the result, the figure only shows it.
+  static_cast<void>(plot_velocity_field(out_dir, stem, rows, plot));
   return rows;
 }
 

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "dem/atomic_file.hpp"
+#include "dem/gnuplot_runner.hpp"
 
 namespace anomdiff::dem {
 
@@ -95,10 +95,10 @@ std::vector<long> evolution_windows(std::span<const VelocityFieldRow> rows, int 
   return chosen;
 }
 
-bool plot_velocity_field(const std::filesystem::path& dir,
-                         const std::string& stem,
-                         std::span<const VelocityFieldRow> rows,
-                         const VelocityFieldPlot& plot) {
+GnuplotResult plot_velocity_field(const std::filesystem::path& dir,
+                                  const std::string& stem,
+                                  std::span<const VelocityFieldRow> rows,
+                                  const VelocityFieldPlot& plot) {
   const std::vector<long> windows =
       plot.windows.empty() ? evolution_windows(rows, kDefaultFieldPanels) : plot.windows;
   std::map<long, std::vector<const VelocityFieldRow*>> by_window;
@@ -127,37 +127,41 @@ bool plot_velocity_field(const std::filesystem::path& dir,
       dat << line;
     }
   }
-  if (titles.empty()) return false;
-  const std::filesystem::path png = dir / (stem + ".png");
-  std::filesystem::remove(png);
-  write_file_atomically(dir / (stem + "_plot.dat"), dat.str());
+  GnuplotResult result;
+  if (titles.empty()) {
+    result.error = "no window to draw";
+    return result;
+  }
+  const std::string png = stem + ".png", data = stem + "_plot.dat";
   std::ostringstream gp;
   gp << "set terminal png size " << kPanelPixels * titles.size() << "," << 2 * kPanelPixels
-     << "\nset output '" << stem << ".png'\n"
+     << "\nset output '" << png << "'\n"
      << "set multiplot layout 1," << titles.size() << " title '" << plot.title << "'\n"
-     << "set palette rgbformulae 33,13,10\nset size ratio -1\n"
+     << "set palette defined (-1 'blue', 0 'white', 1 'red')\nset size ratio -1\n"
      << "set xlabel 'x [d]'\nset ylabel 'y [d]'\n";
   if (!speeds.empty()) {
     std::sort(speeds.begin(), speeds.end());
-    const double lo = sample_quantile(speeds, kLowQuantile);
-    double hi = sample_quantile(speeds, kHighQuantile);
-    if (!(hi > lo)) hi = lo + 1.0;  // a uniform field: any range shows it
+    // Centred on rest (white = v_y 0, blue = down, red = up) and symmetric, so that the
+    // colour of a speed means the same in both directions: [-m, m] with m the larger of the
+    // two quantiles' magnitudes.
+    const double m = std::max(std::abs(sample_quantile(speeds, kLowQuantile)),
+                              std::abs(sample_quantile(speeds, kHighQuantile)));
+    const double half = m > 0.0 ? m : 1.0;  // a field at rest: any range shows it
     char range[96];
-    std::snprintf(range, sizeof range, "set cbrange [%.6g:%.6g]\n", lo, hi);
+    std::snprintf(range, sizeof range, "set cbrange [%.6g:%.6g]\n", -half, half);
     gp << range;
   }
   for (std::size_t w = 0; w < titles.size(); ++w) {
-    gp << "set title '" << titles[w] << "'\nplot '" << stem << "_plot.dat' index " << w
+    gp << "set title '" << titles[w] << "'\nplot '" << data << "' index " << w
        << " using 1:2:3 with image notitle\n";
   }
   gp << "unset multiplot\n";
-  write_file_atomically(dir / (stem + ".gp"), gp.str());
-  const std::string cmd = "cd '" + dir.string() + "' && gnuplot '" + stem + ".gp' 2>/dev/null";
-  if (std::system(cmd.c_str()) != 0) {
-    std::filesystem::remove(png);
-    return false;
-  }
-  return std::filesystem::exists(png);
+  GnuplotJob job;
+  job.script_name = stem + ".gp";
+  job.script = gp.str();
+  job.data = {{data, dat.str()}};
+  job.outputs = {png};
+  return render_gnuplot(dir, job);
 }
 
 }  // namespace anomdiff::dem

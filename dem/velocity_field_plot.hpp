@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "dem/gnuplot_runner.hpp"
+
 namespace anomdiff::dem {
 
 // One row of velocity_field.csv: the mean v_y of `samples` grain samples in the cell centred at
@@ -44,14 +46,17 @@ struct VelocityFieldPlot {
   std::vector<long> windows;  // windows to draw, left to right; empty: evolution_windows(6)
 };
 
-// Writes DIR/STEM_plot.dat, DIR/STEM.gp and runs gnuplot to make DIR/STEM.png. The colour range
-// is common to all panels: the 2nd to 98th percentile of v_y over the grain samples (cells
-// weighted by their samples), so that the sparse, fast cells above the pile (reinserted grains
-// falling in) saturate instead of washing out the profile in the pile; empty cells are blank.
-// Returns false (and leaves no PNG) when gnuplot fails.
-bool plot_velocity_field(const std::filesystem::path& dir,
-                         const std::string& stem,
-                         std::span<const VelocityFieldRow> rows,
-                         const VelocityFieldPlot& plot);
+// Draws DIR/STEM.png through the shared gnuplot runner (dem/gnuplot_runner.hpp), with its data
+// DIR/STEM_plot.dat and script DIR/STEM.gp beside it. The palette diverges from white at rest
+// (blue down, red up) over a colour range common to all panels and symmetric about 0, [-m, m]:
+// m is the larger magnitude of the 2nd and 98th percentiles of v_y over the grain samples
+// (cells weighted by their samples), so that the sparse, fast cells above the pile (reinserted
+// grains falling in) saturate instead of washing out the profile in the pile; empty cells are
+// blank. Not drawn (gnuplot missing or failing): no PNG, the data and script stay, and the
+// result's error says why.
+GnuplotResult plot_velocity_field(const std::filesystem::path& dir,
+                                  const std::string& stem,
+                                  std::span<const VelocityFieldRow> rows,
+                                  const VelocityFieldPlot& plot);
 
 }  // namespace anomdiff::dem

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -79,6 +80,34 @@ TEST(SiloFigures, DecadeTicksAndAPaletteCentredOnRest) {
   // Deterministic: the same evidence writes the same scripts.
   static_cast<void>(write_silo_figures(ev, dir));
   EXPECT_EQ(slurp(dir / "fig1_velocity_field.gp"), fig1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SiloFigures, WithoutGnuplotEachFigureSaysWhyAndKeepsItsDataAndScript) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "anomdiff_silo_figures_no_gnuplot";
+  std::filesystem::remove_all(dir);
+  const char* old = std::getenv("ANOMDIFF_GNUPLOT");
+  const std::string saved = old ? old : "";
+  ::setenv("ANOMDIFF_GNUPLOT", "/nonexistent/gnuplot", 1);
+  const std::vector<OrificeEvidence> one = {evidence(11.0, 4.25)};
+  const SiloFigures figures = write_silo_figures(one, dir);
+  if (old) {
+    ::setenv("ANOMDIFF_GNUPLOT", saved.c_str(), 1);
+  } else {
+    ::unsetenv("ANOMDIFF_GNUPLOT");
+  }
+  EXPECT_TRUE(figures.written.empty());
+  ASSERT_FALSE(figures.not_drawn.empty());
+  for (const std::string& why : figures.not_drawn) {
+    EXPECT_NE(why.find(": gnuplot not found (looked for ANOMDIFF_GNUPLOT=/nonexistent/gnuplot)"),
+              std::string::npos)
+        << why;
+  }
+  EXPECT_EQ(figures.not_drawn.front().rfind("fig1_velocity_field.png: ", 0), 0u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "fig1_velocity_field.gp"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "fig1_velocity_field.dat"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "fig1_velocity_field.png"));
   std::filesystem::remove_all(dir);
 }
 

@@ -607,7 +607,14 @@ Claim claim_small_orifice_intermittent(std::span<const OrificeEvidence> evidence
 std::vector<Claim> silo_claims(std::span<const OrificeEvidence> evidence,
                                const std::filesystem::path& report_dir,
                                const std::string& campaign) {
-  write_silo_figures(evidence, report_dir / "figures");
+  // A figure gnuplot could not draw is a warning, not a failure of the report: the verdicts do
+  // not depend on it, and its data and script stay in figures/ to be drawn by hand.
+  const SiloFigures figures = write_silo_figures(evidence, report_dir / "figures");
+  if (!figures.not_drawn.empty()) {
+    std::fprintf(stderr, "anomdiff: warning: %zu of %zu figures not drawn: %s\n",
+                 figures.not_drawn.size(), figures.not_drawn.size() + figures.written.size(),
+                 figures.not_drawn.front().c_str());
+  }
   std::vector<Claim> claims = silo_claim_verdicts(evidence);
   mark_reading_dependence(claims, evidence);
   if (!campaign.empty()) {

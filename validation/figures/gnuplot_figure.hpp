@@ -1,11 +1,14 @@
-// A figure of the report: its data file(s) and gnuplot script are written into a directory and
-// gnuplot (terminal pngcairo, enhanced text: x_{sub}, 10^{n}) renders NAME.png there. Every file
-// appears whole or not at all: data and script by dem::write_file_atomically, the PNG by rendering
-// to NAME.png.tmp and renaming it.
+// A figure of the report: its data file(s) and gnuplot script (terminal pngcairo, enhanced text:
+// x_{sub}, 10^{n}) are rendered by the shared runner (dem/gnuplot_runner.hpp) in a private
+// folder; NAME.png, the data and NAME.gp then appear in the report's directory, each whole
+// (dem::write_file_atomically). When gnuplot is missing or fails, the data and the script still
+// appear, so that the figure can be redrawn by hand, and no PNG does.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace anomdiff::validation {
 
@@ -14,15 +17,12 @@ struct GnuplotFigure {
   int width = 1200;  // pixels
   int height = 520;
   std::string script;  // everything after "set terminal ...; set output ..."
+  std::vector<std::pair<std::string, std::string>> data;  // (file name, content) it plots
 };
 
-// Writes NAME.gp and runs gnuplot in `dir`. Returns false (leaving no PNG) when gnuplot is
-// missing or fails; the data and script stay, so the figure can be redrawn by hand.
-bool render(const std::filesystem::path& dir, const GnuplotFigure& figure);
-
-// Writes a data file atomically (creating `dir`).
-void write_data(const std::filesystem::path& dir,
-                const std::string& file,
-                const std::string& content);
+// Renders `figure` into `dir` (created if missing). Returns "" when NAME.png was written, else
+// the one-line reason (gnuplot not found, failed, ...), which also says where the data and the
+// script were kept.
+[[nodiscard]] std::string render(const std::filesystem::path& dir, const GnuplotFigure& figure);
 
 }  // namespace anomdiff::validation

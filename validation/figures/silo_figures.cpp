@@ -30,10 +30,13 @@ std::string label(double orifice) { return num(orifice) + " d"; }
 const char* const kDecadesX = "set format x \"10^{%L}\"\n";
 const char* const kDecadesY = "set format y \"10^{%L}\"\n";
 
-void add(std::vector<std::string>& written,
-         const std::filesystem::path& dir,
-         const GnuplotFigure& figure) {
-  if (render(dir, figure)) written.push_back(figure.name + ".png");
+void add(SiloFigures& figures, const std::filesystem::path& dir, const GnuplotFigure& figure) {
+  const std::string why = render(dir, figure);
+  if (why.empty()) {
+    figures.written.push_back(figure.name + ".png");
+  } else {
+    figures.not_drawn.push_back(figure.name + ".png: " + why);
+  }
 }
 
 // Up to `count` window indices spread over [0, n).
@@ -50,7 +53,7 @@ std::vector<std::size_t> spread(std::size_t n, std::size_t count) {
 
 void figure1(std::span<const OrificeEvidence> evidence,
              const std::filesystem::path& dir,
-             std::vector<std::string>& written) {
+             SiloFigures& figures) {
   std::vector<const OrificeEvidence*> rows;
   // The paper's two orifices in its order, then the third.
   for (double d : {11.0, 3.8, 16.0}) {
@@ -91,15 +94,17 @@ void figure1(std::span<const OrificeEvidence> evidence,
     }
   }
   gp << "unset multiplot";
-  write_data(dir, "fig1_velocity_field.dat", dat.str());
-  add(written, dir,
-      {"fig1_velocity_field", 300 * static_cast<int>(kPanels), 420 * static_cast<int>(rows.size()),
-       gp.str()});
+  add(figures, dir,
+      {"fig1_velocity_field",
+       300 * static_cast<int>(kPanels),
+       420 * static_cast<int>(rows.size()),
+       gp.str(),
+       {{"fig1_velocity_field.dat", dat.str()}}});
 }
 
 void velocity_series(std::span<const OrificeEvidence> evidence,
                      const std::filesystem::path& dir,
-                     std::vector<std::string>& written) {
+                     SiloFigures& figures) {
   std::ostringstream dat, gp;
   dat << "# t_mid [tau]  -<v_y> [d/tau], one block per orifice\n";
   gp << "set xlabel 't since opening [tau]'\nset ylabel 'mean downward speed in the window "
@@ -121,8 +126,8 @@ void velocity_series(std::span<const OrificeEvidence> evidence,
             label(e.orifice) + "'";
   }
   if (evidence.empty()) return;
-  write_data(dir, "fig_velocity_series.dat", dat.str());
-  add(written, dir, {"fig_velocity_series", 800, 500, gp.str() + plot});
+  add(figures, dir,
+      {"fig_velocity_series", 800, 500, gp.str() + plot, {{"fig_velocity_series.dat", dat.str()}}});
 }
 
 // Figures 2, 3, 5: normalised PDFs of x (a) and z (b), semi-log.
@@ -131,7 +136,7 @@ void pdf_figure(std::span<const OrificeEvidence> evidence,
                 const std::string& name,
                 const std::string& title,
                 int which,
-                std::vector<std::string>& written) {
+                SiloFigures& figures) {
   std::ostringstream dat, gp;
   dat << "# u = displacement/sd; density_x err_x density_z err_z; one block per orifice\n";
   std::vector<const OrificeEvidence*> used;
@@ -149,7 +154,6 @@ void pdf_figure(std::span<const OrificeEvidence> evidence,
     dat << "\n\n";
   }
   if (used.empty()) return;
-  write_data(dir, name + ".dat", dat.str());
   gp << "set multiplot layout 1,2 title '" << title << "'\nset logscale y\n"
      << kDecadesY << "set yrange [1e-5:1]\n"
      << "set xrange [-6:6]\nset xlabel 'displacement / sd'\nset ylabel 'PDF'\n"
@@ -166,12 +170,12 @@ void pdf_figure(std::span<const OrificeEvidence> evidence,
     gp << "\n";
   }
   gp << "unset multiplot";
-  add(written, dir, {name, 1200, 520, gp.str()});
+  add(figures, dir, {name, 1200, 520, gp.str(), {{name + ".dat", dat.str()}}});
 }
 
 void figure4(std::span<const OrificeEvidence> evidence,
              const std::filesystem::path& dir,
-             std::vector<std::string>& written) {
+             SiloFigures& figures) {
   std::vector<const OrificeEvidence*> used;
   for (double d : {16.0, 3.8}) {
     if (const OrificeEvidence* e = find(evidence, d); e && e->stationary.ok) used.push_back(e);
@@ -204,14 +208,17 @@ void figure4(std::span<const OrificeEvidence> evidence,
        << ") dt 3 lc black title 'slope 1'\n";
   }
   gp << "unset multiplot";
-  write_data(dir, "fig4_msd_vs_displacement.dat", dat.str());
-  add(written, dir,
-      {"fig4_msd_vs_displacement", 600 * static_cast<int>(used.size()), 520, gp.str()});
+  add(figures, dir,
+      {"fig4_msd_vs_displacement",
+       600 * static_cast<int>(used.size()),
+       520,
+       gp.str(),
+       {{"fig4_msd_vs_displacement.dat", dat.str()}}});
 }
 
 void figure6(std::span<const OrificeEvidence> evidence,
              const std::filesystem::path& dir,
-             std::vector<std::string>& written) {
+             SiloFigures& figures) {
   std::vector<const OrificeEvidence*> used;
   for (const OrificeEvidence& e : evidence) {
     if (e.early.ok && !e.early.curve[0].msd.empty()) used.push_back(&e);
@@ -229,7 +236,6 @@ void figure6(std::span<const OrificeEvidence> evidence,
     }
     dat << "\n\n";
   }
-  write_data(dir, "fig6_early_msd.dat", dat.str());
   const double t0 = used[0]->early.curve[0].tau.front();
   const double m0 = used[0]->early.curve[0].msd.front();
   gp << "set multiplot layout 1,2 title 'Fig. 6: MSD from the opening (early discharge)'\n"
@@ -245,26 +251,26 @@ void figure6(std::span<const OrificeEvidence> evidence,
     gp << num(m0) << "*(x/" << num(t0) << ")**(4./3) dt 2 lc black title 't^{4/3}'\n";
   }
   gp << "unset multiplot";
-  add(written, dir, {"fig6_early_msd", 1200, 520, gp.str()});
+  add(figures, dir, {"fig6_early_msd", 1200, 520, gp.str(), {{"fig6_early_msd.dat", dat.str()}}});
 }
 
 }  // namespace
 
-std::vector<std::string> write_silo_figures(std::span<const OrificeEvidence> evidence,
-                                            const std::filesystem::path& dir) {
-  std::vector<std::string> written;
+SiloFigures write_silo_figures(std::span<const OrificeEvidence> evidence,
+                               const std::filesystem::path& dir) {
+  SiloFigures figures;
   std::filesystem::create_directories(dir);
-  figure1(evidence, dir, written);
+  figure1(evidence, dir, figures);
   pdf_figure(evidence, dir, "fig2_pdf_short",
-             "Fig. 2: stationary PDFs, mean displacement 0.1 d (normalised by sd)", 0, written);
+             "Fig. 2: stationary PDFs, mean displacement 0.1 d (normalised by sd)", 0, figures);
   pdf_figure(evidence, dir, "fig3_pdf_long",
-             "Fig. 3: stationary PDFs, mean displacement 2 d (normalised by sd)", 1, written);
-  figure4(evidence, dir, written);
+             "Fig. 3: stationary PDFs, mean displacement 2 d (normalised by sd)", 1, figures);
+  figure4(evidence, dir, figures);
   pdf_figure(evidence, dir, "fig5_pdf_early",
-             "Fig. 5: PDFs from the opening to a mean displacement of 2 d", 2, written);
-  figure6(evidence, dir, written);
-  velocity_series(evidence, dir, written);
-  return written;
+             "Fig. 5: PDFs from the opening to a mean displacement of 2 d", 2, figures);
+  figure6(evidence, dir, figures);
+  velocity_series(evidence, dir, figures);
+  return figures;
 }
 
 }  // namespace anomdiff::validation

@@ -20,9 +20,13 @@
 
 namespace anomdiff::validation {
 
-// Returns the PNG files written (names relative to `dir`); a figure whose orifices are
-// missing from `evidence` is skipped.
-std::vector<std::string> write_silo_figures(std::span<const OrificeEvidence> evidence,
-                                            const std::filesystem::path& dir);
+struct SiloFigures {
+  std::vector<std::string> written;    // the PNG files written (names relative to `dir`)
+  std::vector<std::string> not_drawn;  // "NAME.png: why (and where its data and script are)"
+};
+
+// A figure whose orifices are missing from `evidence` is skipped (in neither list).
+SiloFigures write_silo_figures(std::span<const OrificeEvidence> evidence,
+                               const std::filesystem::path& dir);
 
 }  // namespace anomdiff::validation
