@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -21,6 +22,7 @@
 #include "cli/option_checks.hpp"
 #include "cli/provenance.hpp"
 #include "core/errors.hpp"
+#include "dem/gnuplot_runner.hpp"
 #include "nlde/qgaussian.hpp"
 #include "stats/fit_analysis.hpp"
 
@@ -86,125 +88,118 @@ void print_table(const FitArgs& args, const stats::FitAnalysis& a) {
   }
 }
 
-// Writes the plot data and a gnuplot script into a fresh temporary folder beside DIR, runs
-// gnuplot there, and only then moves the files into DIR, so a failure leaves DIR untouched.
-// The fitted curves are tabulated here (nlde::pdf), not re-typed as gnuplot formulas.
-// On a full disk the folder is not written (exit 4): each data file is unbuffered and throws
-// on a failed write, and every PNG must exist and be non-empty (issue 14, item 3).
-void write_plots(const std::string& dir, const stats::FitAnalysis& a) try {
-  namespace fs = std::filesystem;
-  const fs::path target(dir);
-  const fs::path temp = target.string() + ".tmp." + std::to_string(::getpid());
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code ignored;
-      fs::remove_all(p, ignored);
-    }
-  } cleanup{temp};
-  fs::create_directories(temp);
-  auto open = [&](const std::string& name) {
-    std::ofstream f;
-    f.rdbuf()->pubsetbuf(nullptr, 0);  // a failed write fails at once, not in the destructor
-    f.open(temp / name);
-    if (!f) throw std::ios_base::failure("cannot write " + (temp / name).string());
-    f.exceptions(std::ios::badbit | std::ios::failbit);
+// Log axes are labelled 10^n (enhanced text: the exponent a superscript), and set back to
+// gnuplot's default "% h" for the next figure's linear axes.
+constexpr const char* kDecadesXY = "set format x \"10^{%L}\"\nset format y \"10^{%L}\"\n";
+constexpr const char* kDecadesY = "set format y \"10^{%L}\"\n";
+constexpr const char* kPlainFormats = "set format x \"% h\"\nset format y \"% h\"\n";
+
+// The data files of one axis (msd_, fitted_msd_, slope_, pdf_, pdf_fit_ AXIS.dat). The fitted
+// curves are tabulated here (nlde::pdf), not re-typed as gnuplot formulas.
+void add_axis_data(dem::GnuplotJob& job,
+                   const stats::FitAnalysis& a,
+                   const stats::AxisAnalysis& r) {
+  const std::string ax = stats::axis_name(r.axis);
+  const stats::ExponentFit& e = r.exponent;
+  auto text = [] {
+    std::ostringstream f;
     f.precision(17);
     return f;
   };
-  std::ofstream script = open("plots.gp");
-  script << "set terminal pngcairo size 900,650\nset grid\n";
-  for (const stats::AxisAnalysis& r : a.axes) {
-    const std::string ax = stats::axis_name(r.axis);
-    const stats::ExponentFit& e = r.exponent;
-    {
-      std::ofstream d = open("msd_" + ax + ".dat");
-      // Every track present at each lag (their number in column 3); the fit's own data, the
-      // tracks that cover every fitted lag, go to fitted_msd_*.dat with the power law.
-      d << "# tau msd tracks_or_pairs mean_flow_displacement\n";
-      for (std::size_t i = 0; i < r.msd.tau.size(); ++i) {
-        d << r.msd.tau[i] << ' ' << r.msd.msd[i] << ' ' << r.msd.pairs[i] << ' '
-          << (i < r.mean_flow_displacement.size() ? r.mean_flow_displacement[i] : 0.0) << '\n';
-      }
-      std::ofstream f = open("fitted_msd_" + ax + ".dat");
-      f << "# tau fitted_msd(" << e.tracks_used << " tracks) power_law\n";
-      for (std::size_t j = 0; j < e.lags.size(); ++j) {
-        const double t = static_cast<double>(e.lags[j]) * a.frame_dt;
-        f << t << ' ' << r.fitted_msd[j] << ' ' << e.prefactor * std::pow(t, e.gamma) << '\n';
-      }
-      std::ofstream s = open("slope_" + ax + ".dat");
-      for (std::size_t i = 0; i < r.slope.tau.size(); ++i)
-        s << r.slope.tau[i] << ' ' << r.slope.slope[i] << '\n';
-      std::ofstream p = open("pdf_" + ax + ".dat");
-      p << "# u density density_err\n";
-      for (std::size_t i = 0; i < r.linear_pdf.centre.size(); ++i) {
-        if (r.linear_pdf.counts[i] > 0) {
-          p << r.linear_pdf.centre[i] << ' ' << r.linear_pdf.density[i] << ' '
-            << r.linear_pdf.density_err[i] << '\n';
-        }
-      }
-      std::ofstream c = open("pdf_fit_" + ax + ".dat");
-      c << "# u qgaussian gaussian(unit variance)\n";
-      const nlde::QGaussian g(r.q_fit.q, r.q_fit.location, r.q_fit.scale);
-      const nlde::QGaussian normal(1.0, 0.0, std::sqrt(2.0));
-      const double lo = r.linear_pdf.edges.front(), hi = r.linear_pdf.edges.back();
-      constexpr int kPoints = 400;
-      for (int i = 0; i <= kPoints; ++i) {
-        const double u = lo + (hi - lo) * i / kPoints;
-        c << u << ' ' << nlde::pdf(g, u) << ' ' << nlde::pdf(normal, u) << '\n';
-      }
+  std::ostringstream d = text(), f = text(), s = text(), p = text(), c = text();
+  // Every track present at each lag (their number in column 3); the fit's own data, the
+  // tracks that cover every fitted lag, go to fitted_msd_*.dat with the power law.
+  d << "# tau msd tracks_or_pairs mean_flow_displacement\n";
+  for (std::size_t i = 0; i < r.msd.tau.size(); ++i) {
+    d << r.msd.tau[i] << ' ' << r.msd.msd[i] << ' ' << r.msd.pairs[i] << ' '
+      << (i < r.mean_flow_displacement.size() ? r.mean_flow_displacement[i] : 0.0) << '\n';
+  }
+  f << "# tau fitted_msd(" << e.tracks_used << " tracks) power_law\n";
+  for (std::size_t j = 0; j < e.lags.size(); ++j) {
+    const double t = static_cast<double>(e.lags[j]) * a.frame_dt;
+    f << t << ' ' << r.fitted_msd[j] << ' ' << e.prefactor * std::pow(t, e.gamma) << '\n';
+  }
+  for (std::size_t i = 0; i < r.slope.tau.size(); ++i) {
+    s << r.slope.tau[i] << ' ' << r.slope.slope[i] << '\n';
+  }
+  p << "# u density density_err\n";
+  for (std::size_t i = 0; i < r.linear_pdf.centre.size(); ++i) {
+    if (r.linear_pdf.counts[i] > 0) {
+      p << r.linear_pdf.centre[i] << ' ' << r.linear_pdf.density[i] << ' '
+        << r.linear_pdf.density_err[i] << '\n';
     }
-    script << "set output 'msd_" << ax << ".png'\nset logscale xy\nset xlabel 'tau'\n"
-           << "set ylabel '" << stats::msd_kind_name(r.msd.kind) << " MSD (" << ax << ")'\n"
-           << "set y2label 'local slope d log MSD / d log tau'\nset y2tics\nset y2range [0:3]\n"
-           << "set key top left\n"
-           << "plot 'msd_" << ax
-           << ".dat' u 1:2 w p pt 7 ps 0.6 t 'MSD (all tracks at each lag)', 'fitted_msd_" << ax
-           << ".dat' u 1:2 w p pt 6 ps 1.2 t 'fitted MSD (" << e.tracks_used
-           << " tracks covering every lag)', '' u 1:3 w l lw 2 t sprintf('gamma = %.3f', "
-           << e.gamma << "), 'slope_" << ax
-           << ".dat' u 1:2 axes x1y2 w lp pt 5 ps 0.5 t 'local slope'\n"
-           << "unset y2tics\nunset y2label\nunset logscale\n";
-    script << "set output 'pdf_" << ax << ".png'\nset logscale y\nset xlabel 'displacement / sd'\n"
-           << "set ylabel 'PDF (" << ax << ", lag " << a.displacement_lag
-           << " frames)'\nset key top right\n"
-           << "plot 'pdf_" << ax << ".dat' u 1:2:3 w yerrorbars pt 7 ps 0.6 t 'data', 'pdf_fit_"
-           << ax << ".dat' u 1:2 w l lw 2 t sprintf('q-Gaussian q = %.3f', " << r.q_fit.q
-           << "), '' u 1:3 w l dt 2 t 'Gaussian'\n"
-           << "unset logscale\n";
   }
-  script.close();
-  const std::string command = "cd '" + temp.string() + "' && gnuplot plots.gp 2>gnuplot.log";
-  const int gnuplot = std::system(command.c_str());
-  std::string log_line;  // gnuplot's first message: the folder with its log is removed
-  std::getline(std::ifstream(temp / "gnuplot.log"), log_line);
-  if (gnuplot != 0) {
-    throw std::ios_base::failure("--plots " + dir + ": gnuplot failed: " + log_line);
+  c << "# u qgaussian gaussian(unit variance)\n";
+  const nlde::QGaussian g(r.q_fit.q, r.q_fit.location, r.q_fit.scale);
+  const nlde::QGaussian normal(1.0, 0.0, std::sqrt(2.0));
+  const double lo = r.linear_pdf.edges.front(), hi = r.linear_pdf.edges.back();
+  constexpr int kPoints = 400;
+  for (int i = 0; i <= kPoints; ++i) {
+    const double u = lo + (hi - lo) * i / kPoints;
+    c << u << ' ' << nlde::pdf(g, u) << ' ' << nlde::pdf(normal, u) << '\n';
   }
+  job.data.emplace_back("msd_" + ax + ".dat", d.str());
+  job.data.emplace_back("fitted_msd_" + ax + ".dat", f.str());
+  job.data.emplace_back("slope_" + ax + ".dat", s.str());
+  job.data.emplace_back("pdf_" + ax + ".dat", p.str());
+  job.data.emplace_back("pdf_fit_" + ax + ".dat", c.str());
+}
+
+// The script's part for one axis: msd_AXIS.png (log-log, the local slope on y2) and
+// pdf_AXIS.png (semi-log).
+std::string axis_script(const stats::FitAnalysis& a, const stats::AxisAnalysis& r) {
+  const std::string ax = stats::axis_name(r.axis);
+  const stats::ExponentFit& e = r.exponent;
+  std::ostringstream script;
+  script.precision(17);
+  script << "set output 'msd_" << ax << ".png'\nset logscale xy\n"
+         << kDecadesXY << "set xlabel 'tau'\n"
+         << "set ylabel '" << stats::msd_kind_name(r.msd.kind) << " MSD (" << ax << ")'\n"
+         << "set y2label 'local slope d log MSD / d log tau'\nset y2tics\nset y2range [0:3]\n"
+         << "set key top left\n"
+         << "plot 'msd_" << ax
+         << ".dat' u 1:2 w p pt 7 ps 0.6 t 'MSD (all tracks at each lag)', 'fitted_msd_" << ax
+         << ".dat' u 1:2 w p pt 6 ps 1.2 t 'fitted MSD (" << e.tracks_used
+         << " tracks covering every lag)', '' u 1:3 w l lw 2 t sprintf('gamma = %.3f', " << e.gamma
+         << "), 'slope_" << ax << ".dat' u 1:2 axes x1y2 w lp pt 5 ps 0.5 t 'local slope'\n"
+         << "unset y2tics\nunset y2label\nunset logscale\n"
+         << kPlainFormats;
+  script << "set output 'pdf_" << ax << ".png'\nset logscale y\n"
+         << kDecadesY << "set xlabel 'displacement / sd'\n"
+         << "set ylabel 'PDF (" << ax << ", lag " << a.displacement_lag
+         << " frames)'\nset key top right\n"
+         << "plot 'pdf_" << ax << ".dat' u 1:2:3 w yerrorbars pt 7 ps 0.6 t 'data', 'pdf_fit_" << ax
+         << ".dat' u 1:2 w l lw 2 t sprintf('q-Gaussian q = %.3f', " << r.q_fit.q
+         << "), '' u 1:3 w l dt 2 t 'Gaussian'\n"
+         << "unset logscale\n"
+         << kPlainFormats;
+  return script.str();
+}
+
+// Renders the plots through the shared runner (dem/gnuplot_runner.hpp) in a private folder;
+// only then do the PNGs, their data and plots.gp appear in DIR, each whole. When gnuplot is
+// missing or fails, DIR gets the data and plots.gp (exit 4, the message says so); when writing
+// the data fails (a full disk), DIR is not created (issue 14, item 3).
+void write_plots(const std::string& dir, const stats::FitAnalysis& a) try {
+  dem::GnuplotJob job;
+  job.script_name = "plots.gp";
+  job.script = "set terminal pngcairo enhanced size 900,650\nset grid\n";
   for (const stats::AxisAnalysis& r : a.axes) {
+    add_axis_data(job, a, r);
+    job.script += axis_script(a, r);
     for (const char* kind : {"msd_", "pdf_"}) {
-      const fs::path png = temp / (kind + std::string(stats::axis_name(r.axis)) + ".png");
-      std::error_code ec;
-      if (fs::file_size(png, ec) == 0 || ec) {
-        throw std::ios_base::failure("--plots " + dir + ": gnuplot wrote no " +
-                                     png.filename().string() + " (a full disk?) " + log_line);
-      }
+      job.outputs.push_back(kind + std::string(stats::axis_name(r.axis)) + ".png");
     }
   }
-  fs::create_directories(target);
-  for (const auto& entry : fs::directory_iterator(temp)) {
-    if (entry.path().filename() == "gnuplot.log") continue;
-    fs::rename(entry.path(), target / entry.path().filename());
-  }
-} catch (const std::ios_base::failure& e) {
-  // A failed write throws basic_ios's own "basic_ios::clear: iostream error" (its errno is
-  // gone: removing the temporary folder ran since): say which folder.
-  if (std::string_view(e.what()).starts_with("basic_ios::clear")) {
-    throw std::ios_base::failure("--plots " + dir +
-                                 ": writing the plot data failed (a full disk or a file size "
-                                 "limit?)");
-  }
-  throw;
+  const dem::GnuplotResult result = dem::render_gnuplot(dir, job);
+  if (!result.ok) throw std::ios_base::failure("not drawn: " + result.error);
+} catch (const std::exception& e) {
+  // Say which folder: the runner names the file that failed, not the option. libstdc++'s
+  // ": iostream error" (no system reason) is dropped here, where it would end up inside.
+  std::string what = e.what();
+  constexpr std::string_view kSuffix = ": iostream error";
+  if (what.ends_with(kSuffix)) what.resize(what.size() - kSuffix.size());
+  throw std::ios_base::failure("--plots " + dir + ": " + what);
 }
 
 void run_fit(const FitArgs& args) {

@@ -1,23 +1,20 @@
 // `anomdiff nlde`: solve dp/dt = D (p^nu)_xx by the method of lines (nlde/nlde_solve.hpp) and
-// compare with the exact source solution; write CSV (t,x,p,p_exact), JSON and a gnuplot PNG.
+// compare with the exact source solution; write CSV (t,x,p,p_exact), JSON and a gnuplot PNG
+// (profiles over their residual p - p_exact).
 // All input is validated before anything is written; every output file appears whole or not
 // at all (cli/atomic_output.hpp), so bad input leaves no file behind.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "cli/atomic_output.hpp"
@@ -25,6 +22,7 @@
 #include "cli/nlde_report.hpp"
 #include "cli/provenance.hpp"
 #include "core/errors.hpp"
+#include "dem/gnuplot_runner.hpp"
 #include "dem/memory_estimate.hpp"
 #include "nlde/accuracy_verdict.hpp"
 #include "nlde/memory_estimate.hpp"
@@ -34,7 +32,17 @@ namespace anomdiff::cli {
 
 namespace {
 
-// The gnuplot script for a semi-log overlay of numerical (points) and exact (lines) profiles.
+// Where the profile panel ends and the residual panel begins (fractions of the height), and the
+// plot area's horizontal extent, the same for both panels so that their x axes line up; the
+// keys go into the right margin.
+constexpr double kResidualHeight = 0.36;
+constexpr double kLeftEdge = 0.12, kRightEdge = 0.68;
+
+// The gnuplot script: a semi-log overlay of numerical (points) and exact (lines) profiles, and
+// under it the residual p - p_exact at each output time (linear). Without an exact solution
+// (a --profile or a Gaussian start) the column p_exact holds the source solution of equal mass,
+// which the numerical one approaches only as t grows: the lower panel then says so in its title
+// and shows that difference, which is no error.
 std::string plot_script(const std::string& data_path,
                         const std::string& png_path,
                         const nlde::NldeResult& r,
@@ -42,8 +50,11 @@ std::string plot_script(const std::string& data_path,
                         double peak) {
   std::ostringstream s;
   s.precision(10);
-  s << "set terminal pngcairo size 1000,650 enhanced font 'sans,11'\n"
+  s << "set terminal pngcairo size 1000,900 enhanced font 'sans,11'\n"
     << "set output '" << png_path << "'\n"
+    << "set multiplot\n"
+    << "set lmargin at screen " << kLeftEdge << "\nset rmargin at screen " << kRightEdge << "\n"
+    << "set origin 0," << kResidualHeight << "\nset size 1," << 1 - kResidualHeight << "\n"
     << "set logscale y\nset format y '10^{%L}'\nset grid\n"
     << "set xlabel 'x'\nset ylabel 'p(x,t)'\n"
     << "set xrange [" << -x_max << ":" << x_max << "]\n"
@@ -55,10 +66,36 @@ std::string plot_script(const std::string& data_path,
     s << "'" << data_path << "' index " << k
       << " using 1:($2 > 0 ? $2 : 1/0) with points pt 7 ps 0.4 lc " << k + 1
       << " title 'numerical t = " << r.outputs[k].t << "', '" << data_path << "' index " << k
-      << " using 1:($3 > 0 ? $3 : 1/0) with lines lw 1.5 lc " << k + 1 << " dt 2 title 'exact'";
+      << " using 1:($3 > 0 ? $3 : 1/0) with lines lw 1.5 lc " << k + 1 << " dt 2 title "
+      << (r.exact_known ? "'exact'" : "'source solution, equal mass'");
   }
-  s << "\n";
+  s << "\nset origin 0,0\nset size 1," << kResidualHeight << "\n"
+    << "unset logscale y\nset format y '%.1e'\nset yrange [*:*]\n"
+    << (r.exact_known ? "set ylabel 'p - p_{exact}'\nset title 'residual p - p_{exact}'\n"
+                      : "set ylabel 'p - p_{source}'\nset title 'no exact solution for this "
+                        "initial profile: p minus the source solution of equal mass (not an "
+                        "error)'\n")
+    << "plot ";
+  for (std::size_t k = 0; k < r.outputs.size(); ++k) {
+    if (k > 0) s << ", ";
+    s << "'" << data_path << "' index " << k << " using 1:($2 - $3) with lines lw 1.5 lc " << k + 1
+      << " title 't = " << r.outputs[k].t << "'";
+  }
+  s << "\nunset multiplot\n";
   return s.str();
+}
+
+// The plotted profiles, one gnuplot data set (index k) per output time: x p p_exact.
+std::string plot_data(const nlde::NldeResult& r, double x_max) {
+  std::ostringstream out;
+  out.precision(17);
+  for (const auto& o : r.outputs) {
+    for (std::size_t i = 0; i < o.x.size(); ++i) {
+      if (std::abs(o.x[i]) <= x_max) out << o.x[i] << ' ' << o.p[i] << ' ' << o.p_exact[i] << '\n';
+    }
+    out << "\n\n";  // gnuplot data-set separator
+  }
+  return out.str();
 }
 
 void reject_quote(const std::string& path, const char* option) {
@@ -68,75 +105,48 @@ void reject_quote(const std::string& path, const char* option) {
   }
 }
 
-// Renders the plot with gnuplot in a private temporary folder and, on commit(), copies the
-// PNG into an AtomicOutput: the target is resolved as every other output is (a symlink written
-// through, a device or FIFO streamed and never renamed over, a directory refused;
-// dem::resolve_output), and the AtomicOutput is opened at construction, so an unwritable
-// target fails before the solve. The temporary folder goes whatever happens.
+// Renders the plot through the shared runner (dem/gnuplot_runner.hpp) in a private folder and,
+// on commit(), copies the PNG into an AtomicOutput: the target is resolved as every other
+// output is (a symlink written through, a device or FIFO streamed and never renamed over, a
+// directory refused; dem::resolve_output), and the AtomicOutput is opened at construction, so
+// an unwritable target fails before the solve. The data and the script are named after the
+// target (TARGET.dat, TARGET.gp) and name their files relative to their folder: when gnuplot
+// is missing or fails they are kept beside the target, where `gnuplot TARGET.gp` draws it.
 class PlotOutput {
  public:
-  explicit PlotOutput(const std::filesystem::path& target) : target_(target), png_(target) {
-    std::string pattern = (std::filesystem::temp_directory_path() / "anomdiff-plot-XXXXXX");
-    if (::mkdtemp(pattern.data()) == nullptr) {
-      throw std::ios_base::failure("--plot: cannot create a temporary folder " + pattern,
-                                   std::error_code(errno, std::generic_category()));
-    }
-    folder_ = pattern;
-    if (folder_.string().find('\'') != std::string::npos) {
-      throw std::ios_base::failure("--plot: the temporary folder " + folder_.string() +
-                                   " holds a quote (it goes into gnuplot): set TMPDIR");
-    }
-  }
-  PlotOutput(const PlotOutput&) = delete;
-  PlotOutput& operator=(const PlotOutput&) = delete;
-  ~PlotOutput() {
-    std::error_code ignored;
-    if (!folder_.empty()) std::filesystem::remove_all(folder_, ignored);
-  }
+  explicit PlotOutput(const std::filesystem::path& target) : target_(target), png_(target) {}
 
   void render(const nlde::NldeResult& r, double x_max, double peak) {
-    const std::filesystem::path data = folder_ / "plot.dat", script = folder_ / "plot.gp";
-    {
-      std::ofstream out(data);
-      out.precision(17);
-      for (const auto& o : r.outputs) {
-        for (std::size_t i = 0; i < o.x.size(); ++i) {
-          if (std::abs(o.x[i]) <= x_max) {
-            out << o.x[i] << ' ' << o.p[i] << ' ' << o.p_exact[i] << '\n';
-          }
-        }
-        out << "\n\n";  // gnuplot data-set separator (index k)
-      }
-      if (!out) throw std::ios_base::failure("cannot write plot data " + data.string());
+    const std::string name = target_.filename().string();
+    dem::GnuplotJob job;
+    job.script_name = name + ".gp";
+    job.data = {{name + ".dat", plot_data(r, x_max)}};
+    job.script = plot_script(name + ".dat", name, r, x_max, peak);
+    job.outputs = {name};
+    const std::string why = dem::render_in(workspace_, job);
+    if (why.empty()) {
+      rendered_ = name;
+      return;
     }
-    {
-      std::ofstream out(script);
-      out << plot_script(data.string(), rendered().string(), r, x_max, peak);
-      if (!out) throw std::ios_base::failure("cannot write gnuplot script " + script.string());
+    std::string kept;
+    try {
+      kept = dem::keep_gnuplot_sources(job, target_.parent_path());
+    } catch (const std::exception& e) {
+      kept = std::string("keeping the data and the script failed: ") + e.what();
     }
-    const std::string command = "gnuplot '" + script.string() + "' 2>/dev/null";
-    const int rc = std::system(command.c_str());
-    std::error_code ec;
-    // An empty PNG is what gnuplot leaves on a full disk: not a figure.
-    if (rc != 0 || std::filesystem::file_size(rendered(), ec) == 0 || ec) {
-      throw std::ios_base::failure("gnuplot failed to render " + target_.string() +
-                                   " (exit status " + std::to_string(rc) + ")");
-    }
+    throw std::ios_base::failure("--plot " + target_.string() + " not drawn: " + why + "; " + kept);
   }
 
   void commit() {
-    std::ifstream in(rendered(), std::ios::binary);
-    png_.stream() << in.rdbuf();
-    if (!in) throw std::ios_base::failure("cannot read the rendered " + rendered().string());
+    png_.stream() << workspace_.read(rendered_);
     png_.commit();
   }
 
  private:
-  [[nodiscard]] std::filesystem::path rendered() const { return folder_ / "plot.png"; }
-
   std::filesystem::path target_;
   AtomicOutput png_;
-  std::filesystem::path folder_;
+  dem::GnuplotWorkspace workspace_;
+  std::string rendered_;
 };
 
 // Sizes beyond the machine are refused before anything is allocated (exit 2 with the
@@ -295,7 +305,8 @@ void add_nlde_command(CLI::App& app) {
   cmd->add_option("--profile", a->profile_path, "initial profile file: two columns x p");
   cmd->add_option("--csv", a->csv_path, "write t,x,p,p_exact to this CSV file");
   cmd->add_option("--json", a->json_path, "write the summary as JSON to this file");
-  cmd->add_option("--plot", a->plot_path, "render numerical vs exact (semi-log) to this PNG");
+  cmd->add_option("--plot", a->plot_path,
+                  "render numerical vs exact (semi-log) over the residual p - p_exact to this PNG");
   cmd->add_flag("--quiet", a->quiet, "no progress lines on stderr (shown on a terminal)");
   cmd->callback([a, cmd] {
     const bool fixed = cmd->count("--cells") + cmd->count("--rtol") + cmd->count("--atol") +
