@@ -14,6 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/provenance.hpp"
 #include "dem/params.hpp"
 #include "validation/campaign/campaign.hpp"
 #include "validation/campaign/campaign_mpi.hpp"
@@ -64,6 +65,7 @@ void run(const CampaignArgs& a, const CLI::App& cmd) {
   exec.jobs = a.jobs;
   exec.threads_per_run = a.threads_per_run;
   exec.quiet = a.quiet;
+  exec.provenance = provenance(kCampaignUnits);
   try {
     const validation::CampaignSpec spec = build_spec(a, cmd);
     validation::run_campaign(spec, a.out, exec);

@@ -27,5 +27,10 @@ inline constexpr std::string_view kNldeUnits =
 inline constexpr std::string_view kQGaussianUnits = "dimensionless (x in units of the scale)";
 inline constexpr std::string_view kSiloUnits =
     "reduced: grain diameter d = 1, mass m = 1, gravity g = 1, time tau = sqrt(d/g)";
+// campaign.json (the merged silo runs) and the claims and sensitivity tables built on them.
+inline constexpr std::string_view kCampaignUnits = kSiloUnits;
+inline constexpr std::string_view kClaimsUnits =
+    "each claim's result in the units it states; silo quantities reduced (d = 1, m = 1, g = 1, "
+    "tau = sqrt(d/g)); verdicts and digits dimensionless";
 
 }  // namespace anomdiff::cli

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/provenance.hpp"
 #include "validation/sensitivity.hpp"
 
 namespace anomdiff::cli {
@@ -34,7 +35,7 @@ void run_sensitivity(const SensitivityArgs& a) {
     options.alternatives.push_back({alt.substr(0, eq), alt.substr(eq + 1)});
   }
   const validation::SensitivityTable t = validation::run_sensitivity(options);
-  validation::write_sensitivity(t, a.out);
+  validation::write_sensitivity(t, a.out, provenance(kClaimsUnits));
   int flips = 0;
   for (const validation::SensitivityRow& r : t.rows) flips += r.flips ? 1 : 0;
   std::printf(

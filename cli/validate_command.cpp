@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/provenance.hpp"
 #include "cli/version.hpp"
 #include "validation/validate.hpp"
 
@@ -35,6 +36,7 @@ void run_validate(const ValidateArgs& args) {
   options.quiet = args.quiet;
   options.sensitivity = args.sensitivity;
   options.commit = kGitCommit;
+  options.provenance = provenance(kClaimsUnits);
   const validation::Report report = validation::validate(options);
   std::printf("%-4s %-13s %s\n", "id", "verdict", "claim");
   for (const validation::Claim& claim : report.claims) {

@@ -134,11 +134,11 @@ std::string claims_json(const Report& report) {
                      {"reason", c.reason},
                      {"figures", c.figures}});
   }
-  const nlohmann::json out = {
-      {"mode", report.mode},
-      {"commit", report.commit},
-      {"campaign", {{"source", report.campaign.source}, {"orifices", orifices}}},
-      {"claims", array}};
+  nlohmann::json out = {{"mode", report.mode},
+                        {"commit", report.commit},
+                        {"campaign", {{"source", report.campaign.source}, {"orifices", orifices}}},
+                        {"claims", array}};
+  if (!report.provenance.is_null()) out["provenance"] = report.provenance;
   return out.dump(2) + "\n";
 }
 

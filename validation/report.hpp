@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -36,12 +37,14 @@ struct Report {
   CampaignSettings campaign;  // the silo runs behind claims 6-14 (none: not analysed)
   std::vector<Check> checks;
   std::vector<Claim> claims;
+  nlohmann::json provenance;  // claims.json's "provenance" (cli/provenance.hpp); null: none
 };
 
 [[nodiscard]] std::string to_markdown(const Report& report);
 // claims.json: an object {"mode", "commit", "campaign": {"source", "orifices": [{"orifice", "runs",
 // "planned_runs", "grains_min", "grains_max", "discharge_time_min", "discharge_time_max"}]},
-// "claims": [one object per claim, keys id, claim, result, verdict, reason, figures]}.
+// "claims": [one object per claim, keys id, claim, result, verdict, reason, figures],
+// "provenance" (when the report has one)}.
 [[nodiscard]] std::string claims_json(const Report& report);
 [[nodiscard]] std::string checks_json(const Report& report);
 

@@ -124,7 +124,9 @@ SensitivityTable run_sensitivity(const SensitivityOptions& options) {
   return t;
 }
 
-void write_sensitivity(const SensitivityTable& t, const std::filesystem::path& dir) {
+void write_sensitivity(const SensitivityTable& t,
+                       const std::filesystem::path& dir,
+                       const nlohmann::json& provenance) {
   std::filesystem::create_directories(dir);
   std::string md =
       "# How each silo verdict depends on the readings\n\n"
@@ -166,6 +168,7 @@ void write_sensitivity(const SensitivityTable& t, const std::filesystem::path& d
       "the early MSD (the static reading), which leaves the flow's acceleration in the MSD; it "
       "is shown but cannot flip the claim, which is decided on the per-lag reading.\n";
   dem::write_file_atomically(dir / "sensitivity.md", md);
+  if (!provenance.is_null()) j["provenance"] = provenance;
   dem::write_file_atomically(dir / "sensitivity.json", j.dump(2) + "\n");
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,11 @@ struct SensitivityTable {
 // default campaign is missing from an alternative.
 [[nodiscard]] SensitivityTable run_sensitivity(const SensitivityOptions& options);
 
-// sensitivity.md (the table and how to read it) and sensitivity.json, each written whole.
-void write_sensitivity(const SensitivityTable& table, const std::filesystem::path& dir);
+// sensitivity.md (the table and how to read it) and sensitivity.json, each written whole;
+// `provenance` (cli/provenance.hpp), unless null, becomes sensitivity.json's "provenance".
+void write_sensitivity(const SensitivityTable& table,
+                       const std::filesystem::path& dir,
+                       const nlohmann::json& provenance = nullptr);
 
 // Marks the claims that flip in sensitivity.json as kDependsOnReading, the verdict of every
 // column added to the reason. Throws std::invalid_argument for a malformed file.

@@ -181,6 +181,7 @@ Report run_validation(const ValidationOptions& options) {
   Report report;
   report.mode = options.full ? "full" : "quick";
   report.commit = options.commit;
+  report.provenance = options.provenance;
   if (options.verification) {
     progress(options, "verification: q-Gaussian cases");
     for (Check& check : qgaussian_verification()) report.checks.push_back(std::move(check));
@@ -206,6 +207,7 @@ Report run_validation(const ValidationOptions& options) {
       CampaignExecution execution;
       execution.jobs = options.jobs;
       execution.quiet = options.quiet;
+      execution.provenance = options.provenance;
       const CampaignSpec spec = options.full ? full_campaign_spec() : quick_campaign_spec();
       progress(options, std::string("running the ") + report.mode + " campaign (" +
                             std::to_string(spec.orifices.size()) + " orifices x " +

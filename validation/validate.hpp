@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "validation/report.hpp"
@@ -28,6 +29,9 @@ struct ValidationOptions {
   // readings there become "depends on the reading" (validation/sensitivity.hpp).
   std::filesystem::path sensitivity;
   std::string commit;  // recorded in the report (the CLI passes its build's git commit)
+  // claims.json's and the campaign's merged/campaign.json's "provenance" (the CLI passes
+  // cli::provenance); null: none.
+  nlohmann::json provenance;
 };
 
 // The orifices [d] that claims 6-14 are about (the paper's; validation/cases/silo_claims.hpp).

@@ -6,7 +6,10 @@
 #  - a directory made with other settings is refused with exit 2, naming the run and setting;
 #  - a run killed before its first checkpoint (config.json only) is restarted;
 #  - SIGTERM to the campaign stops it with exit 130 and no merged/; re-running the same
-#    command resumes from the checkpoints and gives the same merged outputs.
+#    command resumes from the checkpoints and gives the same merged outputs;
+#  - campaign.json's provenance names the command line that merged, and is the only part of
+#    merged/ that another command line changes: a resume by another command line (another
+#    --checkpoint-every, --jobs) is verified on the physics and not refused (issue 15).
 #   campaign_jobs_test.sh PATH_TO_ANOMDIFF
 set -euo pipefail
 bin=$1
@@ -20,14 +23,36 @@ same_merged() {  # $1, $2: campaign directories
   (cd "$2/merged" && ls) >"$work/lb"
   cmp "$work/la" "$work/lb"
   grep -q '^D3_velocity_field.png$' "$work/la"
-  while read -r f; do cmp "$1/merged/$f" "$2/merged/$f"; done <"$work/la"
+  while read -r f; do
+    if [[ $f == campaign.json ]]; then
+      cmp <(without_provenance "$1/merged/$f") <(without_provenance "$2/merged/$f")
+    else
+      cmp "$1/merged/$f" "$2/merged/$f"
+    fi
+  done <"$work/la"
+}
+
+without_provenance() {  # campaign.json with its "provenance" key removed, keys in file order
+  python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); j.pop("provenance"); print(json.dumps(j, indent=2))' "$1"
+}
+
+provenance_has() {  # $1: campaign directory; $2...: words its command line must hold
+  python3 - "$@" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1] + "/merged/campaign.json"))["provenance"]
+assert p["program"] == "anomdiff" and p["version"] and p["commit"] and p["units"], p
+missing = [w for w in sys.argv[2:] if w not in p["command_line"]]
+assert not missing, f"command line {p['command_line']} lacks {missing}"
+PY
 }
 
 "$bin" "${args[@]}" --jobs 1 --out "$work/j1"
 "$bin" "${args[@]}" --jobs 2 --out "$work/j2"
 grep -q '"mode": "jobs"' "$work/j2/campaign_timing.json"
 same_merged "$work/j1" "$work/j2"
-echo "--jobs 2 and --jobs 1: merged outputs byte-identical"
+provenance_has "$work/j1" campaign --jobs 1
+provenance_has "$work/j2" campaign --jobs 2
+echo "--jobs 2 and --jobs 1: merged outputs byte-identical (campaign.json's provenance aside)"
 
 before=$(stat -c %Y.%s "$work"/j1/runs/*/*/trajectories.csv "$work"/j1/runs/*/*/timing.json)
 sleep 1.1  # a rewritten file would get a later modification time
@@ -68,4 +93,21 @@ set -e
 [[ ! -e "$work/int/merged" ]] || { echo "FAIL: merged/ after an interruption" >&2; exit 1; }
 "$bin" "${args[@]}" --jobs 2 --checkpoint-every 0.1 --out "$work/int"
 same_merged "$work/j1" "$work/int"
+provenance_has "$work/int" --checkpoint-every 0.1
 echo "SIGTERM (exit 130) + re-run: resumed, merged outputs byte-identical"
+
+# A resume by another command line and another build: the provenance on disk says another
+# program made it; the physics (the spec and each run's config.json) is what is verified.
+python3 - "$work/int/merged/campaign.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+j["provenance"]["commit"] = "another-build"
+j["provenance"]["command_line"] = ["anomdiff", "campaign", "--somewhere-else"]
+json.dump(j, open(sys.argv[1], "w"), indent=2)
+PY
+rm -rf "$work/int/runs/D4/seed0002"  # one run to redo, so that the resume computes
+"$bin" "${args[@]}" --jobs 1 --checkpoint-every 0.5 --out "$work/int"
+grep -q '"runs_computed_now": 1' "$work/int/campaign_timing.json"
+same_merged "$work/j1" "$work/int"
+provenance_has "$work/int" --jobs 1 --checkpoint-every 0.5
+echo "resume by another command line and build: verified on the physics, provenance updated"

@@ -154,6 +154,23 @@ TEST(MergeCampaign, IsByteIdenticalWhenRepeated) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(MergeCampaign, RecordsTheProvenanceApartFromTheResults) {
+  // The block of the invocation that merged (cli/provenance.hpp) is one more key: a merge by
+  // another command line or build changes it and nothing else.
+  const auto dir = fake_campaign("anomdiff_campaign_merge_provenance");
+  const nlohmann::json plain = merge_campaign(small_spec(), dir);
+  EXPECT_FALSE(plain.contains("provenance"));
+  const nlohmann::json provenance = {{"program", "anomdiff"},
+                                     {"command_line", {"anomdiff", "campaign", "--jobs", "2"}}};
+  nlohmann::json with = merge_campaign(small_spec(), dir, provenance);
+  EXPECT_EQ(with["provenance"], provenance);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "merged" / "campaign.json"))["provenance"],
+            provenance);
+  with.erase("provenance");
+  EXPECT_EQ(with, plain);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(MergeCampaign, RefusesAnUnfinishedRunAndLeavesNoPartialResult) {
   const auto dir = fake_campaign("anomdiff_campaign_merge_unfinished");
   std::filesystem::remove(dir / "runs" / "D8" / "seed0006" / "summary.json");

@@ -2,7 +2,8 @@
 # The campaign's MPI path: a tiny campaign (2 orifices x 2 runs x 80 grains, preparation capped
 # at 3 tau, 2 tau of discharge) run with `mpirun -np 2` and with `mpirun -np 1` into two
 # directories; the merged outputs must be byte-identical (merge in seed order, static
-# assignment), and the 2-rank run must really have used 2 ranks.
+# assignment), campaign.json's provenance (the command line that merged: --out differs) aside,
+# and the 2-rank run must really have used 2 ranks.
 #   campaign_mpi_test.sh PATH_TO_ANOMDIFF PATH_TO_MPIEXEC
 set -euo pipefail
 bin=$1
@@ -29,7 +30,19 @@ cmp "$work/list1" "$work/list2"
 grep -q '^D3_velocity_field.csv$' "$work/list1"
 grep -q '^D4_velocity_field.png$' "$work/list1"  # gnuplot's PNG is deterministic too
 grep -q '^campaign.json$' "$work/list1"
+without_provenance() {  # campaign.json with its "provenance" key removed
+  python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); j.pop("provenance"); print(json.dumps(j, indent=2))' "$1"
+}
 while read -r f; do
-  cmp "$work/np1/merged/$f" "$work/np2/merged/$f"
+  if [[ $f == campaign.json ]]; then
+    cmp <(without_provenance "$work/np1/merged/$f") <(without_provenance "$work/np2/merged/$f")
+  else
+    cmp "$work/np1/merged/$f" "$work/np2/merged/$f"
+  fi
 done <"$work/list1"
+python3 - "$work/np2" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1] + "/merged/campaign.json"))["provenance"]
+assert p["program"] == "anomdiff" and sys.argv[1] in p["command_line"], p
+PY
 echo "mpirun -np 2 and -np 1: merged outputs byte-identical ($(wc -l <"$work/list1") files)"

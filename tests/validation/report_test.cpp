@@ -47,6 +47,16 @@ TEST(Report, ClaimsJsonHasTheRequiredKeys) {
   EXPECT_EQ(claims[0]["verdict"], "inconclusive");
 }
 
+// claims.json says what made it (cli/provenance.hpp's block) when the report carries one.
+TEST(Report, ClaimsJsonCarriesTheProvenanceWhenGiven) {
+  Report report = sample_report();
+  EXPECT_FALSE(nlohmann::json::parse(claims_json(report)).contains("provenance"));
+  report.provenance = {{"program", "anomdiff"}, {"command_line", {"anomdiff", "validate"}}};
+  const nlohmann::json json = nlohmann::json::parse(claims_json(report));
+  EXPECT_EQ(json.at("provenance"), report.provenance);
+  EXPECT_EQ(json.at("claims").size(), 1u);
+}
+
 // The report says what the silo claims rest on (the old report printed "quick mode: 2 runs of
 // 2000 grains" whatever the campaign, and claims.json held no settings).
 TEST(Report, ClaimsJsonAndMarkdownHoldTheCampaignSettings) {

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -53,6 +54,20 @@ TEST(Sensitivity, AFlippingClaimDependsOnTheReadingARobustOneKeepsItsVerdict) {
   EXPECT_NE(claims[0].reason.find("flat floor: inconclusive"), std::string::npos);
   EXPECT_EQ(claims[1].verdict, Verdict::kDependsOnReading);
   EXPECT_NE(claims[1].reason.find("flat floor: fails"), std::string::npos) << claims[1].reason;
+  fs::remove_all(dir);
+}
+
+TEST(Sensitivity, TheJsonCarriesTheProvenanceAndStillApplies) {
+  const fs::path dir = temp_dir("provenance");
+  const nlohmann::json provenance = {{"program", "anomdiff"}, {"version", "0.1.0"}};
+  write_sensitivity(table(), dir, provenance);
+  std::ifstream in(dir / "sensitivity.json");
+  EXPECT_EQ(nlohmann::json::parse(in).at("provenance"), provenance);
+  std::vector<Claim> claims(1);
+  claims[0].id = 8;
+  claims[0].verdict = Verdict::kHolds;
+  apply_sensitivity(claims, dir / "sensitivity.json");  // the extra key is no malformation
+  EXPECT_EQ(claims[0].verdict, Verdict::kDependsOnReading);
   fs::remove_all(dir);
 }
 

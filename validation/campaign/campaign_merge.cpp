@@ -77,7 +77,9 @@ MeanError mean_and_error(const std::vector<double>& values) {
   return m;
 }
 
-nlohmann::json merge_campaign(const CampaignSpec& spec, const std::filesystem::path& dir) {
+nlohmann::json merge_campaign(const CampaignSpec& spec,
+                              const std::filesystem::path& dir,
+                              const nlohmann::json& provenance) {
   validate(spec);
   const std::vector<CampaignRun> runs = campaign_runs(spec, dir);
   for (const CampaignRun& run : runs) {
@@ -165,6 +167,7 @@ nlohmann::json merge_campaign(const CampaignSpec& spec, const std::filesystem::p
       "flow_rate_sem: standard error of the mean over runs (sample sd / sqrt(runs)); the "
       "velocity fields are sample-weighted averages over runs (dem/velocity_field_average.hpp); "
       "wall-clock figures are in campaign_timing.json, outside merged/";
+  if (!provenance.is_null()) campaign["provenance"] = provenance;
   dem::write_file_atomically(partial / "campaign.json", campaign.dump(2) + "\n");
 
   std::filesystem::remove_all(merged);

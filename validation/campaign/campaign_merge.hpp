@@ -6,6 +6,8 @@
 //   D<o>_velocity_field.png  its evolution, fig. 1 of the seed paper (+ _plot.dat, .gp)
 // Everything is computed in seed order from the runs' deterministic files, so the folder is
 // byte-identical however the runs were distributed (ranks, jobs); no wall-clock figure in it.
+// The one exception is campaign.json's "provenance" (the program, build and command line that
+// merged, when given): every other key is byte-identical.
 #pragma once
 
 #include <filesystem>
@@ -17,8 +19,11 @@ namespace anomdiff::validation {
 
 // Writes DIR/merged/ whole: into DIR/merged.partial/, then renamed over DIR/merged. Throws
 // std::runtime_error naming the first unfinished run, std::invalid_argument for a malformed
-// run file. Returns campaign.json's content.
-nlohmann::json merge_campaign(const CampaignSpec& spec, const std::filesystem::path& dir);
+// run file. Returns campaign.json's content; `provenance`, unless null, becomes its
+// "provenance" key.
+nlohmann::json merge_campaign(const CampaignSpec& spec,
+                              const std::filesystem::path& dir,
+                              const nlohmann::json& provenance = nullptr);
 
 // Mean and standard error of the mean (sample standard deviation / sqrt(n); 0 when n < 2).
 struct MeanError {

@@ -547,7 +547,7 @@ void run_campaign(const CampaignSpec& spec,
           "to resume");
     }
     if (world.rank == 0) {
-      merge_campaign(spec, dir);
+      merge_campaign(spec, dir, execution.provenance);
       write_timing(spec, runs, dir, "mpi", world.size, execution,
                    static_cast<long>(runs.size()) - progress.finished_at_start(),
                    seconds_since(t0));
@@ -573,7 +573,7 @@ void run_campaign(const CampaignSpec& spec,
           "to resume");
     }
   }
-  merge_campaign(spec, dir);
+  merge_campaign(spec, dir, execution.provenance);
   write_timing(spec, runs, dir, execution.jobs > 1 ? "jobs" : "serial", execution.jobs, execution,
                static_cast<long>(runs.size()) - progress.finished_at_start(), seconds_since(t0));
   if (!execution.quiet) progress.report("merged into " + (dir / "merged").string());

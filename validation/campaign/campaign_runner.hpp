@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "validation/campaign/campaign_spec.hpp"
@@ -17,6 +18,11 @@ struct CampaignExecution {
   int jobs = 1;             // local worker processes when not under mpirun
   int threads_per_run = 1;  // OpenMP threads of each run (dem::OutputParams::threads)
   bool quiet = true;        // no progress on stderr
+  // What made the merge (cli/provenance.hpp: program, version, commit, command line, units),
+  // recorded in merged/campaign.json; null: none. It describes the invocation that merged, not
+  // the physics, so a resume by another command line or build is checked on the spec and each
+  // run's config.json alone, never on it.
+  nlohmann::json provenance;
 };
 
 // Thrown when SIGINT or SIGTERM stopped the campaign: every interrupted run wrote a checkpoint;
