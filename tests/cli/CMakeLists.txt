@@ -88,3 +88,10 @@ endif()
 
 # The flag names of module fields in messages (cli/field_flags.hpp).
 anomdiff_test_suite(cli SOURCES field_flags_test.cpp DEPENDS anomdiff_cli_reports)
+
+# Progress on stderr for the long commands, on a terminal (script(1)) or always, and --quiet
+# (issue 15).
+add_test(NAME cli.progress_and_quiet
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:anomdiff>
+    ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.progress_and_quiet PROPERTIES LABELS unit TIMEOUT 180)
