@@ -95,3 +95,9 @@ add_test(NAME cli.progress_and_quiet
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:anomdiff>
     ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.progress_and_quiet PROPERTIES LABELS unit TIMEOUT 180)
+
+# The provenance of campaign.json, claims.json and sensitivity.json, end to end, and validate's
+# warning without gnuplot (issue 15).
+add_test(NAME cli.provenance_validation_json
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/provenance_test.sh $<TARGET_FILE:anomdiff>)
+set_tests_properties(cli.provenance_validation_json PROPERTIES LABELS unit TIMEOUT 180)
