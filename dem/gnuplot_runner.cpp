@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <ios>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -122,7 +123,16 @@ GnuplotProgram find_gnuplot() {
 }
 
 GnuplotWorkspace::GnuplotWorkspace() {
-  std::string pattern = (std::filesystem::temp_directory_path() / "anomdiff-gnuplot-XXXXXX");
+  std::filesystem::path base;
+  try {
+    base = std::filesystem::temp_directory_path();
+  } catch (const std::filesystem::filesystem_error& e) {  // its message names no folder
+    const char* tmpdir = std::getenv("TMPDIR");
+    throw std::ios_base::failure(
+        "no temporary folder for gnuplot (TMPDIR=" + std::string(tmpdir ? tmpdir : "") + ")",
+        e.code());
+  }
+  std::string pattern = base / "anomdiff-gnuplot-XXXXXX";
   if (::mkdtemp(pattern.data()) == nullptr) {
     throw std::ios_base::failure("cannot create a temporary folder " + pattern + " for gnuplot",
                                  std::error_code(errno, std::generic_category()));
@@ -199,18 +209,27 @@ GnuplotResult render_gnuplot(const std::filesystem::path& dir,
                              bool keep_sources) {
   GnuplotResult result;
   std::string why;
-  {
-    const GnuplotWorkspace workspace;
-    why = render_in(workspace, job);
+  std::optional<GnuplotWorkspace> workspace;
+  try {
+    workspace.emplace();
+  } catch (const std::exception& e) {
+    // No private folder ($TMPDIR missing or unwritable): no figure, but the data and the script
+    // still go beside the output. A failure to write the data (a full disk) is thrown, as any
+    // other.
+    why = e.what();
+  }
+  if (workspace) {
+    why = render_in(*workspace, job);
     if (why.empty()) {
       if (!dir.empty()) std::filesystem::create_directories(dir);
       for (const std::string& output : job.outputs) {
-        write_file_atomically(dir / output, workspace.read(output));
+        write_file_atomically(dir / output, workspace->read(output));
       }
       if (keep_sources) static_cast<void>(keep_gnuplot_sources(job, dir));
       result.ok = true;
       return result;
     }
+    workspace.reset();
   }
   // A figure left from an earlier drawing would sit beside data it does not show: gone, when it
   // is a plain file of its own (a symlink or a device is not ours to remove).

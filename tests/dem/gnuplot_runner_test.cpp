@@ -133,6 +133,13 @@ TEST_F(GnuplotRunner, AnEmptyOutputIsNotAFigure) {
   expect_sources_kept(r, dir_ / "out");
 }
 
+TEST_F(GnuplotRunner, NoPrivateFolderIsNoFigureButTheSourcesStay) {
+  const ScopedEnv tmp("TMPDIR", (dir_ / "no-such-tmp").string());
+  const GnuplotResult r = render_gnuplot(dir_ / "out", job());
+  EXPECT_NE(r.error.find("no-such-tmp"), std::string::npos) << r.error;
+  expect_sources_kept(r, dir_ / "out");
+}
+
 TEST_F(GnuplotRunner, RunsInThePrivateFolderAndDeliversThroughASymlink) {
   // The stand-in checks that the script and its data sit in its working directory.
   const ScopedEnv env("ANOMDIFF_GNUPLOT",
