@@ -5,6 +5,7 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 anomdiff_module(stats
   SOURCES
     kolmogorov_smirnov.cpp
+    log_lags.cpp
     input_error.cpp
     line_reader.cpp
     input_source.cpp

@@ -6,21 +6,11 @@
 #include <limits>
 
 #include "core/errors.hpp"
+#include "stats/log_lags.hpp"
 
 namespace anomdiff::stats {
 
 namespace {
-
-std::vector<long> log_spaced(long max_lag, long count) {
-  std::vector<long> lags;
-  if (max_lag < 1) return lags;
-  for (long i = 0; i < count; ++i) {
-    const double f = count == 1 ? 1.0 : static_cast<double>(i) / static_cast<double>(count - 1);
-    const long lag = std::lround(std::pow(static_cast<double>(max_lag), f));
-    if (lags.empty() || lag > lags.back()) lags.push_back(lag);
-  }
-  return lags;
-}
 
 // The power law mu_j = exp(x_j' beta) through the mean MSDs m_j by the estimating equation
 // sum_j (m_j/mu_j - 1) x_j = 0 (a Gamma GLM with log link). It is linear in the means, so,
@@ -80,7 +70,7 @@ std::vector<long> automatic_lags(const TrackSet& tracks, const MsdOptions& msd, 
   std::sort(reach.begin(), reach.end(), std::greater<>());
   long max_lag = reach[(reach.size() - 1) / 2];  // covered by at least half
   if (msd.max_lag > 0) max_lag = std::min(max_lag, msd.max_lag);
-  return log_spaced(max_lag, count);
+  return log_spaced_lags(1, max_lag, count);
 }
 
 ExponentFit fit_exponent(const TrackSet& tracks,

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "core/errors.hpp"
+#include "stats/log_lags.hpp"
 #include "stats/number_parsing.hpp"
 
 namespace anomdiff::stats {
@@ -24,13 +25,7 @@ std::vector<long> parse_lags(std::string_view text) {
     if (!a || !b) throw bad("bounds must be integers");
     if (*a < 1 || *b <= *a) throw bad("need 1 <= A < B");
     constexpr int kCount = 12;
-    for (int i = 0; i < kCount; ++i) {
-      const double f = static_cast<double>(i) / (kCount - 1);
-      const long lag = std::lround(static_cast<double>(*a) *
-                                   std::pow(static_cast<double>(*b) / static_cast<double>(*a), f));
-      if (lags.empty() || lag > lags.back()) lags.push_back(lag);
-    }
-    return lags;
+    return log_spaced_lags(*a, *b, kCount);
   }
   std::vector<std::string_view> fields;
   split_fields(text, ',', fields);

@@ -8,6 +8,7 @@
 #include "core/errors.hpp"
 #include "nlde/qgaussian.hpp"
 #include "stats/drift.hpp"
+#include "stats/log_lags.hpp"
 #include "stats/msd.hpp"
 #include "validation/cases/silo_flow_evidence.hpp"
 
@@ -22,18 +23,6 @@ constexpr long kMinStationaryFrames = 200;  // caps the stride for slow (small-o
 constexpr int kPdfBins = 48;                // on [-6, 6] sd: 4 bins per sd
 constexpr double kPdfRange = 6.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::vector<long> log_lags(long lo, long hi, int count) {
-  std::vector<long> lags;
-  if (hi < lo) return lags;
-  for (int i = 0; i < count; ++i) {
-    const double f = count == 1 ? 0.0 : static_cast<double>(i) / (count - 1);
-    const long lag = std::lround(std::exp(std::log(static_cast<double>(lo)) * (1 - f) +
-                                          std::log(static_cast<double>(hi)) * f));
-    if (lags.empty() || lag > lags.back()) lags.push_back(lag);
-  }
-  return lags;
-}
 
 // The entries of `curve` whose lag is one of `lags`.
 AxisCurve pick(const stats::MsdCurve& curve, const std::vector<long>& lags, double speed) {
@@ -58,8 +47,8 @@ std::vector<long> stationary_lags(long max_lag) {
   const int dense = std::max(
       2,
       static_cast<int>(std::lround(std::log10(static_cast<double>(max_lag)) * kLagsPerDecade)) + 1);
-  std::vector<long> lags = log_lags(1, max_lag, dense);
-  const std::vector<long> fit = log_lags(1, max_lag, kMsdPoints);
+  std::vector<long> lags = stats::log_spaced_lags(1, max_lag, dense);
+  const std::vector<long> fit = stats::log_spaced_lags(1, max_lag, kMsdPoints);
   lags.insert(lags.end(), fit.begin(), fit.end());
   std::sort(lags.begin(), lags.end());
   lags.erase(std::unique(lags.begin(), lags.end()), lags.end());
@@ -151,7 +140,7 @@ struct CurveFits {
 
 CurveFits fits_of(const stats::MsdCurve& c, long max_lag, double speed) {
   CurveFits f;
-  f.curve = pick(c, log_lags(1, max_lag, kMsdPoints), speed);
+  f.curve = pick(c, stats::log_spaced_lags(1, max_lag, kMsdPoints), speed);
   f.cross = stats::fit_two_regimes(f.curve.mean_displacement, f.curve.msd);
   f.tcross = stats::fit_two_regimes(f.curve.tau, f.curve.msd);
   f.slope = stats::local_slope(c, 8);
@@ -632,7 +621,7 @@ void early_evidence(OrificeEvidence& ev,
   const EarlyReadings e = early_readings(runs, early_raw, k_end);
   early_raw.clear();
   stats::ExponentOptions options;
-  options.lags = log_lags(std::max(1L, k_lo), k_end, kExponentLags);
+  options.lags = stats::log_spaced_lags(std::max(1L, k_lo), k_end, kExponentLags);
   aging.max_lag = k_end;
   const double early_speed = early.mean_displacement_end / early.t_end;
   auto fit_all = [&](const stats::TrackSet& pooled, std::span<const stats::TrackSet> each,
@@ -652,7 +641,7 @@ void early_evidence(OrificeEvidence& ev,
   for (stats::Axis axis : stats::kAxes) {
     const int a = static_cast<int>(axis);
     const stats::MsdCurve curve = stats::compute_msd(e.pooled_per_lag, axis, aging);
-    early.curve[a] = pick(curve, log_lags(1, k_end, kMsdPoints), early_speed);
+    early.curve[a] = pick(curve, stats::log_spaced_lags(1, k_end, kMsdPoints), early_speed);
     fit_all(e.pooled_per_lag, e.per_lag_runs, axis, early.fit[a], early.gamma[a]);
     fit_all(e.pooled_static, e.static_runs, axis, early.fit_static[a], early.gamma_static[a]);
     if (!curve.msd.empty()) end_msd[0][a] = curve.msd.back();
