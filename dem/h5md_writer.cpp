@@ -209,19 +209,23 @@ H5mdWriteSummary write_h5md_trajectories(const std::filesystem::path& csv,
       string_attribute(creator, "version", creator_version);
     }
     Hid particles(group(file, "particles"), H5Gclose, "/particles");
-    Hid all(group(particles, "all"), H5Gclose, "/particles/all");
+    // "trajectory" and three dimensions (z = 0): MDAnalysis 2.4 opens nothing else without a
+    // topology file (its H5MD reader looks for /particles/trajectory and requires dimension 3).
+    Hid all(group(particles, "trajectory"), H5Gclose, "/particles/trajectory");
+    // No `unit` attributes: the values are in reduced units, dimensionless in H5MD's sense (and
+    // MDAnalysis refuses unit strings it does not know); this says which.
+    string_attribute(all, "reduced_units", "length d = 1 (grain diameter), time tau = sqrt(d/g)");
     {
       Hid box(group(all, "box"), H5Gclose, "box");
-      numeric_attribute(box, "dimension", H5T_NATIVE_INT, std::vector<int>{2});
-      string_array_attribute(box, "boundary", {"none", "none"});
+      numeric_attribute(box, "dimension", H5T_NATIVE_INT, std::vector<int>{3});
+      string_array_attribute(box, "boundary", {"none", "none", "none"});
     }
     Hid position(group(all, "position"), H5Gclose, "position");
     Hid id(group(all, "id"), H5Gclose, "id");
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const std::int64_t absent = -1;
-    Hid value(frame_dataset(position, "value", H5T_NATIVE_DOUBLE, {frames, slots, 2}, &nan),
+    Hid value(frame_dataset(position, "value", H5T_NATIVE_DOUBLE, {frames, slots, 3}, &nan),
               H5Dclose, "position/value");
-    string_attribute(value, "unit", "d");
     Hid id_value(frame_dataset(id, "value", H5T_NATIVE_INT64, {frames, slots}, &absent), H5Dclose,
                  "id/value");
     std::vector<std::int64_t> steps(frames);
@@ -229,19 +233,19 @@ H5mdWriteSummary write_h5md_trajectories(const std::filesystem::path& csv,
       steps[k] = static_cast<std::int64_t>(std::llround(times[k] / sample_dt));
     }
     write_vector(position, "step", H5T_NATIVE_INT64, steps.data(), frames, nullptr);
-    write_vector(position, "time", H5T_NATIVE_DOUBLE, times.data(), frames, "tau");
+    write_vector(position, "time", H5T_NATIVE_DOUBLE, times.data(), frames, nullptr);
     check(H5Lcreate_hard(position, "step", id, "step", H5P_DEFAULT, H5P_DEFAULT), "id/step");
     check(H5Lcreate_hard(position, "time", id, "time", H5P_DEFAULT, H5P_DEFAULT), "id/time");
 
     // Pass 2: a frame at a time.
-    std::vector<double> xy(slots * 2, nan);
+    std::vector<double> xyz(slots * 3, nan);
     std::vector<std::int64_t> frame_ids(slots, absent);
     hsize_t frame = 0;
     bool any = false;
     auto flush = [&] {
-      write_frame(value, frame, {frames, slots, 2}, H5T_NATIVE_DOUBLE, xy.data());
+      write_frame(value, frame, {frames, slots, 3}, H5T_NATIVE_DOUBLE, xyz.data());
       write_frame(id_value, frame, {frames, slots}, H5T_NATIVE_INT64, frame_ids.data());
-      std::fill(xy.begin(), xy.end(), nan);
+      std::fill(xyz.begin(), xyz.end(), nan);
       std::fill(frame_ids.begin(), frame_ids.end(), absent);
     };
     for_each_row(csv, [&](const Row& row, long) {
@@ -251,8 +255,9 @@ H5mdWriteSummary write_h5md_trajectories(const std::filesystem::path& csv,
       }
       any = true;
       const std::size_t s = slot.at(row.id);
-      xy[2 * s] = row.x;
-      xy[2 * s + 1] = row.y;
+      xyz[3 * s] = row.x;
+      xyz[3 * s + 1] = row.y;
+      xyz[3 * s + 2] = 0.0;
       frame_ids[s] = row.id;
     });
     if (any) flush();

@@ -1,10 +1,15 @@
 // `anomdiff silo --h5md`: trajectories.csv (id,t,x,y, docs/dem_output_format.md) as H5MD 1.1
 // (HDF5), for OVITO, MDAnalysis and other H5MD readers:
 //   /h5md                      version = [1, 1], author and creator groups (anomdiff VERSION)
-//   /particles/all/box         dimension = 2, boundary = ["none", "none"]
-//   /particles/all/position    value [frames][N][2] (unit "d"), step [frames], time [frames]
-//                              (unit "tau"); N = every grain id that appears, one slot each
-//   /particles/all/id          value [frames][N]: the grain's id, -1 where absent
+//   /particles/trajectory/box       dimension = 3, boundary = ["none", "none", "none"]
+//   /particles/trajectory           reduced_units = "length d = 1 ..., time tau = sqrt(d/g)"
+//   /particles/trajectory/position  value [frames][N][3] (d; z = 0: the silo is 2D),
+//                                   step [frames], time [frames] (tau); N = every grain id that
+//                                   appears, one slot each
+//   /particles/trajectory/id        value [frames][N]: the grain's id, -1 where absent
+// No `unit` attributes (reduced units are dimensionless; MDAnalysis refuses unit strings it does
+// not know). The group's name and the third dimension are what MDAnalysis 2.4 needs to open the
+// file without a topology (docs/dem_output_format.md gives the two lines).
 // A grain absent from a frame (outside the window) has NaN as position and -1 as id, the
 // convention stats/h5md_reader.hpp reads: `anomdiff fit` on the .h5md gives what it gives on
 // the CSV. Frames are written one at a time (chunked, deflate-compressed: the absent slots

@@ -14,7 +14,7 @@ readonly PACKAGES=(
   libfftw3-dev python3-mdanalysis clang-14 libclang-rt-14-dev libomp-14-dev
   lammps
   libopenmpi-dev openmpi-bin
-  zlib1g-dev libhdf5-dev python3-pybind11 pybind11-dev python3-pytest python3-pandas help2man
+  zlib1g-dev libhdf5-dev python3-pybind11 pybind11-dev python3-pytest python3-pandas python3-h5py help2man
 )
 
 missing=()

@@ -44,3 +44,9 @@ set_tests_properties(dem.lammps_whole_run PROPERTIES LABELS long TIMEOUT 5400)
 add_test(NAME dem.disk_full_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh $<TARGET_FILE:anomdiff>)
 set_tests_properties(dem.disk_full_resume PROPERTIES LABELS unit TIMEOUT 300)
+
+# MDAnalysis opens `silo --h5md`'s file without a topology (docs/dem_output_format.md).
+add_test(NAME dem.h5md_mdanalysis
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/h5md_mdanalysis_test.py
+    $<TARGET_FILE:anomdiff> ${CMAKE_CURRENT_BINARY_DIR}/h5md_mdanalysis)
+set_tests_properties(dem.h5md_mdanalysis PROPERTIES LABELS unit)

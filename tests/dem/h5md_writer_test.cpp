@@ -70,16 +70,16 @@ TEST_F(H5mdWriterTest, WritesTheH5mdMetadataOtherReadersLookFor) {
   H5Aread(attribute, H5T_NATIVE_INT, version);
   EXPECT_EQ(version[0], 1);
   EXPECT_EQ(version[1], 1);
-  const hid_t box = H5Gopen2(f, "particles/all/box", H5P_DEFAULT);
+  const hid_t box = H5Gopen2(f, "particles/trajectory/box", H5P_DEFAULT);
   int dimension = 0;
   const hid_t dim = H5Aopen(box, "dimension", H5P_DEFAULT);
   H5Aread(dim, H5T_NATIVE_INT, &dimension);
-  EXPECT_EQ(dimension, 2);
+  EXPECT_EQ(dimension, 3);  // z = 0: what MDAnalysis needs
   long long steps[4] = {};
-  const hid_t step = H5Dopen2(f, "particles/all/position/step", H5P_DEFAULT);
+  const hid_t step = H5Dopen2(f, "particles/trajectory/position/step", H5P_DEFAULT);
   H5Dread(step, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps);
   EXPECT_EQ(steps[3], 3);  // t = 1.5 at sample_dt = 0.5
-  EXPECT_GT(H5Lexists(f, "particles/all/id/time", H5P_DEFAULT), 0);
+  EXPECT_GT(H5Lexists(f, "particles/trajectory/id/time", H5P_DEFAULT), 0);
   for (hid_t h : {dim, attribute}) H5Aclose(h);
   H5Dclose(step);
   for (hid_t g : {box, meta}) H5Gclose(g);
