@@ -5,6 +5,8 @@
 #   xyz, gzip: the gzip decoder, then auto)
 #   checkpoint / prepared-pile reader (checkpoint)   seeds written by make_checkpoint_seed
 #   NLDE --profile reader (nlde_profile)             tests/fuzz/corpus/nlde_profile/
+#   H5MD reader (h5md: structure-aware, the input     seeds written below
+#   chooses a well-formed HDF5 file's contents)
 # Inputs are at most 4 KiB, except auto and nlde_profile: 1 MiB + 64 KiB, so that a line of
 # more than the readers' 1 MiB bound fits in one input; each of the two gets seeds with lines of
 # 300 kB, of exactly 1 MiB (accepted) and of 1 MiB + 1 byte (refused), which libFuzzer's
@@ -24,8 +26,13 @@ CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWi
   -DANOMDIFF_FUZZ=ON -DANOMDIFF_WERROR=OFF >/dev/null
 formats=(auto csv trackpy lammps xyz gzip)
 cmake --build "$build" -j 2 --target "${formats[@]/#/fuzz_trajectory_}" fuzz_checkpoint \
-  fuzz_nlde_profile make_checkpoint_seed
-mkdir -p "$build/artifacts" "$build/seed-checkpoint" "$build/seed-long"
+  fuzz_nlde_profile fuzz_h5md make_checkpoint_seed
+mkdir -p "$build/artifacts" "$build/seed-checkpoint" "$build/seed-long" "$build/seed-h5md"
+# The H5MD target reads its input as choices (tests/stats/fuzz/h5md_fuzzer.cpp): a few fixed
+# byte strings to start from (one group with every dataset, two groups, small values).
+printf '\x01\x03\x02\x03\x7d\x04\x04\x04\x04\x04\x04' >"$build/seed-h5md/all_datasets"
+printf '\x00\x01\x01\x04\x01\x25\x00\x05\x06\x07' >"$build/seed-h5md/with_ids"
+printf '\x01\x00\x05\x05\x02\x2f' >"$build/seed-h5md/two_groups"
 "$build/tests/fuzz/make_checkpoint_seed" "$build/seed-checkpoint"
 # One line of 300 kB in each 1 MiB target's seeds: libFuzzer grows lengths slowly on its own.
 # Lines (without the line end) of 300 kB, of 1 MiB exactly and of 1 MiB + 1 byte.
@@ -73,6 +80,7 @@ for t in "${formats[@]}"; do
   fi
 done
 run_target checkpoint "$build/tests/fuzz/fuzz_checkpoint" "$build/seed-checkpoint" 65536
+run_target h5md "$build/tests/stats/fuzz/fuzz_h5md" "$build/seed-h5md" 4096
 run_target nlde_profile "$build/tests/fuzz/fuzz_nlde_profile" "$root/tests/fuzz/corpus/nlde_profile" \
   "$long_max_len" "$build/seed-long"
 echo "fuzz: all targets ran ${budget}s without a crash (build/fuzz/fuzz-summary.txt)" >&2

@@ -22,6 +22,19 @@ function(anomdiff_test_suite module)
 endfunction()
 
 anomdiff_test_suite(testing SOURCES testing/near_test.cpp)
+
+# The house rules of docs/architecture.md that a script can check: no function in the modules
+# longer than 120 lines, no command-line flag named in a module's string literals.
+add_test(NAME architecture.function_lengths
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --over 120
+    core dem nlde stats validation
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture.no_flags_in_modules
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/module_flags.py
+    core dem nlde stats validation
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture.function_lengths architecture.no_flags_in_modules
+  PROPERTIES LABELS unit)
 add_subdirectory(nlde)
 add_subdirectory(stats)
 if(ANOMDIFF_FUZZ)  # declared in stats/
