@@ -40,7 +40,7 @@ def _columns(tracks):
 
 
 def fit(tracks, *, dt=None, fps=None, mpp=None, msd="aging", t_ref=None, lag=None, lags=None, window=None,
-        bootstrap=200, seed=1, drift=True, local_flow=None, level=0.95, max_jump=None,
+        bootstrap=0, seed=1, drift=True, local_flow=None, level=0.95, max_jump=None,
         strict=False, threads=0, source=None):
     """`anomdiff fit --json` on a table of tracks: a dict with "inputs", "settings",
     "drift_removed" and "axes" -> "x"/"y" -> "gamma", "gamma_err", "gamma_ci", "q", "q_err",
@@ -51,8 +51,11 @@ def fit(tracks, *, dt=None, fps=None, mpp=None, msd="aging", t_ref=None, lag=Non
     (--msd, --t-ref, --lag, --lags "A:B" or a list of frames, --window "x0:x1,y0:y1" or
     (x0, x1, y0, y1), --fps and --mpp (trackpy's emsd: dt = 1/fps, positions times mpp),
     --bootstrap, --seed, --local-flow, --level, --max-jump, --strict,
-    --threads); drift=False is --no-drift. The defaults are the command's. source names the
-    table in messages and in result["inputs"]["file"].
+    --threads); drift=False is --no-drift. The defaults are the command's except bootstrap=0
+    (a quick fit, as `anomdiff fit --bootstrap 0`): pass bootstrap=200 for the command's track
+    bootstrap, the errors that hold for heavy tails and overlapping windows (without it a
+    time-averaged fit gives no verdict). source names the table in messages and in
+    result["inputs"]["file"].
     """
     if dt is not None and fps is not None:
         raise ValueError("--fps excludes --dt")
