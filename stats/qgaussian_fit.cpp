@@ -28,6 +28,8 @@ const char* fit_status_name(FitStatus s) noexcept {
       return "at the search bound of q";
     case FitStatus::kMaxIterations:
       return "iteration limit reached";
+    case FitStatus::kTooFewPoints:
+      return "too few points for the parameters";
   }
   return "unknown";
 }
@@ -385,11 +387,27 @@ void check_sample(std::span<const double> x) {
 
 }  // namespace
 
-QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& options) {
-  check_sample(x);
+void validate(const QFitOptions& options) {
   if (!(options.q_min < options.q_max && options.q_max < 3.0)) {
     throw InvalidParameter("fit_qgaussian_ml", "q_max", options.q_max, "must be in (q_min, 3)");
   }
+  if (options.start_subsample < 1) {
+    throw InvalidParameter("fit_qgaussian_ml", "start_subsample", 0.0, "must be >= 1");
+  }
+  if (options.goodness_of_fit_max < 1) {
+    throw InvalidParameter("fit_qgaussian_ml", "goodness_of_fit_max", 0.0, "must be >= 1");
+  }
+  if (options.bootstrap < 0) {
+    throw InvalidParameter("fit_qgaussian_ml", "bootstrap", options.bootstrap, "must be >= 0");
+  }
+  if (options.threads < 0) {
+    throw InvalidParameter("fit_qgaussian_ml", "threads", options.threads, "must be >= 0");
+  }
+}
+
+QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& options) {
+  check_sample(x);
+  validate(options);
   detail::WorkerPool pool(detail::resolve_thread_count(options.threads));
   const NewtonResult r = fit_from_starts(x, options, &pool);
   QGaussianFit fit;
@@ -549,10 +567,17 @@ HistogramQFit fit_qgaussian_histogram(const Histogram& hist) {
   gsl_vector_set_all(step, 0.1);
   gsl_multimin_fminimizer* m = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 3);
   gsl_multimin_fminimizer_set(m, &fn, x0, step);
+  out.status = FitStatus::kMaxIterations;
+  out.message = "the simplex did not shrink below 1e-9 in 5000 iterations";
   for (int it = 0; it < 5000; ++it) {
-    if (gsl_multimin_fminimizer_iterate(m) != GSL_SUCCESS) break;
+    if (gsl_multimin_fminimizer_iterate(m) != GSL_SUCCESS) {
+      out.message = "the simplex could not improve (GSL)";
+      break;
+    }
     if (gsl_multimin_test_size(gsl_multimin_fminimizer_size(m), 1e-9) == GSL_SUCCESS) {
       out.converged = true;
+      out.status = FitStatus::kConverged;
+      out.message = fit_status_name(out.status);
       break;
     }
   }

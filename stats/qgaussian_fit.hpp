@@ -44,7 +44,11 @@ struct QFitOptions {
   std::size_t goodness_of_fit_max = 100000;  // KS and AD use every k-th value, at most this many
 };
 
-enum class FitStatus { kConverged, kAtBound, kMaxIterations };
+// Throws InvalidParameter naming the first field outside its domain: q_min < q_max < 3,
+// start_subsample and goodness_of_fit_max >= 1, bootstrap and threads >= 0.
+void validate(const QFitOptions& options);
+
+enum class FitStatus { kConverged, kAtBound, kMaxIterations, kTooFewPoints };
 [[nodiscard]] const char* fit_status_name(FitStatus s) noexcept;
 
 struct QGaussianFit {
@@ -90,7 +94,9 @@ struct HistogramQFit {
   double q = 1.0, location = 0.0, scale = 1.0;
   double chi2 = 0.0;
   int dof = 0;
-  bool converged = false;
+  bool converged = false;  // status == kConverged
+  FitStatus status = FitStatus::kTooFewPoints;
+  std::string message = "fewer than four non-empty bins for three parameters";
 };
 [[nodiscard]] HistogramQFit fit_qgaussian_histogram(const Histogram& h);
 

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 
+#include "core/errors.hpp"
 #include "nlde/qgaussian.hpp"
 #include "nlde/qgaussian_sampling.hpp"
 #include "stats/interval_coverage.hpp"
@@ -196,11 +198,38 @@ TEST(FitQGaussianMl, RefusesDegenerateSamples) {
   EXPECT_THROW((void)fit_qgaussian_ml(x), std::invalid_argument);
 }
 
+TEST(FitQGaussianHistogram, SaysWhyItCannotFitThreeBins) {
+  const Histogram h = linear_histogram(std::vector<double>{-1.0, 0.0, 0.5, 1.0}, 3, -1.5, 1.5);
+  const HistogramQFit f = fit_qgaussian_histogram(h);
+  EXPECT_FALSE(f.converged);
+  EXPECT_EQ(f.status, FitStatus::kTooFewPoints);
+  EXPECT_NE(f.message.find("four"), std::string::npos) << f.message;
+}
+
+TEST(FitQGaussianMl, ValidatesItsOptions) {
+  const std::vector<double> x = draw(1.2, 0, 1, 200, 3);
+  auto refused = [&](auto change) {
+    QFitOptions o;
+    change(o);
+    EXPECT_THROW(validate(o), InvalidParameter);
+    EXPECT_THROW((void)fit_qgaussian_ml(x, o), InvalidParameter);
+  };
+  refused([](QFitOptions& o) { o.q_max = 3.0; });
+  refused([](QFitOptions& o) { o.q_min = 2.995; });
+  refused([](QFitOptions& o) { o.start_subsample = 0; });
+  refused([](QFitOptions& o) { o.goodness_of_fit_max = 0; });
+  refused([](QFitOptions& o) { o.bootstrap = -1; });
+  refused([](QFitOptions& o) { o.threads = -2; });
+  EXPECT_NO_THROW(validate(QFitOptions{}));
+}
+
 TEST(FitQGaussianHistogram, TheSeedsLeastSquaresFindsQOnANormalisedHistogram) {
   const std::vector<double> u = normalise_by_sd(draw(1.4, 0.0, 1.0, 200000, 6));
   const Histogram h = linear_histogram(u, 80, -8.0, 8.0);
   const HistogramQFit f = fit_qgaussian_histogram(h);
   EXPECT_TRUE(f.converged);
+  EXPECT_EQ(f.status, FitStatus::kConverged);
+  EXPECT_EQ(f.message, "converged");
   // No calibrated error exists for this estimator; with 2e5 points the ML error is ~0.005
   // and binning costs information, so 0.05 is a loose consistency check, not a precision.
   constexpr double kConsistency = 0.05;
