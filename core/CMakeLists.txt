@@ -1,6 +1,7 @@
 # What every module needs and none owns (docs/architecture.md): the error types the CLI maps to
-# exit codes, and the portable random variates. Depends on nothing.
+# exit codes, the portable random variates, the SIGINT/SIGTERM scopes. Depends on nothing.
 anomdiff_module(core
   SOURCES
     errors.cpp
-    portable_random.cpp)
+    portable_random.cpp
+    stop_signals.cpp)

@@ -1,4 +1,4 @@
-# The discrete-element silo (issue: dem). Depends on nothing else of ours.
+# The discrete-element silo (issue: dem). Depends on nothing else of ours but core.
 anomdiff_module(dem
   SOURCES
     params.cpp
@@ -28,7 +28,7 @@ anomdiff_module(dem
     velocity_field_plot.cpp
     velocity_field_average.cpp
     h5md_writer.cpp
-  DEPENDS OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json PkgConfig::ANOMDIFF_HDF5
+  DEPENDS anomdiff::core OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json PkgConfig::ANOMDIFF_HDF5
   PACKAGES "OpenMP COMPONENTS CXX" "nlohmann_json 3.10" "pkg-config:ANOMDIFF_HDF5:hdf5"
   PC_REQUIRES nlohmann_json hdf5
   PC_CFLAGS -fopenmp

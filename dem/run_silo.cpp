@@ -6,7 +6,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -17,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/stop_signals.hpp"
 #include "dem/atomic_file.hpp"
 #include "dem/checkpoint.hpp"
 #include "dem/config_json.hpp"
@@ -29,32 +29,6 @@
 namespace anomdiff::dem {
 
 namespace {
-
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
-
-// Installs the SIGINT/SIGTERM handlers for the lifetime of a run, restores the old ones after.
-class SignalGuard {
- public:
-  SignalGuard() {
-    g_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-};
 
 using Clock = std::chrono::steady_clock;
 
@@ -137,7 +111,7 @@ class StepLoop {
   // Steps to the end of the run (true, the final state saved) or to a signal (false, a
   // checkpoint written).
   bool run() {
-    SignalGuard signals;
+    const core::StopSignals signals;
     while (!sim_.finished()) {
       const auto t_step = Clock::now();
       const bool discharging = sim_.phase() == Phase::kDischarge;
@@ -148,9 +122,9 @@ class StepLoop {
         ++discharge_steps_;
       }
       if (checkpoint_steps_ && sim_.steps() % checkpoint_steps_ == 0) save();
-      if (g_signal != 0) {
+      if (core::stop_requested() != 0) {
         save();
-        signal_ = static_cast<int>(g_signal);
+        signal_ = core::stop_requested();
         return false;
       }
       if (!config_.output.quiet && sim_.steps() % 1000 == 0) report_progress();

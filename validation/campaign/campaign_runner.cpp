@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/stop_signals.hpp"
 #include "dem/atomic_file.hpp"
 #include "dem/config_json.hpp"
 #include "dem/floor.hpp"
@@ -38,33 +39,6 @@ using Clock = std::chrono::steady_clock;
 // it after).
 constexpr std::size_t kMaxOutcome = 4000;
 constexpr auto kPollInterval = std::chrono::milliseconds(200);  // jobs parent: child status
-
-volatile std::sig_atomic_t g_campaign_signal = 0;
-extern "C" void on_campaign_signal(int sig) { g_campaign_signal = sig; }
-
-// SIGINT/SIGTERM between runs (and in the jobs parent) set a flag instead of killing the
-// process; run_silo installs its own handlers for the length of each run and restores these.
-class CampaignSignals {
- public:
-  CampaignSignals() {
-    g_campaign_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_campaign_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~CampaignSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  CampaignSignals(const CampaignSignals&) = delete;
-  CampaignSignals& operator=(const CampaignSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-};
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -132,30 +106,6 @@ class Progress {
   }
 }
 
-// SIGINT/SIGTERM at their default action (terminate) while a pile is prepared: prepare_pile
-// writes no checkpoint and handles no signal, and its file appears whole or not at all, so
-// stopping at once loses at most the preparation and leaves nothing half-written.
-class DefaultSignals {
- public:
-  DefaultSignals() {
-    struct sigaction sa {};
-    sa.sa_handler = SIG_DFL;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~DefaultSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  DefaultSignals(const DefaultSignals&) = delete;
-  DefaultSignals& operator=(const DefaultSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-};
-
 // The prepared pile of one seed, shared by every orifice of it whose closed floor is the
 // shared one (dem/floor.hpp: 3.8, 11, 16 d; a run from the pile is byte-identical to one that
 // prepared itself): DIR/piles/seed0001.pile, with its preparation figures (wall clock
@@ -186,7 +136,9 @@ void ensure_pile(const CampaignSpec& spec,
   std::filesystem::create_directories(pile.parent_path());
   dem::PileSummary info;
   {
-    const DefaultSignals stop_at_once;
+    // Stopped at once: prepare_pile writes no checkpoint and its file appears whole or not at
+    // all, so a signal loses at most the preparation and leaves nothing half-written.
+    const core::DefaultSignals stop_at_once;
     info = dem::prepare_pile(config, pile);
   }
   std::filesystem::path record = pile;
@@ -237,7 +189,7 @@ ShareOutcome run_share(const CampaignSpec& spec,
                        const Progress& progress,
                        bool show_run_progress) {
   ShareOutcome out;
-  CampaignSignals signals;
+  const core::StopSignals signals;
   for (const CampaignRun& run : runs) {
     if (run.run % n != k) continue;
     if (inspect_run(spec, run) == RunState::kFinished) continue;
@@ -255,7 +207,7 @@ ShareOutcome run_share(const CampaignSpec& spec,
     std::snprintf(event, sizeof event, "%s done in %.0f s", run_name(run).c_str(),
                   seconds_since(t0));
     progress.report(event);
-    if (g_campaign_signal != 0) {  // arrived between two runs
+    if (core::stop_requested() != 0) {  // arrived between two runs
       out.interrupted = true;
       break;
     }
@@ -424,7 +376,7 @@ void run_jobs(const CampaignSpec& spec,
               const CampaignExecution& exec,
               const Progress& progress) {
   const int n = exec.jobs;
-  CampaignSignals signals;
+  const core::StopSignals signals;
   std::vector<Worker> workers(static_cast<std::size_t>(n));
   std::fflush(nullptr);  // nothing buffered is written twice by the children
   for (int k = 0; k < n; ++k) {
@@ -466,7 +418,7 @@ void run_jobs(const CampaignSpec& spec,
         throw std::runtime_error(std::string("campaign: waitpid: ") + std::strerror(errno));
       }
     }
-    if (g_campaign_signal != 0 && !forwarded) {
+    if (core::stop_requested() != 0 && !forwarded) {
       // A terminal's Ctrl-C reached the workers already; a kill of this process alone did not.
       for (const Worker& w : workers) {
         if (w.pid > 0) ::kill(w.pid, SIGTERM);
