@@ -12,7 +12,7 @@
       the whole `anomdiff fit` of a complete CSV (id,t,x,y, every particle in every frame) in
       numpy/scipy, step for step: read (numpy.loadtxt), global drift removal, the MSD of KIND
       (aging from the first frame, or time-averaged by FFT) on both axes, automatic lags, gamma
-      by weighted least squares with the sandwich error, local slope and the two-regime fit,
+      by the estimating equation of our GLM with the sandwich error, local slope and the two-regime fit,
       displacements at the middle lag, the q-Gaussian maximum-likelihood fit (analytic
       gradient, L-BFGS-B from the same starts, Hessian by central differences of the
       gradient), Kolmogorov-Smirnov and Anderson-Darling, the likelihood ratio against the
@@ -312,15 +312,23 @@ def fit(args):
             lags = automatic_lags((T - 1) // 4)
             y = np.column_stack([np.mean((X[:, m:] - X[:, :-m]) ** 2, axis=1) for m in lags])
         results.setdefault("flow", []).append(flow)
-        # gamma: WLS of log mean on log tau, sandwich covariance.
+        # gamma: the estimating equation sum_j (m_j/mu_j - 1) x_j = 0 (a Gamma GLM with log
+        # link, as stats/anomalous_exponent.cpp), Newton from the log-scale least squares, and
+        # the sandwich covariance of the per-track scores.
         mean = y.mean(axis=0)
-        c = y - mean
-        V = (c.T @ c) / ((n - 1) * n) / np.outer(mean, mean)
         Xd = np.column_stack([np.ones(len(lags)), np.log(np.array(lags) * dt)])
-        XtW = Xd.T / np.diag(V)
-        bread = np.linalg.inv(XtW @ Xd)
-        beta = bread @ (XtW @ np.log(mean))
-        sandwich = bread @ (XtW @ V @ XtW.T) @ bread
+        beta = np.linalg.lstsq(Xd, np.log(mean), rcond=None)[0]
+        for _ in range(100):
+            ratio = mean * np.exp(-(Xd @ beta))
+            step = np.linalg.solve(Xd.T @ (ratio[:, None] * Xd), Xd.T @ (ratio - 1.0))
+            beta = beta + step
+            if np.max(np.abs(step)) < 1e-12:
+                break
+        mu = np.exp(Xd @ beta)
+        psi = (y / mu - 1.0) @ Xd
+        psi_c = psi - psi.mean(axis=0)
+        J_inv = np.linalg.inv(Xd.T @ ((mean / mu)[:, None] * Xd))
+        sandwich = J_inv @ ((psi_c.T @ psi_c) / ((n - 1) * n)) @ J_inv.T
         gamma, gamma_err = beta[1], np.sqrt(sandwich[1, 1])
         stats.t.ppf(0.975, n - 1)
         tau = np.arange(1, T) * dt
