@@ -71,9 +71,21 @@ void write_dataset(hid_t where,
 // A dataset of `count` values with dims, of a type the input picks (the reader converts or
 // refuses).
 void fuzzed_dataset(Choices& c, hid_t where, const char* name, std::vector<hsize_t> dims) {
-  constexpr hid_t* kTypes[] = {&H5T_NATIVE_DOUBLE, &H5T_NATIVE_FLOAT, &H5T_NATIVE_INT64,
-                               &H5T_NATIVE_INT32};
-  const hid_t type = *kTypes[c.below(4)];
+  // HDF5's native type ids are run-time values (the macros call H5open).
+  hid_t type = H5T_NATIVE_DOUBLE;
+  switch (c.below(4)) {
+    case 1:
+      type = H5T_NATIVE_FLOAT;
+      break;
+    case 2:
+      type = H5T_NATIVE_INT64;
+      break;
+    case 3:
+      type = H5T_NATIVE_INT32;
+      break;
+    default:
+      break;
+  }
   std::size_t count = 1;
   for (hsize_t d : dims) count *= d;
   std::vector<double> values(count);
