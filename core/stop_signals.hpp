@@ -4,7 +4,22 @@
 // the whole process, so that scopes nest: a campaign's scope around its runs' scopes.
 #pragma once
 
+#include <signal.h>
+
 namespace anomdiff::core {
+
+// SIGINT's and SIGTERM's actions set to `handler` for a scope, the old ones put back after.
+class SignalActions {
+ public:
+  explicit SignalActions(void (*handler)(int));
+  ~SignalActions();
+  SignalActions(const SignalActions&) = delete;
+  SignalActions& operator=(const SignalActions&) = delete;
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
 
 // While one lives, SIGINT and SIGTERM only record the signal (stop_requested()); the outermost
 // scope clears the record when it starts, nested ones keep it (a signal between two runs stops
@@ -17,8 +32,7 @@ class StopSignals {
   StopSignals& operator=(const StopSignals&) = delete;
 
  private:
-  struct Saved;
-  Saved* saved_;
+  SignalActions actions_;
 };
 
 // The signal recorded since the outermost StopSignals began (0: none).
@@ -28,14 +42,10 @@ class StopSignals {
 // or outside a StopSignals; the handlers are restored after.
 class DefaultSignals {
  public:
-  DefaultSignals();
-  ~DefaultSignals();
-  DefaultSignals(const DefaultSignals&) = delete;
-  DefaultSignals& operator=(const DefaultSignals&) = delete;
+  DefaultSignals() : actions_(SIG_DFL) {}
 
  private:
-  struct Saved;
-  Saved* saved_;
+  SignalActions actions_;
 };
 
 }  // namespace anomdiff::core

@@ -29,70 +29,69 @@ nlohmann::json preparation_settings(const SiloConfig& config) {
 
 namespace {
 
-nlohmann::json window_json(FlowWindow w) { return {w.t0, w.t1}; }
-FlowWindow window_from(const nlohmann::json& j) {
-  return {j.at(0).get<double>(), j.at(1).get<double>()};
+// Each result's keys, in one table for both directions: fields(x, visit) calls visit(key,
+// member) for every member that summary.json (timing.json, the pile's record) holds as is.
+template <class T, class Fields>
+nlohmann::json object_of(const T& x, Fields fields) {
+  nlohmann::json j = nlohmann::json::object();
+  fields(x, [&](const char* key, const auto& value) { j[key] = value; });
+  return j;
 }
 
-nlohmann::json intermittency_json(const Intermittency& im, FlowWindow w) {
-  return {{"window", window_json(w)},
-          {"exits", im.exits},
-          {"rate", im.rate},
-          {"mean_gap", im.mean_gap},
-          {"longest_gap", im.longest_gap},
-          {"bin", im.bin},
-          {"bins", im.bins},
-          {"fano_factor", im.fano_factor},
-          {"fano_factor_err", im.fano_factor_err},
-          {"pause_threshold", im.pause},
-          {"pause_multiple_of_mean_gap", kPauseMultiple},
-          {"pauses", im.pauses},
-          {"paused_fraction", im.paused_fraction}};
+template <class T, class Fields>
+void read_object(const nlohmann::json& j, T& x, Fields fields) {
+  fields(x, [&](const char* key, auto& value) { j.at(key).get_to(value); });
 }
 
-Intermittency intermittency_from(const nlohmann::json& j) {
-  Intermittency im;
-  j.at("exits").get_to(im.exits);
-  j.at("rate").get_to(im.rate);
-  j.at("mean_gap").get_to(im.mean_gap);
-  j.at("longest_gap").get_to(im.longest_gap);
-  j.at("bin").get_to(im.bin);
-  j.at("bins").get_to(im.bins);
-  j.at("fano_factor").get_to(im.fano_factor);
-  j.at("fano_factor_err").get_to(im.fano_factor_err);
-  j.at("pause_threshold").get_to(im.pause);
-  j.at("pauses").get_to(im.pauses);
-  j.at("paused_fraction").get_to(im.paused_fraction);
-  return im;
-}
+constexpr auto kScalarFields = [](auto& s, auto&& v) {
+  v("seed", s.seed);
+  v("grains", s.grains);
+  v("orifice", s.orifice);
+  v("width", s.width);
+  v("simulated_time", s.simulated_time);
+  v("preparation_time", s.preparation_time);
+  v("settled", s.settled);
+  v("ke_per_grain_at_opening", s.ke_per_grain_at_opening);
+  v("discharged", s.discharged);
+  v("first_exit", s.first_exit);
+  v("longest_gap_between_exits", s.longest_gap_between_exits);
+  v("contact_time", s.contact_time);
+  v("steps_per_contact", s.steps_per_contact);
+};
 
-nlohmann::json sample_displacement_json(const SampleDisplacement& d) {
-  return {{"sample_dt", d.sample_dt},
-          {"window", window_json(d.window)},
-          {"pairs_stationary", d.pairs_stationary},
-          {"pairs_all", d.pairs_all},
-          {"mean_stationary", d.mean_stationary},
-          {"mean_all", d.mean_all},
-          {"target", d.target},
-          {"sample_dt_for_target", d.sample_dt_for_target}};
-}
+constexpr auto kIntermittencyFields = [](auto& im, auto&& v) {
+  v("exits", im.exits);
+  v("rate", im.rate);
+  v("mean_gap", im.mean_gap);
+  v("longest_gap", im.longest_gap);
+  v("bin", im.bin);
+  v("bins", im.bins);
+  v("fano_factor", im.fano_factor);
+  v("fano_factor_err", im.fano_factor_err);
+  v("pause_threshold", im.pause);
+  v("pauses", im.pauses);
+  v("paused_fraction", im.paused_fraction);
+};
 
-SampleDisplacement sample_displacement_from(const nlohmann::json& j) {
-  SampleDisplacement d;
-  j.at("sample_dt").get_to(d.sample_dt);
-  d.window = window_from(j.at("window"));
-  j.at("pairs_stationary").get_to(d.pairs_stationary);
-  j.at("pairs_all").get_to(d.pairs_all);
-  j.at("mean_stationary").get_to(d.mean_stationary);
-  j.at("mean_all").get_to(d.mean_all);
-  j.at("target").get_to(d.target);
-  j.at("sample_dt_for_target").get_to(d.sample_dt_for_target);
-  return d;
-}
+constexpr auto kSampleDisplacementFields = [](auto& d, auto&& v) {
+  v("sample_dt", d.sample_dt);
+  v("pairs_stationary", d.pairs_stationary);
+  v("pairs_all", d.pairs_all);
+  v("mean_stationary", d.mean_stationary);
+  v("mean_all", d.mean_all);
+  v("target", d.target);
+  v("sample_dt_for_target", d.sample_dt_for_target);
+};
 
-// The pile checks' keys, in one table for both directions.
-template <class Pile, class Visit>
-void visit_pile(Pile& p, Visit&& v) {
+constexpr auto kTrajectoryWindowFields = [](auto& w, auto&& v) {
+  v("x0", w.x0);
+  v("x1", w.x1);
+  v("y0", w.y0);
+  v("y1", w.y1);
+  v("follow_time", w.follow_time);
+};
+
+constexpr auto kPileFields = [](auto& p, auto&& v) {
   v("samples", p.samples);
   v("packing_fraction_at_opening", p.packing_fraction_at_opening);
   v("packing_fraction_min", p.packing_fraction_min);
@@ -109,51 +108,58 @@ void visit_pile(Pile& p, Visit&& v) {
   v("longest_flight_time", p.longest_flight_time);
   v("largest_grain_speed_sampled", p.largest_grain_speed_sampled);
   v("reference_impact_speed", p.reference_impact_speed);
-}
+};
 
-// The summary's scalar keys, in one table for both directions.
-template <class Summary, class Visit>
-void visit_scalars(Summary& s, Visit&& v) {
-  v("seed", s.seed);
-  v("grains", s.grains);
-  v("orifice", s.orifice);
-  v("width", s.width);
-  v("simulated_time", s.simulated_time);
-  v("preparation_time", s.preparation_time);
-  v("settled", s.settled);
-  v("ke_per_grain_at_opening", s.ke_per_grain_at_opening);
-  v("discharged", s.discharged);
-  v("first_exit", s.first_exit);
-  v("longest_gap_between_exits", s.longest_gap_between_exits);
-  v("contact_time", s.contact_time);
-  v("steps_per_contact", s.steps_per_contact);
+constexpr auto kTimingFields = [](auto& t, auto&& v) {
+  v("wall_seconds", t.wall_seconds);
+  v("discharge_wall_seconds", t.discharge_wall_seconds);
+  v("particle_steps_per_second", t.particle_steps_per_second);
+  v("threads", t.threads);
+};
+
+constexpr auto kPileSummaryFields = [](auto& p, auto&& v) {
+  v("preparation_time", p.preparation_time);
+  v("settled", p.settled);
+  v("ke_per_grain_at_opening", p.ke_per_grain_at_opening);
+  v("grains", p.grains);
+  v("seed", p.seed);
+  v("width", p.width);
+  v("steps", p.steps);
+  v("wall_seconds", p.wall_seconds);
+};
+
+nlohmann::json window_json(FlowWindow w) { return {w.t0, w.t1}; }
+FlowWindow window_from(const nlohmann::json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>()};
 }
 
 }  // namespace
 
 nlohmann::json to_json(const SiloSummary& s) {
-  nlohmann::json j;
-  visit_scalars(s, [&](const char* key, const auto& value) { j[key] = value; });
+  nlohmann::json j = object_of(s, kScalarFields);
   j["flow_rate_defined"] = s.flow.has_value();
   j["flow_rate"] = s.flow ? nlohmann::json(s.flow->rate) : nlohmann::json();
   j["flow_rate_err"] = s.flow ? nlohmann::json(s.flow->error) : nlohmann::json();
   if (!s.flow)
     j["flow_rate_note"] = "no grain left in the flow-rate window: the flow rate is undefined";
   j["flow_rate_window"] = window_json(s.flow_window);
-  if (s.intermittency) j["intermittency"] = intermittency_json(*s.intermittency, s.flow_window);
-  const TrajectoryWindow& w = s.trajectory_window;
-  j["trajectory_window"] = {
-      {"x0", w.x0}, {"x1", w.x1}, {"y0", w.y0}, {"y1", w.y1}, {"follow_time", w.follow_time}};
-  j["sample_displacement"] = sample_displacement_json(s.sample_displacement);
-  nlohmann::json& pile = j["pile"];
-  visit_pile(s.pile, [&](const char* key, const auto& value) { pile[key] = value; });
+  if (s.intermittency) {
+    nlohmann::json& im = j["intermittency"] = object_of(*s.intermittency, kIntermittencyFields);
+    im["window"] = window_json(s.flow_window);
+    im["pause_multiple_of_mean_gap"] = kPauseMultiple;
+  }
+  j["trajectory_window"] = object_of(s.trajectory_window, kTrajectoryWindowFields);
+  nlohmann::json& d = j["sample_displacement"] =
+      object_of(s.sample_displacement, kSampleDisplacementFields);
+  d["window"] = window_json(s.sample_displacement.window);
+  j["pile"] = object_of(s.pile, kPileFields);
   j["settings"] = summary_settings(s.settings);
   return j;
 }
 
 SiloSummary silo_summary_from_json(const nlohmann::json& j) {
   SiloSummary s;
-  visit_scalars(s, [&](const char* key, auto& value) { j.at(key).get_to(value); });
+  read_object(j, s, kScalarFields);
   if (j.at("flow_rate_defined").get<bool>()) {
     FlowRate f;
     j.at("flow_rate").get_to(f.rate);
@@ -162,46 +168,32 @@ SiloSummary silo_summary_from_json(const nlohmann::json& j) {
     s.flow = f;
   }
   s.flow_window = window_from(j.at("flow_rate_window"));
-  if (j.contains("intermittency")) s.intermittency = intermittency_from(j.at("intermittency"));
-  const nlohmann::json& w = j.at("trajectory_window");
-  s.trajectory_window = {w.at("x0").get<double>(), w.at("x1").get<double>(),
-                         w.at("y0").get<double>(), w.at("y1").get<double>(),
-                         w.at("follow_time").get<double>()};
-  s.sample_displacement = sample_displacement_from(j.at("sample_displacement"));
-  const nlohmann::json& pile = j.at("pile");
-  visit_pile(s.pile, [&](const char* key, auto& value) { pile.at(key).get_to(value); });
+  if (j.contains("intermittency")) {
+    Intermittency im;
+    read_object(j.at("intermittency"), im, kIntermittencyFields);
+    s.intermittency = im;
+  }
+  read_object(j.at("trajectory_window"), s.trajectory_window, kTrajectoryWindowFields);
+  const nlohmann::json& d = j.at("sample_displacement");
+  read_object(d, s.sample_displacement, kSampleDisplacementFields);
+  s.sample_displacement.window = window_from(d.at("window"));
+  read_object(j.at("pile"), s.pile, kPileFields);
   return s;
 }
 
 nlohmann::json to_json(const SiloTiming& t) {
-  nlohmann::json j;
-  j["wall_seconds"] = t.wall_seconds;
-  j["discharge_wall_seconds"] = t.discharge_wall_seconds;
-  j["particle_steps_per_second"] = t.particle_steps_per_second;
-  j["threads"] = t.threads;
+  nlohmann::json j = object_of(t, kTimingFields);
   if (!t.from_pile.empty()) j["from_pile"] = t.from_pile;
   return j;
 }
 
 SiloTiming silo_timing_from_json(const nlohmann::json& j) {
   SiloTiming t;
-  j.at("wall_seconds").get_to(t.wall_seconds);
-  j.at("discharge_wall_seconds").get_to(t.discharge_wall_seconds);
-  j.at("particle_steps_per_second").get_to(t.particle_steps_per_second);
-  j.at("threads").get_to(t.threads);
+  read_object(j, t, kTimingFields);
   if (j.contains("from_pile")) j.at("from_pile").get_to(t.from_pile);
   return t;
 }
 
-nlohmann::json to_json(const PileSummary& p) {
-  return {{"preparation_time", p.preparation_time},
-          {"settled", p.settled},
-          {"ke_per_grain_at_opening", p.ke_per_grain_at_opening},
-          {"grains", p.grains},
-          {"seed", p.seed},
-          {"width", p.width},
-          {"steps", p.steps},
-          {"wall_seconds", p.wall_seconds}};
-}
+nlohmann::json to_json(const PileSummary& p) { return object_of(p, kPileSummaryFields); }
 
 }  // namespace anomdiff::dem
