@@ -6,7 +6,7 @@
 #include <string>
 #include <system_error>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace anomdiff::cli {
 
@@ -19,7 +19,7 @@ namespace {
 }  // namespace
 
 AtomicOutput::AtomicOutput(std::filesystem::path target) : target_(std::move(target)) {
-  const dem::OutputTarget t = dem::resolve_output(target_);
+  const core::OutputTarget t = core::resolve_output(target_);
   resolved_ = t.path;
   if (!t.stream) temporary_ = resolved_.string() + ".tmp." + std::to_string(::getpid());
   errno = 0;

@@ -2,7 +2,7 @@
 // the target on commit(). A writer destroyed without commit() removes its temporary file, so
 // an error or an exception mid-way leaves no partial output behind.
 //
-// The target is resolved as dem::resolve_output does (dem/atomic_file.hpp): a symlink is
+// The target is resolved as core::resolve_output does (core/atomic_file.hpp): a symlink is
 // followed and the file it names replaced (the link stays); a character device or a FIFO
 // (/dev/null, /dev/stdout, a pipe) is written directly, never renamed over; a directory, a
 // block device or a socket is refused.

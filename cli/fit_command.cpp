@@ -22,7 +22,7 @@
 #include "cli/option_checks.hpp"
 #include "cli/provenance.hpp"
 #include "core/errors.hpp"
-#include "dem/gnuplot_runner.hpp"
+#include "core/gnuplot_runner.hpp"
 #include "nlde/qgaussian.hpp"
 #include "stats/fit_analysis.hpp"
 
@@ -96,7 +96,7 @@ constexpr const char* kPlainFormats = "set format x \"% h\"\nset format y \"% h\
 
 // The data files of one axis (msd_, fitted_msd_, slope_, pdf_, pdf_fit_ AXIS.dat). The fitted
 // curves are tabulated here (nlde::pdf), not re-typed as gnuplot formulas.
-void add_axis_data(dem::GnuplotJob& job,
+void add_axis_data(core::GnuplotJob& job,
                    const stats::FitAnalysis& a,
                    const stats::AxisAnalysis& r) {
   const std::string ax = stats::axis_name(r.axis);
@@ -176,12 +176,12 @@ std::string axis_script(const stats::FitAnalysis& a, const stats::AxisAnalysis& 
   return script.str();
 }
 
-// Renders the plots through the shared runner (dem/gnuplot_runner.hpp) in a private folder;
+// Renders the plots through the shared runner (core/gnuplot_runner.hpp) in a private folder;
 // only then do the PNGs, their data and plots.gp appear in DIR, each whole. When gnuplot is
 // missing or fails, DIR gets the data and plots.gp (exit 4, the message says so); when writing
 // the data fails (a full disk), DIR is not created (issue 14, item 3).
 void write_plots(const std::string& dir, const stats::FitAnalysis& a) try {
-  dem::GnuplotJob job;
+  core::GnuplotJob job;
   job.script_name = "plots.gp";
   job.script = "set terminal pngcairo enhanced size 900,650\nset grid\n";
   for (const stats::AxisAnalysis& r : a.axes) {
@@ -191,7 +191,7 @@ void write_plots(const std::string& dir, const stats::FitAnalysis& a) try {
       job.outputs.push_back(kind + std::string(stats::axis_name(r.axis)) + ".png");
     }
   }
-  const dem::GnuplotResult result = dem::render_gnuplot(dir, job);
+  const core::GnuplotResult result = core::render_gnuplot(dir, job);
   if (!result.ok) throw std::ios_base::failure("not drawn: " + result.error);
 } catch (const std::exception& e) {
   // Say which folder: the runner names the file that failed, not the option. libstdc++'s

@@ -22,7 +22,7 @@
 #include "cli/nlde_report.hpp"
 #include "cli/provenance.hpp"
 #include "core/errors.hpp"
-#include "dem/gnuplot_runner.hpp"
+#include "core/gnuplot_runner.hpp"
 #include "dem/memory_estimate.hpp"
 #include "nlde/accuracy_verdict.hpp"
 #include "nlde/memory_estimate.hpp"
@@ -105,10 +105,10 @@ void reject_quote(const std::string& path, const char* option) {
   }
 }
 
-// Renders the plot through the shared runner (dem/gnuplot_runner.hpp) in a private folder and,
+// Renders the plot through the shared runner (core/gnuplot_runner.hpp) in a private folder and,
 // on commit(), copies the PNG into an AtomicOutput: the target is resolved as every other
 // output is (a symlink written through, a device or FIFO streamed and never renamed over, a
-// directory refused; dem::resolve_output), and the AtomicOutput is opened at construction, so
+// directory refused; core::resolve_output), and the AtomicOutput is opened at construction, so
 // an unwritable target fails before the solve. The data and the script are named after the
 // target (TARGET.dat, TARGET.gp) and name their files relative to their folder: when gnuplot
 // is missing or fails they are kept beside the target, where `gnuplot TARGET.gp` draws it.
@@ -118,19 +118,19 @@ class PlotOutput {
 
   void render(const nlde::NldeResult& r, double x_max, double peak) {
     const std::string name = target_.filename().string();
-    dem::GnuplotJob job;
+    core::GnuplotJob job;
     job.script_name = name + ".gp";
     job.data = {{name + ".dat", plot_data(r, x_max)}};
     job.script = plot_script(name + ".dat", name, r, x_max, peak);
     job.outputs = {name};
-    const std::string why = dem::render_in(workspace_, job);
+    const std::string why = core::render_in(workspace_, job);
     if (why.empty()) {
       rendered_ = name;
       return;
     }
     std::string kept;
     try {
-      kept = dem::keep_gnuplot_sources(job, target_.parent_path());
+      kept = core::keep_gnuplot_sources(job, target_.parent_path());
     } catch (const std::exception& e) {
       kept = std::string("keeping the data and the script failed: ") + e.what();
     }
@@ -145,7 +145,7 @@ class PlotOutput {
  private:
   std::filesystem::path target_;
   AtomicOutput png_;
-  dem::GnuplotWorkspace workspace_;
+  core::GnuplotWorkspace workspace_;
   std::string rendered_;
 };
 

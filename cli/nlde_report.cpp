@@ -1,13 +1,15 @@
 #include "cli/nlde_report.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/number_parsing.hpp"
 
 namespace anomdiff::cli {
 
@@ -15,20 +17,26 @@ namespace {
 
 constexpr const char* kWhere = "nlde";
 
-// Parses one number, all of the token, or throws naming where it came from.
+// Parses one number, all of the token, or throws naming where it came from. Leading white
+// space is skipped (strtod, which this parser replaced, skipped it). A value beyond a double's
+// range is refused, also an underflow (strtod silently read 1e-999 as 0).
 double parse_number(const std::string& token, const std::string& where) {
-  const char* begin = token.c_str();
-  char* end = nullptr;
-  const double value = std::strtod(begin, &end);
-  // The whole token: a NUL byte inside it ("1\0002") would otherwise end strtod's string early
-  // and be read as 1. The message spells it \x00 (what() is a C string; it would cut there).
-  if (end == begin || end != begin + token.size()) {
+  std::string_view text = token;
+  text.remove_prefix(std::min(text.find_first_not_of(" \t\n\v\f\r"), text.size()));
+  const core::ParsedDouble parsed = core::parse_double(text);
+  if (parsed.error == core::NumberError::kNotFinite) {
+    throw std::invalid_argument(where + ": '" + token + "' is not finite");
+  }
+  if (parsed.error == core::NumberError::kOutOfRange) {
+    throw std::invalid_argument(where + ": '" + token + "' is out of the range of a double");
+  }
+  // The message spells a NUL byte \x00 (what() is a C string; it would cut there).
+  if (parsed.error != core::NumberError::kNone) {
     std::string shown;
     for (const char c : token) shown += c == '\0' ? std::string("\\x00") : std::string(1, c);
     throw std::invalid_argument(where + ": '" + shown + "' is not a number");
   }
-  if (!std::isfinite(value)) throw std::invalid_argument(where + ": '" + token + "' is not finite");
-  return value;
+  return parsed.value;
 }
 
 std::vector<double> parse_times(const std::string& list) {

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <system_error>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace anomdiff::cli {
 
@@ -70,11 +70,11 @@ void check_paths(const CLI::App& app) {
     }
     for (const char* name : kOutputFiles) {
       const std::string p = given(*sub, name);
-      if (!p.empty()) as_option(name, [&] { dem::check_writable(p); });
+      if (!p.empty()) as_option(name, [&] { core::check_writable(p); });
     }
     for (const char* name : kOutputFolders) {
       const std::string p = given(*sub, name);
-      if (!p.empty()) as_option(name, [&] { dem::check_writable_directory(p); });
+      if (!p.empty()) as_option(name, [&] { core::check_writable_directory(p); });
     }
   }
 }

@@ -10,8 +10,8 @@ class App;
 namespace anomdiff::cli {
 
 // For the subcommand parsed in `app`: the options --json, --csv, --plot and --prepare-pile
-// (output files: dem::check_writable), --out and --plots (output folders:
-// dem::check_writable_directory), the positional FILE and --profile (input files). Throws
+// (output files: core::check_writable), --out and --plots (output folders:
+// core::check_writable_directory), the positional FILE and --profile (input files). Throws
 // std::ios_base::failure (exit 4) naming the option, the path and the system's reason.
 void check_paths(const CLI::App& app);
 

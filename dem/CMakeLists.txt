@@ -14,8 +14,6 @@ anomdiff_module(dem
     reinsertion.cpp
     simulation.cpp
     config_json.cpp
-    atomic_file.cpp
-    gnuplot_runner.cpp
     silo_outputs.cpp
     checkpoint.cpp
     run_silo.cpp

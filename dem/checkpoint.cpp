@@ -8,7 +8,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace anomdiff::dem {
 
@@ -226,7 +226,7 @@ std::optional<Checkpoint> deserialize(const std::string& bytes) {
 }
 
 void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& c) {
-  write_rotating(dir / "checkpoint.bin", dir / "checkpoint.prev.bin", serialize(c));
+  core::write_rotating(dir / "checkpoint.bin", dir / "checkpoint.prev.bin", serialize(c));
 }
 
 std::optional<Checkpoint> read_checkpoint_file(const std::filesystem::path& file) {

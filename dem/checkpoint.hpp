@@ -2,7 +2,7 @@
 // file lengths) plus the configuration it belongs to, framed by a magic string, a version and
 // an FNV-1a checksum so that a torn or foreign file is rejected rather than misread.
 // Files: <dir>/checkpoint.bin, the previous one kept as <dir>/checkpoint.prev.bin
-// (dem/atomic_file.hpp write_rotating).
+// (core/atomic_file.hpp write_rotating).
 #pragma once
 
 #include <filesystem>

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "dem/config_json.hpp"
 #include "dem/memory_estimate.hpp"
 #include "dem/silo_outputs.hpp"
@@ -84,7 +84,7 @@ PileSummary prepare_pile(const SiloConfig& config, const std::filesystem::path& 
   }
   ck.config_json = to_json(config).dump(2) + "\n";
   ck.simulation = sim.state();
-  write_file_atomically(pile, serialize(ck));
+  core::write_file_atomically(pile, serialize(ck));
   const double n = static_cast<double>(sim.system().particles.size());
   PileSummary r;
   r.preparation_time = sim.time();

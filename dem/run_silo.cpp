@@ -16,8 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/atomic_file.hpp"
 #include "core/stop_signals.hpp"
-#include "dem/atomic_file.hpp"
 #include "dem/checkpoint.hpp"
 #include "dem/config_json.hpp"
 #include "dem/memory_estimate.hpp"
@@ -52,7 +52,7 @@ void write_flow_csv(const std::filesystem::path& dir,
                   t1 > t0 ? counts[b] / (t1 - t0) : 0.0);
     out += line;
   }
-  write_file_atomically(dir / "flow_rate.csv", out);
+  core::write_file_atomically(dir / "flow_rate.csv", out);
 }
 
 // Reads velocity_field.csv back and draws its first time windows (up to 8) as heat maps, through
@@ -70,7 +70,7 @@ void write_png(const std::filesystem::path& dir, bool quiet) {
       }
     }
     if (plot.windows.empty()) return;
-    const GnuplotResult drawn = plot_velocity_field(dir, "velocity_field", rows, plot);
+    const core::GnuplotResult drawn = plot_velocity_field(dir, "velocity_field", rows, plot);
     if (!drawn.ok && !quiet) {
       std::fprintf(stderr, "silo: warning: velocity_field.png not written: %s\n",
                    drawn.error.c_str());
@@ -227,10 +227,10 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
   outputs.finish();
   write_flow_csv(dir, sim.exit_times(), sim.discharge_time(), config.output.flow_bin);
   r.summary = summarize_silo(config, sim, outputs.state());
-  write_file_atomically(dir / "summary.json", to_json(r.summary).dump(2) + "\n");
+  core::write_file_atomically(dir / "summary.json", to_json(r.summary).dump(2) + "\n");
   r.timing = loop.timing();
   r.timing.from_pile = options.from_pile.string();
-  write_file_atomically(dir / "timing.json", to_json(r.timing).dump(2) + "\n");
+  core::write_file_atomically(dir / "timing.json", to_json(r.timing).dump(2) + "\n");
   if (config.output.png) write_png(dir, config.output.quiet);
   return r;
 }

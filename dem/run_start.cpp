@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "dem/config_json.hpp"
 #include "dem/pile.hpp"
 
@@ -83,7 +83,7 @@ Checkpoint start_fresh_run(const std::filesystem::path& dir,
   // started into one --out at once exactly one goes on and the other is refused here, before
   // it writes anything (a check of exists() and a rename let both through, or broke one with
   // an I/O error on the shared temporary name).
-  if (!create_file_exclusively(dir / "config.json", config_text)) refuse_existing_run(dir);
+  if (!core::create_file_exclusively(dir / "config.json", config_text)) refuse_existing_run(dir);
   // Until its first checkpoint exists the directory holds no run that --resume could
   // continue: a failure before then (a full disk) removes what was written, so that --out
   // can use the directory again (issue 14, item 11).

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace anomdiff::dem {
 
@@ -72,7 +72,7 @@ std::vector<VelocityFieldRow> write_velocity_field_average(
     throw std::invalid_argument(std::string(e.what()) + "; files:" + files);
   }
   std::filesystem::create_directories(out_dir);
-  write_file_atomically(out_dir / (stem + ".csv"), velocity_field_csv(rows));
+  core::write_file_atomically(out_dir / (stem + ".csv"), velocity_field_csv(rows));
   // Not drawn (no gnuplot): the PNG is absent, which the caller sees (campaign.json records it
   // as null); the CSV is the result, the figure only shows it.
   static_cast<void>(plot_velocity_field(out_dir, stem, rows, plot));

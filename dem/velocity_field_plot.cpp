@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "dem/gnuplot_runner.hpp"
+#include "core/gnuplot_runner.hpp"
 
 namespace anomdiff::dem {
 
@@ -95,10 +95,10 @@ std::vector<long> evolution_windows(std::span<const VelocityFieldRow> rows, int 
   return chosen;
 }
 
-GnuplotResult plot_velocity_field(const std::filesystem::path& dir,
-                                  const std::string& stem,
-                                  std::span<const VelocityFieldRow> rows,
-                                  const VelocityFieldPlot& plot) {
+core::GnuplotResult plot_velocity_field(const std::filesystem::path& dir,
+                                        const std::string& stem,
+                                        std::span<const VelocityFieldRow> rows,
+                                        const VelocityFieldPlot& plot) {
   const std::vector<long> windows =
       plot.windows.empty() ? evolution_windows(rows, kDefaultFieldPanels) : plot.windows;
   std::map<long, std::vector<const VelocityFieldRow*>> by_window;
@@ -127,7 +127,7 @@ GnuplotResult plot_velocity_field(const std::filesystem::path& dir,
       dat << line;
     }
   }
-  GnuplotResult result;
+  core::GnuplotResult result;
   if (titles.empty()) {
     result.error = "no window to draw";
     return result;
@@ -156,12 +156,12 @@ GnuplotResult plot_velocity_field(const std::filesystem::path& dir,
        << " using 1:2:3 with image notitle\n";
   }
   gp << "unset multiplot\n";
-  GnuplotJob job;
+  core::GnuplotJob job;
   job.script_name = stem + ".gp";
   job.script = gp.str();
   job.data = {{data, dat.str()}};
   job.outputs = {png};
-  return render_gnuplot(dir, job);
+  return core::render_gnuplot(dir, job);
 }
 
 }  // namespace anomdiff::dem

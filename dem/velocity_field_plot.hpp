@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/gnuplot_runner.hpp"
+#include "core/gnuplot_runner.hpp"
 
 namespace anomdiff::dem {
 
@@ -46,7 +46,7 @@ struct VelocityFieldPlot {
   std::vector<long> windows;  // windows to draw, left to right; empty: evolution_windows(6)
 };
 
-// Draws DIR/STEM.png through the shared gnuplot runner (dem/gnuplot_runner.hpp), with its data
+// Draws DIR/STEM.png through the shared gnuplot runner (core/gnuplot_runner.hpp), with its data
 // DIR/STEM_plot.dat and script DIR/STEM.gp beside it. The palette diverges from white at rest
 // (blue down, red up) over a colour range common to all panels and symmetric about 0, [-m, m]:
 // m is the larger magnitude of the 2nd and 98th percentiles of v_y over the grain samples
@@ -54,9 +54,9 @@ struct VelocityFieldPlot {
 // grains falling in) saturate instead of washing out the profile in the pile; empty cells are
 // blank. Not drawn (gnuplot missing or failing): no PNG, the data and script stay, and the
 // result's error says why.
-GnuplotResult plot_velocity_field(const std::filesystem::path& dir,
-                                  const std::string& stem,
-                                  std::span<const VelocityFieldRow> rows,
-                                  const VelocityFieldPlot& plot);
+core::GnuplotResult plot_velocity_field(const std::filesystem::path& dir,
+                                        const std::string& stem,
+                                        std::span<const VelocityFieldRow> rows,
+                                        const VelocityFieldPlot& plot);
 
 }  // namespace anomdiff::dem

@@ -49,12 +49,6 @@ std::vector<double> centred(std::span<const double> x) {
   return a;
 }
 
-int thread_count(int requested) {
-  if (requested > 0) return requested;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(hw);
-}
-
 // squares = false: only the pairs and the mean displacement (no FFT), as mean_displacement().
 MsdCurve time_averaged(const TrackSet& set, Axis axis, const MsdOptions& options, bool squares) {
   long longest = 0;
@@ -98,7 +92,8 @@ MsdCurve time_averaged(const TrackSet& set, Axis axis, const MsdOptions& options
       }
     }
   };
-  const int threads = std::min<int>(thread_count(options.threads), static_cast<int>(kBlocks));
+  const int threads =
+      std::min<int>(core::resolve_thread_count(options.threads), static_cast<int>(kBlocks));
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
   work(0, static_cast<std::size_t>(threads));
@@ -292,7 +287,7 @@ Eigen::MatrixXd per_track_msd(const TrackSet& tracks,
           ? static_cast<double>(tracks.sample_count()) * static_cast<double>(lags.size())
           : 0.0;
   constexpr double kParallelWork = 1e6;
-  const int threads = detail::resolve_thread_count(options.threads);
+  const int threads = core::resolve_thread_count(options.threads);
   if (work > kParallelWork && threads > 1 && rows.size() > 1) {
     detail::WorkerPool pool(threads);
     constexpr std::size_t kRowsPerTask = 16;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <system_error>
 
+#include "core/number_parsing.hpp"
+
 namespace anomdiff::stats {
 
 std::string_view trim(std::string_view s) noexcept {
@@ -39,23 +41,27 @@ void split_whitespace(std::string_view line, std::vector<std::string_view>& out)
 }
 
 ParsedNumber parse_finite_double(std::string_view token) noexcept {
+  const core::ParsedDouble parsed = core::parse_double(token);
   ParsedNumber result;
-  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-  if (token.empty()) {
-    result.error = "empty field where a number was expected";
-    return result;
-  }
-  const char* first = token.data();
-  const char* last = first + token.size();
-  const auto [ptr, ec] = std::from_chars(first, last, result.value);
-  if (ec == std::errc::result_out_of_range) {
-    result.error = "number out of the range of a double";
-  } else if (ec != std::errc() || ptr != last) {
-    result.error = "not a number";
-  } else if (!std::isfinite(result.value)) {
-    result.error = "NaN or infinity is not a valid coordinate or time";
-  } else if (std::abs(result.value) > kMaxInputMagnitude) {
-    result.error = "magnitude above 1e100: squares of such values overflow a double";
+  result.value = parsed.value;
+  switch (parsed.error) {
+    case core::NumberError::kNone:
+      if (std::abs(parsed.value) > kMaxInputMagnitude) {
+        result.error = "magnitude above 1e100: squares of such values overflow a double";
+      }
+      break;
+    case core::NumberError::kEmpty:
+      result.error = "empty field where a number was expected";
+      break;
+    case core::NumberError::kOutOfRange:
+      result.error = "number out of the range of a double";
+      break;
+    case core::NumberError::kNotANumber:
+      result.error = "not a number";
+      break;
+    case core::NumberError::kNotFinite:
+      result.error = "NaN or infinity is not a valid coordinate or time";
+      break;
   }
   return result;
 }

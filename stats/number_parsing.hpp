@@ -1,6 +1,7 @@
-// Locale-independent parsing of the fields of a text line (std::from_chars: the decimal point
-// is always '.', whatever LC_NUMERIC says). Failures are reported as a reason string so that
-// the caller can name the file and line.
+// The fields of a trajectory file's line: splitting, and numbers parsed by the project's one
+// locale-independent parser (core/number_parsing.hpp) within the range the analysis can square
+// and sum. Failures are reported as a reason string so that the caller can name the file and
+// line.
 #pragma once
 
 #include <optional>

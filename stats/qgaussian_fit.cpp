@@ -220,7 +220,7 @@ double qgaussian_negative_log_likelihood(std::span<const double> x,
                                          Eigen::Vector3d* gradient,
                                          int threads,
                                          Eigen::Matrix3d* hessian) {
-  const int nthreads = detail::resolve_thread_count(threads);
+  const int nthreads = core::resolve_thread_count(threads);
   if (nthreads <= 1 || x.size() < 20000) {
     return negative_log_likelihood(x, theta, gradient, nullptr, hessian);
   }
@@ -408,7 +408,7 @@ void validate(const QFitOptions& options) {
 QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& options) {
   check_sample(x);
   validate(options);
-  detail::WorkerPool pool(detail::resolve_thread_count(options.threads));
+  detail::WorkerPool pool(core::resolve_thread_count(options.threads));
   const NewtonResult r = fit_from_starts(x, options, &pool);
   QGaussianFit fit;
   fit.sample_size = static_cast<long>(x.size());

@@ -263,7 +263,7 @@ TrackBootstrap bootstrap_tracks(const TrackBootstrapInput& in, const TrackBootst
   }
   const std::vector<Cluster> clusters = clusters_of(in);
   TrackBootstrap out;
-  detail::WorkerPool pool(detail::resolve_thread_count(o.threads));
+  detail::WorkerPool pool(core::resolve_thread_count(o.threads));
   bootstrap_gamma(in, o, pool, out);
   bootstrap_q(in, clusters, o, pool, out);
   if (out.message.size() >= 2) out.message.resize(out.message.size() - 2);  // the last "; "

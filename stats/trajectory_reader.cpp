@@ -175,7 +175,7 @@ TrackSet read_lines(std::istream& in,
   }
   s.format = format;
   detail::SampleCollector collector(source, options);
-  detail::WorkerPool pool(detail::resolve_thread_count(options.threads));
+  detail::WorkerPool pool(core::resolve_thread_count(options.threads));
   detail::ParseContext ctx{lines, source, options, collector, s, pool};
   if (format == TrajectoryFormat::kLammps) {
     detail::parse_lammps_dump(ctx, first);

@@ -15,14 +15,9 @@
 #include <thread>
 #include <vector>
 
-namespace anomdiff::stats::detail {
+#include "core/thread_count.hpp"
 
-// 0: std::thread::hardware_concurrency() (1 if unknown).
-[[nodiscard]] inline int resolve_thread_count(int requested) noexcept {
-  if (requested > 0) return requested;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(hw);
-}
+namespace anomdiff::stats::detail {
 
 class WorkerPool {
  public:

@@ -35,6 +35,7 @@ add_test(NAME architecture.no_flags_in_modules
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.function_lengths architecture.no_flags_in_modules
   PROPERTIES LABELS unit)
+add_subdirectory(core)
 add_subdirectory(nlde)
 add_subdirectory(stats)
 if(ANOMDIFF_FUZZ)  # declared in stats/

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace anomdiff::validation {
 
@@ -159,9 +159,9 @@ std::string checks_json(const Report& report) {
 
 void write_report(const Report& report, const std::filesystem::path& directory) {
   std::filesystem::create_directories(directory);
-  dem::write_file_atomically(directory / "checks.json", checks_json(report));
-  dem::write_file_atomically(directory / "claims.json", claims_json(report));
-  dem::write_file_atomically(directory / "report.md", to_markdown(report));
+  core::write_file_atomically(directory / "checks.json", checks_json(report));
+  core::write_file_atomically(directory / "claims.json", claims_json(report));
+  core::write_file_atomically(directory / "report.md", to_markdown(report));
 }
 
 }  // namespace anomdiff::validation

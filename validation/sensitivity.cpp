@@ -7,7 +7,7 @@
 #include <span>
 #include <stdexcept>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "validation/cases/silo_evidence.hpp"
 #include "validation/cases/silo_readings.hpp"
 #include "validation/validate.hpp"
@@ -167,9 +167,9 @@ void write_sensitivity(const SensitivityTable& t,
       "\nClaim 9's column \"mean flow: window mean velocity\" uses one velocity per x strip for "
       "the early MSD (the static reading), which leaves the flow's acceleration in the MSD; it "
       "is shown but cannot flip the claim, which is decided on the per-lag reading.\n";
-  dem::write_file_atomically(dir / "sensitivity.md", md);
+  core::write_file_atomically(dir / "sensitivity.md", md);
   if (!provenance.is_null()) j["provenance"] = provenance;
-  dem::write_file_atomically(dir / "sensitivity.json", j.dump(2) + "\n");
+  core::write_file_atomically(dir / "sensitivity.json", j.dump(2) + "\n");
 }
 
 void apply_sensitivity(std::vector<Claim>& claims, const std::filesystem::path& json) {

@@ -13,8 +13,7 @@ anomdiff_test_suite(dem
     flow_intermittency_test.cpp
     pile_test.cpp
     silo_outputs_resume_test.cpp
-    atomic_file_test.cpp
-    gnuplot_runner_test.cpp
+    velocity_field_plot_test.cpp
     memory_estimate_test.cpp
     h5md_writer_test.cpp
   DEPENDS anomdiff::dem anomdiff::validation OpenMP::OpenMP_CXX)

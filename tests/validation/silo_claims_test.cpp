@@ -265,10 +265,12 @@ double plug_speed(double x) {
           std::erf((kHalfWidth + x) / (std::sqrt(2.0) * kEdge)));
 }
 
-std::vector<FieldCell> synthetic_field(FieldShape shape, double duration, std::uint64_t seed) {
+std::vector<dem::VelocityFieldRow> synthetic_field(FieldShape shape,
+                                                   double duration,
+                                                   std::uint64_t seed) {
   constexpr double kB = 2.2, kY0 = -3.0, kFlux = 40.0, kTopOfGaussian = 21.0;
   std::mt19937_64 rng(seed);
-  std::vector<FieldCell> cells;
+  std::vector<dem::VelocityFieldRow> cells;
   const double window = duration / kFieldWindows;
   for (int w = 0; w < kFieldWindows; ++w) {
     for (double y = 1.0; y < 60.0; y += 2.0) {
@@ -278,7 +280,7 @@ std::vector<FieldCell> synthetic_field(FieldShape shape, double duration, std::u
         const double speed = gaussian ? kFlux / std::sqrt(2 * std::numbers::pi * variance) *
                                             std::exp(-x * x / (2 * variance))
                                       : plug_speed(x);
-        FieldCell c;
+        dem::VelocityFieldRow c;
         c.window = w;
         c.t_start = window * w;
         c.t_end = window * (w + 1);

@@ -47,15 +47,15 @@ double plug_speed(double x, double /*y*/) {
 
 // `speed` sampled on the campaign's grid (2 d cells, x in [-24, 24], y = 1..y_top), kWindows
 // windows with Gaussian noise.
-std::vector<FieldCell> field(const std::function<double(double, double)>& speed,
-                             std::uint64_t seed,
-                             double y_top = 59.0) {
+std::vector<dem::VelocityFieldRow> field(const std::function<double(double, double)>& speed,
+                                         std::uint64_t seed,
+                                         double y_top = 59.0) {
   std::mt19937_64 rng(seed);
-  std::vector<FieldCell> cells;
+  std::vector<dem::VelocityFieldRow> cells;
   for (int w = 0; w < kWindows; ++w) {
     for (double y = 1.0; y <= y_top; y += 2.0) {
       for (double x = -24.0; x <= 24.0; x += 2.0) {
-        FieldCell c;
+        dem::VelocityFieldRow c;
         c.window = w;
         c.t_start = 2.0 * w;
         c.t_end = 2.0 * w + 2.0;
@@ -70,8 +70,9 @@ std::vector<FieldCell> field(const std::function<double(double, double)>& speed,
   return cells;
 }
 
-VelocityProfileFit analyse(const std::vector<FieldCell>& cells, double near_outlet = kOrifice) {
-  const std::vector<std::vector<FieldCell>> runs = {cells};
+VelocityProfileFit analyse(const std::vector<dem::VelocityFieldRow>& cells,
+                           double near_outlet = kOrifice) {
+  const std::vector<std::vector<dem::VelocityFieldRow>> runs = {cells};
   return fit_velocity_profile(average_field(runs, 0.0), kXMax, near_outlet);
 }
 
@@ -125,7 +126,7 @@ TEST(VelocityProfile, FindsTheGaussianBandBelowAPlug) {
 // one orifice width of the outlet; with near_outlet = 3 d it would start too high and there is
 // no band.
 TEST(VelocityProfile, TheBandMustStartNearTheOutlet) {
-  const std::vector<FieldCell> cells =
+  const std::vector<dem::VelocityFieldRow> cells =
       field([](double x,
                double y) { return y <= 3.0 || y > 21.0 ? plug_speed(x, y) : gaussian_speed(x, y); },
             3);
@@ -177,12 +178,12 @@ TEST(VelocityProfile, RejectsAFlatToppedProfile) {
 }
 
 TEST(VelocityProfile, AveragesOnlyTheWindowsAfterTheStart) {
-  const std::vector<std::vector<FieldCell>> runs = {field(gaussian_speed, 6, 39.0)};
+  const std::vector<std::vector<dem::VelocityFieldRow>> runs = {field(gaussian_speed, 6, 39.0)};
   const std::vector<AveragedCell> late = average_field(runs, 10.0);  // windows 5..9
   ASSERT_FALSE(late.empty());
   EXPECT_EQ(late.front().windows, kWindows / 2);
   EXPECT_GT(late.front().vy_err, 0.0);
-  const std::vector<std::vector<FieldCell>> none = {{}};
+  const std::vector<std::vector<dem::VelocityFieldRow>> none = {{}};
   EXPECT_FALSE(fit_velocity_profile(average_field(none, 0.0), kXMax, kOrifice).ok);
 }
 

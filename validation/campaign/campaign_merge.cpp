@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "dem/velocity_field_average.hpp"
 
 namespace anomdiff::validation {
@@ -119,7 +119,7 @@ nlohmann::json merge_campaign(const CampaignSpec& spec,
     flow_csv += line;
     campaign["runs"].push_back(e);
   }
-  dem::write_file_atomically(partial / "flow_rates.csv", flow_csv);
+  core::write_file_atomically(partial / "flow_rates.csv", flow_csv);
 
   campaign["orifices"] = nlohmann::json::array();
   for (double orifice : spec.orifices) {
@@ -168,7 +168,7 @@ nlohmann::json merge_campaign(const CampaignSpec& spec,
       "velocity fields are sample-weighted averages over runs (dem/velocity_field_average.hpp); "
       "wall-clock figures are in campaign_timing.json, outside merged/";
   if (!provenance.is_null()) campaign["provenance"] = provenance;
-  dem::write_file_atomically(partial / "campaign.json", campaign.dump(2) + "\n");
+  core::write_file_atomically(partial / "campaign.json", campaign.dump(2) + "\n");
 
   std::filesystem::remove_all(merged);
   std::filesystem::rename(partial, merged);

@@ -18,9 +18,9 @@
 #include <thread>
 #include <vector>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/stop_signals.hpp"
-#include "dem/atomic_file.hpp"
 #include "dem/config_json.hpp"
 #include "dem/floor.hpp"
 #include "dem/pile.hpp"
@@ -143,7 +143,7 @@ void ensure_pile(const CampaignSpec& spec,
   }
   std::filesystem::path record = pile;
   record.replace_extension(".json");
-  dem::write_file_atomically(record, dem::to_json(info).dump(2) + "\n");
+  core::write_file_atomically(record, dem::to_json(info).dump(2) + "\n");
 }
 
 // Runs, resumes or skips one run. Returns false when a signal interrupted it (checkpointed).
@@ -217,7 +217,7 @@ ShareOutcome run_share(const CampaignSpec& spec,
 
 void write_spec(const CampaignSpec& spec, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  dem::write_file_atomically(dir / "campaign_spec.json", to_json(spec).dump(2) + "\n");
+  core::write_file_atomically(dir / "campaign_spec.json", to_json(spec).dump(2) + "\n");
 }
 
 // Wall-clock figures, kept out of merged/ (which must not depend on how the runs were made).
@@ -270,7 +270,7 @@ void write_timing(const CampaignSpec& spec,
                           {"settled", p.value("settled", false)}});
   }
   t["pile_wall_seconds_total"] = piles;
-  dem::write_file_atomically(dir / "campaign_timing.json", t.dump(2) + "\n");
+  core::write_file_atomically(dir / "campaign_timing.json", t.dump(2) + "\n");
 }
 
 void check_execution(const CampaignExecution& exec) {

@@ -358,18 +358,18 @@ void velocity_field_evidence(OrificeEvidence& ev,
                              std::span<const RunData> runs,
                              double orifice,
                              double t_from) {
-  std::vector<std::vector<FieldCell>> fields;
+  std::vector<std::vector<dem::VelocityFieldRow>> fields;
   for (const RunData& r : runs) fields.push_back(r.field);
   long windows = 0;
   for (const auto& f : fields) {
-    for (const FieldCell& c : f) windows = std::max(windows, c.window + 1);
+    for (const dem::VelocityFieldRow& c : f) windows = std::max(windows, c.window + 1);
   }
   for (long w = 0; w < windows; ++w) {
-    std::vector<std::vector<FieldCell>> per_run;
+    std::vector<std::vector<dem::VelocityFieldRow>> per_run;
     FieldWindow fw;
     for (const auto& f : fields) {
-      std::vector<FieldCell> cells;
-      for (const FieldCell& c : f) {
+      std::vector<dem::VelocityFieldRow> cells;
+      for (const dem::VelocityFieldRow& c : f) {
         if (c.window != w) continue;
         cells.push_back(c);
         fw.t_start = c.t_start;
@@ -390,9 +390,9 @@ void velocity_field_evidence(OrificeEvidence& ev,
   if (!ev.profile.width.ok) return;
   const WidthGrowthFit& w = ev.profile.width;
   for (const auto& f : fields) {
-    const std::vector<FieldCell>* one = &f;
+    const std::vector<dem::VelocityFieldRow>* one = &f;
     const std::vector<ProfileRow> rows = fit_profile_rows(
-        average_field(std::span<const std::vector<FieldCell>>(one, 1), t_from), x_max);
+        average_field(std::span<const std::vector<dem::VelocityFieldRow>>(one, 1), t_from), x_max);
     const WidthGrowthFit p = fit_width_growth(rows, w.y_low, w.y_high);
     ev.B_runs.push_back(p.ok ? p.B : kNaN);
   }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dem/flow_intermittency.hpp"
+#include "dem/velocity_field_plot.hpp"
 #include "stats/trajectory_reader.hpp"
 
 namespace anomdiff::validation {
@@ -25,29 +26,6 @@ std::ifstream open(const std::filesystem::path& path) {
 }
 
 }  // namespace
-
-std::vector<FieldCell> read_velocity_field(const std::filesystem::path& csv) {
-  std::ifstream in = open(csv);
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("window,t_start,t_end,x,y,vy,samples", 0) != 0) {
-    bad_line(csv, 1, "expected the header window,t_start,t_end,x,y,vy,samples");
-  }
-  std::vector<FieldCell> cells;
-  long number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    FieldCell c;
-    if (std::sscanf(line.c_str(), "%ld,%lf,%lf,%lf,%lf,%lf,%ld", &c.window, &c.t_start, &c.t_end,
-                    &c.x, &c.y, &c.vy, &c.samples) != 7 ||
-        c.samples < 0) {
-      bad_line(csv, number, "expected 7 numbers window,t_start,t_end,x,y,vy,samples");
-    }
-    cells.push_back(c);
-  }
-  return cells;
-}
 
 std::vector<FlowBin> read_flow_rate(const std::filesystem::path& csv) {
   std::ifstream in = open(csv);
@@ -96,7 +74,7 @@ RunData read_run(const std::filesystem::path& dir) {
     }
   }
   run.tracks = stats::read_trajectories(dir / "trajectories.csv", stats::ReadOptions{});
-  run.field = read_velocity_field(dir / "velocity_field.csv");
+  run.field = dem::read_velocity_field(dir / "velocity_field.csv");
   run.flow = read_flow_rate(dir / "flow_rate.csv");
   if (std::filesystem::exists(dir / "exits.csv")) {
     run.has_exit_times = true;

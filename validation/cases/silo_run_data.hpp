@@ -5,19 +5,11 @@
 #include <filesystem>
 #include <vector>
 
+#include "dem/velocity_field_plot.hpp"
 #include "stats/trajectory.hpp"
 #include "validation/cases/silo_tracks.hpp"
 
 namespace anomdiff::validation {
-
-// One row of velocity_field.csv: the mean v_y of the grains in a cell during a time window.
-struct FieldCell {
-  long window = 0;
-  double t_start = 0.0, t_end = 0.0;
-  double x = 0.0, y = 0.0;  // cell centre [d]
-  double vy = 0.0;          // [d/tau]; 0 when samples == 0
-  long samples = 0;
-};
 
 // One row of flow_rate.csv.
 struct FlowBin {
@@ -28,7 +20,7 @@ struct FlowBin {
 struct RunData {
   std::filesystem::path dir;  // for messages
   stats::TrackSet tracks;     // trajectories.csv as read (no window, no splitting at jumps)
-  std::vector<FieldCell> field;
+  std::vector<dem::VelocityFieldRow> field;  // velocity_field.csv, read by dem's reader
   std::vector<FlowBin> flow;
   bool has_exit_times = false;     // exits.csv present (newer runs, CONTRACTS 1a)
   std::vector<double> exit_times;  // since the opening [tau], in exit order
@@ -40,7 +32,6 @@ struct RunData {
 };
 
 // Throws std::invalid_argument naming the file and line for a missing or malformed file.
-[[nodiscard]] std::vector<FieldCell> read_velocity_field(const std::filesystem::path& csv);
 [[nodiscard]] std::vector<FlowBin> read_flow_rate(const std::filesystem::path& csv);
 [[nodiscard]] RunData read_run(const std::filesystem::path& dir);
 

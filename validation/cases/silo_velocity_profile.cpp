@@ -256,11 +256,11 @@ const char* shape_name(RowShape shape) {
   return "other";
 }
 
-std::vector<AveragedCell> average_field(std::span<const std::vector<FieldCell>> runs,
+std::vector<AveragedCell> average_field(std::span<const std::vector<dem::VelocityFieldRow>> runs,
                                         double t_from) {
   std::map<std::pair<double, double>, Accumulator> acc;
-  for (const std::vector<FieldCell>& run : runs) {
-    for (const FieldCell& c : run) {
+  for (const std::vector<dem::VelocityFieldRow>& run : runs) {
+    for (const dem::VelocityFieldRow& c : run) {
       if (c.t_start < t_from - 1e-9 || c.samples <= 0) continue;
       Accumulator& a = acc[{c.y, c.x}];
       a.weighted += c.vy * static_cast<double>(c.samples);

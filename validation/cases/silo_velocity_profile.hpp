@@ -38,8 +38,8 @@ struct AveragedCell {
 };
 
 // The cells of windows with t_start >= t_from, of every run, averaged per cell.
-[[nodiscard]] std::vector<AveragedCell> average_field(std::span<const std::vector<FieldCell>> runs,
-                                                      double t_from);
+[[nodiscard]] std::vector<AveragedCell> average_field(
+    std::span<const std::vector<dem::VelocityFieldRow>> runs, double t_from);
 
 // A row's Gaussian is rejected below this chi^2 p-value (the claims' usual 0.001).
 inline constexpr double kRowGaussianP = 1e-3;

@@ -1,7 +1,7 @@
 // A figure of the report: its data file(s) and gnuplot script (terminal pngcairo, enhanced text:
-// x_{sub}, 10^{n}) are rendered by the shared runner (dem/gnuplot_runner.hpp) in a private
+// x_{sub}, 10^{n}) are rendered by the shared runner (core/gnuplot_runner.hpp) in a private
 // folder; NAME.png, the data and NAME.gp then appear in the report's directory, each whole
-// (dem::write_file_atomically). When gnuplot is missing or fails, the data and the script still
+// (core::write_file_atomically). When gnuplot is missing or fails, the data and the script still
 // appear, so that the figure can be redrawn by hand, and no PNG does.
 #pragma once
 

@@ -1,12 +1,11 @@
 // The one gnuplot runner of the project (the silo's heat map, the report's figures, the merged
-// velocity fields, `nlde --plot`, `fit --plots`). It lives in dem, beside the atomic writer it
-// delivers through, because dem is the lowest module that every caller links (validation and
-// the command line use dem; dem uses nothing of ours).
+// velocity fields, `nlde --plot`, `fit --plots`), in core beside the atomic writer it delivers
+// through: every module that draws links core.
 //
 // A figure is rendered in a private folder (mkdtemp under the system's temporary directory):
 // its data files and script are written there and gnuplot runs there, so nothing half-drawn
 // ever appears where the user looks. Then:
-//   - rendered: each output (PNG) is copied to its destination by dem::write_file_atomically
+//   - rendered: each output (PNG) is copied to its destination by write_file_atomically
 //     (a symlink is written through, a device or FIFO streamed, never replaced), and so are the
 //     data and the script when the caller keeps them (so that the figure can be redrawn);
 //   - not rendered (gnuplot missing, failing, or writing an empty file, as it does on a full
@@ -25,7 +24,7 @@
 #include <utility>
 #include <vector>
 
-namespace anomdiff::dem {
+namespace anomdiff::core {
 
 // The program gnuplot figures are drawn with.
 struct GnuplotProgram {
@@ -87,4 +86,4 @@ struct GnuplotResult {
 // std::ios_base::failure (or std::filesystem::filesystem_error) when that fails.
 std::string keep_gnuplot_sources(const GnuplotJob& job, const std::filesystem::path& dir);
 
-}  // namespace anomdiff::dem
+}  // namespace anomdiff::core

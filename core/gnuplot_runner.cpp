@@ -1,4 +1,4 @@
-#include "dem/gnuplot_runner.hpp"
+#include "core/gnuplot_runner.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -15,11 +15,11 @@
 #include <sstream>
 #include <system_error>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 extern char** environ;  // NOLINT: the environment gnuplot inherits (posix_spawn's envp)
 
-namespace anomdiff::dem {
+namespace anomdiff::core {
 
 namespace {
 
@@ -247,4 +247,4 @@ GnuplotResult render_gnuplot(const std::filesystem::path& dir,
   return result;
 }
 
-}  // namespace anomdiff::dem
+}  // namespace anomdiff::core

@@ -1,7 +1,8 @@
 // Files that appear whole or not at all: the content goes to "<path>.tmp", is flushed to disk
 // (fsync) and renamed over <path>, so a crash at any moment leaves either the old or the new
-// file. dem has its own (it depends on nothing of ours); cli/atomic_output.hpp uses
-// resolve_output() below, so both treat a target the same way.
+// file. Every writer of the project delivers through it (dem's run files and checkpoints,
+// validation's report and campaign, the gnuplot runner); cli/atomic_output.hpp uses
+// resolve_output() below, so that both treat a target the same way.
 //
 // Only a regular file (or a new path) is replaced by a rename. A symlink is followed and the
 // file it names is written (the link stays); a character device or a FIFO (/dev/null, a pipe,
@@ -12,7 +13,7 @@
 #include <filesystem>
 #include <string_view>
 
-namespace anomdiff::dem {
+namespace anomdiff::core {
 
 struct OutputTarget {
   std::filesystem::path path;  // the regular file (or new path) to replace, or the stream
@@ -48,4 +49,4 @@ void write_rotating(const std::filesystem::path& path,
                     const std::filesystem::path& previous,
                     std::string_view content);
 
-}  // namespace anomdiff::dem
+}  // namespace anomdiff::core

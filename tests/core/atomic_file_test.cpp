@@ -1,4 +1,4 @@
-// Where an output goes (dem/atomic_file.hpp, issue 14 item 2): a regular file or a new path is
+// Where an output goes (core/atomic_file.hpp, issue 14 item 2): a regular file or a new path is
 // replaced atomically; a symlink is written through (the link stays a link); a character device
 // or a FIFO is written as a stream and never replaced by a regular file; a directory is refused.
 // check_writable fails before any work and leaves nothing behind.
@@ -11,9 +11,9 @@
 #include <ios>
 #include <string>
 
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
-namespace anomdiff::dem {
+namespace anomdiff::core {
 namespace {
 
 namespace fs = std::filesystem;
@@ -106,4 +106,4 @@ TEST_F(AtomicFile, CreatesExclusively) {
 }
 
 }  // namespace
-}  // namespace anomdiff::dem
+}  // namespace anomdiff::core

@@ -1,10 +1,10 @@
-// The shared gnuplot runner (dem/gnuplot_runner.hpp): a missing gnuplot is named as such (not
+// The shared gnuplot runner (core/gnuplot_runner.hpp): a missing gnuplot is named as such (not
 // "exit status 32512"), a failing one by its exit status and last message, an empty output as
 // what a full disk leaves; in every failure the data and the script are kept beside the
 // requested output and the message says where; a drawn figure arrives whole, through a symlink
 // (the link stays). gnuplot is replaced by $ANOMDIFF_GNUPLOT, an empty PATH, or a small shell
 // script standing in for it, so that the failures are tested on any machine.
-#include "dem/gnuplot_runner.hpp"
+#include "core/gnuplot_runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,38 +14,14 @@
 #include <optional>
 #include <string>
 
-#include "dem/velocity_field_plot.hpp"
+#include "tests/testing/scoped_env.hpp"
 
-namespace anomdiff::dem {
+namespace anomdiff::core {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Sets (or with nullopt unsets) an environment variable for the test's lifetime.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, std::optional<std::string> value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    if (value) {
-      ::setenv(name, value->c_str(), 1);
-    } else {
-      ::unsetenv(name);
-    }
-  }
-  ScopedEnv(const ScopedEnv&) = delete;
-  ScopedEnv& operator=(const ScopedEnv&) = delete;
-  ~ScopedEnv() {
-    if (old_) {
-      ::setenv(name_, old_->c_str(), 1);
-    } else {
-      ::unsetenv(name_);
-    }
-  }
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
+using testing::ScopedEnv;
 
 class GnuplotRunner : public ::testing::Test {
  protected:
@@ -169,24 +145,5 @@ TEST_F(GnuplotRunner, ARealGnuplotDrawsAPng) {
   EXPECT_FALSE(fs::exists(dir_ / "line.dat"));  // keep_sources = false
 }
 
-TEST_F(GnuplotRunner, VelocityMapsUseADivergingPaletteSymmetricAboutRest) {
-  // Without gnuplot the script is kept, so its colour settings can be read on any machine.
-  const ScopedEnv env("ANOMDIFF_GNUPLOT", (dir_ / "no-such-gnuplot").string());
-  // Most samples move down at up to 3 d/tau, a few up at 0.5: the range is [-3, 3], not
-  // [-3, 0.5], so that white is rest and equal speeds have equal colours up and down.
-  std::vector<VelocityFieldRow> rows;
-  for (int k = 0; k < 10; ++k) rows.push_back({0, 0.0, 1.0, 0.5 + k, 0.5, -3.0 * k / 9.0, 100});
-  rows.push_back({0, 0.0, 1.0, 0.5, 1.5, 0.5, 100});
-  const GnuplotResult r = plot_velocity_field(dir_, "field", rows, VelocityFieldPlot{});
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.error.find("gnuplot not found"), std::string::npos) << r.error;
-  const std::string gp = read(dir_ / "field.gp");
-  EXPECT_NE(gp.find("set palette defined (-1 'blue', 0 'white', 1 'red')"), std::string::npos)
-      << gp;
-  EXPECT_NE(gp.find("set cbrange [-3:3]"), std::string::npos) << gp;
-  EXPECT_TRUE(fs::exists(dir_ / "field_plot.dat"));
-  EXPECT_FALSE(fs::exists(dir_ / "field.png"));
-}
-
 }  // namespace
-}  // namespace anomdiff::dem
+}  // namespace anomdiff::core

@@ -1,4 +1,4 @@
-#include "dem/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <system_error>
 
-namespace anomdiff::dem {
+namespace anomdiff::core {
 
 namespace {
 
@@ -169,4 +169,4 @@ void write_rotating(const std::filesystem::path& path,
   write_file_atomically(path, content);
 }
 
-}  // namespace anomdiff::dem
+}  // namespace anomdiff::core
