@@ -56,7 +56,7 @@ Case make_case(double nu, int cells, double T) {
   p.times = {T};
   p.cells = cells;
   p.half_line = true;
-  p.mode = SolveMode::physical;  // the mesh a user writes in x: the physical default
+  p.mode = SolveMode::kPhysical;  // the mesh a user writes in x: the physical default
   const MeshSpec spec = resolve_mesh(p);
   Case c{make_grid(spec), {}, {}, {}, {}, p.t0, T};
   c.equation.nu = nu;
@@ -113,7 +113,7 @@ Run run_ours(const Case& c, double rtol) {
   const MolSolution s = integrate(c.equation, c.grid, c.p0, c.t0, t_out, o);
   Run r;
   r.cpu = cpu_seconds() - cpu0;
-  r.ok = s.status == SolveStatus::success;
+  r.ok = s.status == SolveStatus::kSuccess;
   r.wall = s.wall_seconds;
   if (r.ok) r.error = l1_error(c, s.profiles.back());
   r.steps = s.stats.steps;
@@ -185,7 +185,7 @@ Point run_anomdiff(double nu, double eps, double T) {
     const double cpu0 = cpu_seconds();
     const NldeResult r = solve(p, o);
     const double cpu = cpu_seconds() - cpu0;
-    if (r.status != SolveStatus::success) {
+    if (r.status != SolveStatus::kSuccess) {
       best.note = r.message;
       return best;
     }

@@ -146,7 +146,7 @@ int qfit(const std::string& file) {
 }
 
 int fit(const std::string& file, const std::string& kind, int threads) {
-  anomdiff::stats::FitSettings settings;
+  anomdiff::stats::FitOptions settings;
   settings.kind =
       kind == "aging" ? anomdiff::stats::MsdKind::kAging : anomdiff::stats::MsdKind::kTimeAveraged;
   settings.threads = threads;

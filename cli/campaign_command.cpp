@@ -61,7 +61,7 @@ validation::CampaignSpec build_spec(const CampaignArgs& a, const CLI::App& cmd) 
 
 void run(const CampaignArgs& a, const CLI::App& cmd) {
   if (a.out.empty()) throw std::invalid_argument("--out DIR is required");
-  validation::CampaignExecution exec;
+  validation::CampaignOptions exec;
   exec.jobs = a.jobs;
   exec.threads_per_run = a.threads_per_run;
   exec.quiet = a.quiet;

@@ -8,11 +8,11 @@ namespace {
 
 // No field is a prefix of another (each is replaced where it appears whole).
 constexpr std::pair<std::string_view, std::string_view> kFieldFlags[] = {
-    {"FitSettings.bootstrap", "--bootstrap"},
-    {"FitSettings.local_flow_cell", "--local-flow"},
-    {"FitSettings.t_ref", "--t-ref"},
-    {"FitSettings.displacement_lag", "--lag"},
-    {"FitSettings.lags", "--lags"},
+    {"FitOptions.bootstrap", "--bootstrap"},
+    {"FitOptions.local_flow_cell", "--local-flow"},
+    {"FitOptions.t_ref", "--t-ref"},
+    {"FitOptions.displacement_lag", "--lag"},
+    {"FitOptions.lags", "--lags"},
     {"ReadOptions.format", "--format"},
     {"ReadOptions.window", "--window"},
     {"ReadOptions.dt", "--dt"},
@@ -27,7 +27,7 @@ constexpr std::pair<std::string_view, std::string_view> kFieldFlags[] = {
     {"ValidationOptions.sensitivity", "--sensitivity"},
     {"ValidationOptions.campaign_dir", "--campaign"},
     {"SensitivityOptions.runs", "--runs"},
-    {"CampaignExecution.jobs", "--jobs"},
+    {"CampaignOptions.jobs", "--jobs"},
     {"SolverOptions.atol", "--atol"},
     {"SolverOptions.accuracy", "--accuracy"},
 };

@@ -1,5 +1,5 @@
 // The modules know nothing of the command line: an error names the options field it rejects
-// ("FitSettings.bootstrap = -1 is invalid", "RunSiloOptions.resume DIR: not a directory"), and
+// ("FitOptions.bootstrap = -1 is invalid", "RunSiloOptions.resume DIR: not a directory"), and
 // the command line, which knows which flag sets each field, names the flag instead before it
 // prints the message. One table for every command (docs/architecture.md).
 #pragma once

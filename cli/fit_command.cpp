@@ -203,7 +203,7 @@ void write_plots(const std::string& dir, const stats::FitAnalysis& a) try {
 }
 
 void run_fit(const FitArgs& args) {
-  stats::FitSettings settings = fit_settings(args);
+  stats::FitOptions settings = fit_settings(args);
   // Progress for big files and long bootstraps, on a terminal only: a pipe or a log gets the
   // results and the one-line errors alone.
   if (!args.quiet && ::isatty(STDERR_FILENO)) {

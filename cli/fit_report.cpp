@@ -16,8 +16,8 @@ nlohmann::json number(double v) {
 
 }  // namespace
 
-stats::FitSettings fit_settings(const FitArgs& a) {
-  stats::FitSettings s;
+stats::FitOptions fit_settings(const FitArgs& a) {
+  stats::FitOptions s;
   s.read.format = stats::parse_format_name(a.format);
   s.read.dt = a.dt;
   if (a.fps) {

@@ -38,7 +38,7 @@ struct FitArgs {
 };
 
 // The analysis' settings; throws std::invalid_argument / InvalidParameter naming the option.
-[[nodiscard]] stats::FitSettings fit_settings(const FitArgs& args);
+[[nodiscard]] stats::FitOptions fit_settings(const FitArgs& args);
 
 // The document `anomdiff fit --json` writes.
 // The texts the analysis carries into the report (the read's warnings, the link's notes and

@@ -125,23 +125,23 @@ nlde::NldeProblem make_problem(const NldeArgs& a) {
   }
   p.cells = a.cells;
   if (a.mesh == "uniform") {
-    p.mesh = nlde::MeshKind::uniform;
+    p.mesh = nlde::MeshKind::kUniform;
   } else if (a.mesh == "sinh") {
-    p.mesh = nlde::MeshKind::sinh;
+    p.mesh = nlde::MeshKind::kSinh;
   }
   if (a.self_similar || a.mode == "self-similar") {
-    p.mode = nlde::SolveMode::self_similar;
+    p.mode = nlde::SolveMode::kSelfSimilar;
   } else if (a.mode == "physical") {
-    p.mode = nlde::SolveMode::physical;
+    p.mode = nlde::SolveMode::kPhysical;
   }
   p.order = a.order;
   // The gamma accuracy (1e-3) needs the x^2-weighted tail inside the domain: the
   // moment-bias rule with 1e-6 (docs/nlde.md "Truncated domain").
   if (a.gamma) p.moment_bias = 1e-6;
   p.half_line = a.half_line;
-  if (a.initial == "gaussian") p.initial = nlde::InitialKind::gaussian;
+  if (a.initial == "gaussian") p.initial = nlde::InitialKind::kGaussian;
   if (!a.profile_path.empty()) {
-    p.initial = nlde::InitialKind::profile;
+    p.initial = nlde::InitialKind::kProfile;
     read_profile(a.profile_path, p.profile_x, p.profile_p);
   }
   nlde::validate(p);  // names nu, D, t0, t, cells, ...

@@ -37,7 +37,7 @@ void run_validate(const ValidateArgs& args) {
   options.sensitivity = args.sensitivity;
   options.commit = kGitCommit;
   options.provenance = provenance(kClaimsUnits);
-  const validation::Report report = validation::validate(options);
+  const validation::Report report = validation::run_and_write_report(options);
   std::printf("%-4s %-13s %s\n", "id", "verdict", "claim");
   for (const validation::Claim& claim : report.claims) {
     std::printf("%-4d %-13s %s\n", claim.id, std::string(to_string(claim.verdict)).c_str(),

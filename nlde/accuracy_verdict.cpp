@@ -13,7 +13,7 @@ std::string format(const char* pattern, double a, double b, double c = 0.0) {
 }  // namespace
 
 std::string accuracy_shortfall(const NldeResult& r) {
-  if (r.status != SolveStatus::success) return r.message;
+  if (r.status != SolveStatus::kSuccess) return r.message;
   if (r.outputs.empty()) return "no output was computed";
   const double mass = r.mass_initial;
   // The solver's domain: [-L, L], or [0, L] holding half the mass (mirror symmetry).

@@ -9,7 +9,7 @@
 namespace anomdiff::nlde {
 
 const char* to_string(MeshKind kind) noexcept {
-  return kind == MeshKind::uniform ? "uniform" : "sinh";
+  return kind == MeshKind::kUniform ? "uniform" : "sinh";
 }
 
 Grid::Grid(std::vector<double> faces, bool half_line)
@@ -57,7 +57,7 @@ Grid make_grid(const MeshSpec& spec) {
   const double lo = spec.half_line ? 0.0 : -spec.half_width;
   const double hi = spec.half_width;
   std::vector<double> faces(spec.cells + 1);
-  if (spec.kind == MeshKind::uniform) {
+  if (spec.kind == MeshKind::kUniform) {
     for (int i = 0; i <= spec.cells; ++i) faces[i] = lo + (hi - lo) * i / spec.cells;
   } else {
     const double w = spec.sinh_width;

@@ -10,7 +10,7 @@
 
 namespace anomdiff::nlde {
 
-enum class MeshKind { uniform, sinh };
+enum class MeshKind { kUniform, kSinh };
 
 // Returns "uniform" or "sinh".
 [[nodiscard]] const char* to_string(MeshKind kind) noexcept;
@@ -36,7 +36,7 @@ class Grid {
 };
 
 struct MeshSpec {
-  MeshKind kind = MeshKind::uniform;
+  MeshKind kind = MeshKind::kUniform;
   int cells = 400;          // cells on the mesh (on the half line when half_line)
   double half_width = 1.0;  // the mesh covers [-L, L] (or [0, L])
   double sinh_width = 1.0;  // w of x = w sinh(s); the cell size near 0 is ~ w ds

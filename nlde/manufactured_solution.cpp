@@ -45,7 +45,7 @@ std::vector<double> solve_manufactured(const CosineManufacturedSolution& m, cons
   o.atol = 1e-13;
   const std::vector<double> t_out = {1.0};
   MolSolution s = integrate(e, g, p0, 0.0, t_out, o);
-  if (s.status != SolveStatus::success) {
+  if (s.status != SolveStatus::kSuccess) {
     throw NumericalFailure("manufactured_l1_errors: " + s.message);
   }
   return std::move(s.profiles[0]);

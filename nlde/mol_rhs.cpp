@@ -101,8 +101,8 @@ void validate(const MolEquation& e) {
   require_finite("MolEquation", "nu", e.nu);
   require_finite("MolEquation", "D", e.D);
   require_finite("MolEquation", "drift", e.drift);
-  if (e.flux == FluxForm::gradient_flow &&
-      (e.left.kind != BoundaryKind::zero_flux || e.right.kind != BoundaryKind::zero_flux)) {
+  if (e.flux == FluxForm::kGradientFlow &&
+      (e.left.kind != BoundaryKind::kZeroFlux || e.right.kind != BoundaryKind::kZeroFlux)) {
     throw InvalidParameter("MolEquation", "flux", 1.0,
                            "the gradient-flow form supports zero-flux boundaries only");
   }
@@ -112,7 +112,7 @@ void validate(const MolEquation& e) {
   for (const auto* b : {&e.left, &e.right}) {
     const char* name = b == &e.left ? "left.value" : "right.value";
     require_finite("MolEquation", name, b->value);
-    if (b->kind == BoundaryKind::dirichlet && !(b->value >= 0.0)) {
+    if (b->kind == BoundaryKind::kDirichlet && !(b->value >= 0.0)) {
       throw InvalidParameter("MolEquation", name, b->value, "a density must be >= 0");
     }
   }
@@ -235,7 +235,7 @@ void mol_rhs(const MolEquation& e,
              double t,
              std::span<const double> p,
              std::span<double> dpdt) {
-  if (e.flux == FluxForm::gradient_flow) {
+  if (e.flux == FluxForm::kGradientFlow) {
     (e.nu > 1.0 ? upwind_gradient_flow_rhs : gradient_flow_rhs)(e, grid, t, p, dpdt);
     return;
   }
@@ -261,7 +261,7 @@ void mol_rhs(const MolEquation& e,
 
   double u_prev = pw.u(p[0]);
   double flux_left = 0.0;
-  if (!grid.half_line() && e.left.kind == BoundaryKind::dirichlet) {
+  if (!grid.half_line() && e.left.kind == BoundaryKind::kDirichlet) {
     flux_left = dirichlet_flux(e.left, u_prev, p[0], c[0] - f[0], -e.drift * f[0], true);
   }
   for (int i = 0; i < n; ++i) {
@@ -271,7 +271,7 @@ void mol_rhs(const MolEquation& e,
       u_next = pw.u(p[i + 1]);
       const double v = -e.drift * f[i + 1];
       flux_right = -e.D * (u_next - u_prev) / (c[i + 1] - c[i]) + v * (v > 0.0 ? p[i] : p[i + 1]);
-    } else if (e.right.kind == BoundaryKind::dirichlet) {
+    } else if (e.right.kind == BoundaryKind::kDirichlet) {
       flux_right = dirichlet_flux(e.right, u_prev, p[i], f[n] - c[i], -e.drift * f[n], false);
     }
     dpdt[i] = -(flux_right - flux_left) / h[i];
@@ -296,7 +296,7 @@ void mol_jacobian(const MolEquation& e,
     jac.diagonal[i] = 0.0;
     jac.upper[i] = 0.0;
   }
-  if (e.flux == FluxForm::gradient_flow) {
+  if (e.flux == FluxForm::kGradientFlow) {
     (e.nu > 1.0 ? upwind_gradient_flow_jacobian : gradient_flow_jacobian)(e, grid, p, jac);
     return;
   }
@@ -312,12 +312,12 @@ void mol_jacobian(const MolEquation& e,
     jac.lower[i + 1] += dF_dleft / h[i + 1];
     jac.diagonal[i + 1] += dF_dright / h[i + 1];
   }
-  if (!grid.half_line() && e.left.kind == BoundaryKind::dirichlet) {
+  if (!grid.half_line() && e.left.kind == BoundaryKind::kDirichlet) {
     const double v = -e.drift * f[0];
     const double dF = -e.D * pw.du(p[0]) / (c[0] - f[0]) + (v > 0.0 ? 0.0 : v);
     jac.diagonal[0] += dF / h[0];
   }
-  if (e.right.kind == BoundaryKind::dirichlet) {
+  if (e.right.kind == BoundaryKind::kDirichlet) {
     const double v = -e.drift * f[n];
     const double dF = e.D * pw.du(p[n - 1]) / (f[n] - c[n - 1]) + (v < 0.0 ? 0.0 : v);
     jac.diagonal[n - 1] -= dF / h[n - 1];

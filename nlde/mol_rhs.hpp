@@ -25,7 +25,7 @@
 
 namespace anomdiff::nlde {
 
-enum class BoundaryKind { zero_flux, dirichlet };
+enum class BoundaryKind { kZeroFlux, kDirichlet };
 
 // How a face flux is formed.
 //  difference:    F = -D (u_r - u_l)/d + v p_upwind  (above; the default)
@@ -39,10 +39,10 @@ enum class BoundaryKind { zero_flux, dirichlet };
 //    Both are well balanced: a state with mu_i = const on the positive cells has zero flux,
 //    so the exact Barenblatt profile sampled at the cell centres is a discrete steady state
 //    (second-order accurate, unlike a first-order upwind drift). Zero-flux boundaries only.
-enum class FluxForm { difference, gradient_flow };
+enum class FluxForm { kDifference, kGradientFlow };
 
 struct Boundary {
-  BoundaryKind kind = BoundaryKind::zero_flux;
+  BoundaryKind kind = BoundaryKind::kZeroFlux;
   double value = 0.0;  // p at the boundary face, for dirichlet (>= 0)
 };
 
@@ -50,7 +50,7 @@ struct MolEquation {
   double nu = 1.0;     // exponent of p^nu (> 0)
   double D = 1.0;      // diffusivity (> 0)
   double drift = 0.0;  // beta of the drift beta d(x p)/dx (>= 0; self-similar mode)
-  FluxForm flux = FluxForm::difference;
+  FluxForm flux = FluxForm::kDifference;
   Boundary left;  // ignored (symmetry) on a half-line grid
   Boundary right;
   // Optional source S(x, t), sampled at the cell centres (manufactured solutions).

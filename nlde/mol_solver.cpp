@@ -94,11 +94,11 @@ SolverStats read_stats(void* mem) {
 
 const char* to_string(SolveStatus status) noexcept {
   switch (status) {
-    case SolveStatus::not_run:
+    case SolveStatus::kNotRun:
       return "not_run";
-    case SolveStatus::success:
+    case SolveStatus::kSuccess:
       return "success";
-    case SolveStatus::failure:
+    case SolveStatus::kFailure:
       return "failure";
   }
   return "unknown";
@@ -220,7 +220,7 @@ MolSolution integrate(const MolEquation& equation,
   detail::check_flag(CVodeSetJacFn(cv, jacobian_callback), "CVodeSetJacFn");
 
   MolSolution solution;
-  solution.status = SolveStatus::success;
+  solution.status = SolveStatus::kSuccess;
   solution.message = "reached the last output time";
   for (double tout : t_out) {
     detail::check_flag(CVodeSetStopTime(cv, tout), "CVodeSetStopTime");
@@ -228,7 +228,7 @@ MolSolution integrate(const MolEquation& equation,
     const int flag = CVode(cv, tout, y.get(), &t_reached, CV_NORMAL);
     if (data.error) std::rethrow_exception(data.error);
     if (flag < 0) {
-      solution.status = SolveStatus::failure;
+      solution.status = SolveStatus::kFailure;
       solution.message = "CVode failed: " + detail::describe_flag(flag, cv);
       if (!data.last_cvode_message.empty()) solution.message += "; " + data.last_cvode_message;
       break;

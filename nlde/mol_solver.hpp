@@ -66,14 +66,14 @@ struct SolverStats {
   double last_step = 0.0;
 };
 
-enum class SolveStatus { not_run, success, failure };
+enum class SolveStatus { kNotRun, kSuccess, kFailure };
 [[nodiscard]] const char* to_string(SolveStatus status) noexcept;
 
 struct MolSolution {
   std::vector<double> times;                  // the output times reached
   std::vector<std::vector<double>> profiles;  // cell averages at each time in `times`
   SolverStats stats;
-  SolveStatus status = SolveStatus::not_run;
+  SolveStatus status = SolveStatus::kNotRun;
   std::string message = "integrate() was not called";
   double wall_seconds = 0.0;
 };

@@ -49,11 +49,11 @@ double front_aligned_half_width(double front, double target, int cells, bool hal
 
 const char* to_string(SolveMode mode) noexcept {
   switch (mode) {
-    case SolveMode::automatic:
+    case SolveMode::kAutomatic:
       return "automatic";
-    case SolveMode::physical:
+    case SolveMode::kPhysical:
       return "physical";
-    case SolveMode::self_similar:
+    case SolveMode::kSelfSimilar:
       return "self_similar";
   }
   return "unknown";
@@ -61,15 +61,15 @@ const char* to_string(SolveMode mode) noexcept {
 
 bool uses_self_similar(const NldeProblem& p) noexcept {
   switch (p.mode) {
-    case SolveMode::physical:
+    case SolveMode::kPhysical:
       return false;
-    case SolveMode::self_similar:
+    case SolveMode::kSelfSimilar:
       return true;
-    case SolveMode::automatic:
+    case SolveMode::kAutomatic:
       break;
   }
-  return p.initial == InitialKind::exact && p.left.kind == BoundaryKind::zero_flux &&
-         p.right.kind == BoundaryKind::zero_flux;
+  return p.initial == InitialKind::kExact && p.left.kind == BoundaryKind::kZeroFlux &&
+         p.right.kind == BoundaryKind::kZeroFlux;
 }
 
 void validate(const NldeProblem& p) {
@@ -104,7 +104,7 @@ void validate(const NldeProblem& p) {
   if (!(p.front_margin >= 1.0)) {
     throw InvalidParameter(kWhere, "front_margin", p.front_margin, "must be >= 1");
   }
-  if (p.initial == InitialKind::profile) {
+  if (p.initial == InitialKind::kProfile) {
     if (p.profile_x.size() != p.profile_p.size()) {
       throw InvalidParameter(kWhere, "profile_p.size()", static_cast<double>(p.profile_p.size()),
                              "must equal profile_x.size() = " + std::to_string(p.profile_x.size()));
@@ -142,8 +142,8 @@ void validate(const NldeProblem& p) {
                            "(nu = " +
                                format_double(p.nu) + " has a front)");
   }
-  if (p.mode == SolveMode::self_similar &&
-      (p.left.kind != BoundaryKind::zero_flux || p.right.kind != BoundaryKind::zero_flux)) {
+  if (p.mode == SolveMode::kSelfSimilar &&
+      (p.left.kind != BoundaryKind::kZeroFlux || p.right.kind != BoundaryKind::kZeroFlux)) {
     throw InvalidParameter(kWhere, "mode", 1.0,
                            "needs zero-flux boundaries (a Dirichlet value is not stationary)");
   }
@@ -160,7 +160,7 @@ MeshSpec resolve_mesh(const NldeProblem& p) {
   MeshSpec spec;
   spec.cells = p.cells;
   spec.half_line = p.half_line;
-  spec.kind = p.mesh.value_or(p.nu < 1.0 ? MeshKind::sinh : MeshKind::uniform);
+  spec.kind = p.mesh.value_or(p.nu < 1.0 ? MeshKind::kSinh : MeshKind::kUniform);
   if (p.half_width > 0.0) {
     spec.half_width = p.half_width;
   } else {
@@ -169,15 +169,15 @@ MeshSpec resolve_mesh(const NldeProblem& p) {
     if (p.nu < 1.0 && p.nu > 1.0 / 3.0 && p.moment_bias > 0.0) {
       L = std::max(L, half_width_for_moment_bias(b, p.moment_bias, t_ref));
     }
-    if (p.initial == InitialKind::gaussian) {
+    if (p.initial == InitialKind::kGaussian) {
       // 9 standard deviations leave a Gaussian mass of 2e-19 outside.
       L = std::max(L, 9.0 * std::sqrt(gaussian_variance(p)) / length_scale);
-    } else if (p.initial == InitialKind::profile) {
+    } else if (p.initial == InitialKind::kProfile) {
       L = std::max(
           L, std::max(std::abs(p.profile_x.front()), std::abs(p.profile_x.back())) / length_scale);
     }
     spec.half_width = L;
-    if (ss && p.nu > 1.0 && p.align_front && spec.kind == MeshKind::uniform) {
+    if (ss && p.nu > 1.0 && p.align_front && spec.kind == MeshKind::kUniform) {
       spec.half_width = front_aligned_half_width(front(b, t_ref), L, spec.cells, spec.half_line);
     }
   }

@@ -13,18 +13,18 @@
 namespace anomdiff::nlde {
 
 enum class InitialKind {
-  exact,     // exact cell averages of the source solution at t0 (nlde/barenblatt.hpp)
-  gaussian,  // a Gaussian of mass `mass` and variance gaussian_variance
-  profile,   // user points (profile_x, profile_p), linearly interpolated at cell centres
+  kExact,     // exact cell averages of the source solution at t0 (nlde/barenblatt.hpp)
+  kGaussian,  // a Gaussian of mass `mass` and variance gaussian_variance
+  kProfile,   // user points (profile_x, profile_p), linearly interpolated at cell centres
 };
 
 // Which variables the solver integrates in.
-//  automatic:    self_similar for source-type problems (InitialKind::exact, zero-flux
+//  automatic:    self_similar for source-type problems (InitialKind::kExact, zero-flux
 //                boundaries), physical otherwise (a Gaussian or a user profile, Dirichlet data)
 //  physical:     x and t
 //  self_similar: xi = x/(D t)^beta and s = ln t (nlde/self_similar.hpp), where the source
 //                solution is stationary: a fixed mesh follows it with O(100) steps at any t
-enum class SolveMode { automatic, physical, self_similar };
+enum class SolveMode { kAutomatic, kPhysical, kSelfSimilar };
 
 // Returns "automatic", "physical" or "self_similar".
 [[nodiscard]] const char* to_string(SolveMode mode) noexcept;
@@ -35,7 +35,7 @@ struct NldeProblem {
   double mass = 1.0;                // mass of the exact solution and of a Gaussian start
   double t0 = 1.0;                  // initial time, measured from the point source (> 0)
   std::vector<double> times{10.0};  // output times, increasing, > t0
-  InitialKind initial = InitialKind::exact;
+  InitialKind initial = InitialKind::kExact;
   double gaussian_variance = 0.0;  // 0: the exact solution's variance at t0 (its sigma^2 if
                                    // that is infinite)
   std::vector<double> profile_x;   // strictly increasing
@@ -58,7 +58,7 @@ struct NldeProblem {
   // cell averages are a discrete steady state; docs/nlde.md "Front-aligned faces").
   bool align_front = true;
   bool half_line = false;  // solve on [0, L] with symmetry at 0 (even data)
-  SolveMode mode = SolveMode::automatic;
+  SolveMode mode = SolveMode::kAutomatic;
   // Spatial order of the returned profile: 2, the finite-volume scheme on `cells`; 4, Richardson
   // extrapolation (4 P_2N - P_N)/3 of the solutions on `cells` and on the nested mesh of
   // 2 * cells, returned on `cells` (nu <= 1, where the solution is smooth; nlde_solve.hpp).

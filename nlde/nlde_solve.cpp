@@ -111,11 +111,11 @@ struct Setup {
 std::vector<double> initial_data(const NldeProblem& problem, const Grid& grid, double length0) {
   std::vector<double> p0;
   switch (problem.initial) {
-    case InitialKind::exact:
+    case InitialKind::kExact:
       p0 = exact_cell_averages(Barenblatt(problem.nu, problem.D, problem.mass), grid, length0,
                                problem.t0);
       break;
-    case InitialKind::gaussian: {
+    case InitialKind::kGaussian: {
       const Barenblatt b(problem.nu, problem.D, problem.mass);
       const Variance v = variance(profile(b, problem.t0));
       const double var = problem.gaussian_variance > 0.0 ? problem.gaussian_variance
@@ -124,7 +124,7 @@ std::vector<double> initial_data(const NldeProblem& problem, const Grid& grid, d
       p0 = gaussian_cell_averages(grid, length0, problem.mass, var);
       break;
     }
-    case InitialKind::profile:
+    case InitialKind::kProfile:
       p0 = interpolate_profile(problem, grid, length0);
       break;
   }
@@ -150,7 +150,7 @@ std::vector<double> absolute_tolerances(const Setup& s,
     // data themselves, as solve() does from the exact solution without accuracy); other data
     // (a Gaussian's 1e-300 tails) would demand a relative accuracy on values that fast
     // diffusion is about to overwrite (CVODE then fails with h ~ 1e-73).
-    if (problem.initial != InitialKind::exact) return atol;
+    if (problem.initial != InitialKind::kExact) return atol;
     for (int i = 0; i < grid.cells(); ++i) {
       if (p0[i] > 0.0) atol[i] = std::max(kFloor, std::min(options.atol, options.rtol * p0[i]));
     }
@@ -195,7 +195,7 @@ Level run_level(Setup& s, const MeshSpec& spec, const SolverOptions& options) {
                            "the initial data have no mass on the mesh");
   }
   if (!(s.exact_mass > 0.0)) {
-    s.exact_mass = problem.initial == InitialKind::profile ? mass : problem.mass;
+    s.exact_mass = problem.initial == InitialKind::kProfile ? mass : problem.mass;
   }
   SolverOptions opts = options;
   opts.atol_vector = absolute_tolerances(s, level.grid, level.p0, options);
@@ -255,7 +255,7 @@ void fill_outputs(NldeResult& result,
       const double factor = raw_mass / (total_mass(grid, out.p) * length);
       for (double& v : out.p) v *= factor;
     }
-    if (s.self_similar && problem.initial == InitialKind::exact) {
+    if (s.self_similar && problem.initial == InitialKind::kExact) {
       // The exact solution is stationary in xi: its cell averages are the initial data's
       // (P = lambda p), to rounding, at every time.
       out.p_exact.resize(grid.cells());
@@ -295,7 +295,7 @@ std::vector<std::vector<double>> extrapolated(const Level& coarse, const Level& 
 
 // The failure, if any, of a level, for the result's message.
 bool failed(const Level& level, NldeResult& result) {
-  if (level.solution.status == SolveStatus::success) return false;
+  if (level.solution.status == SolveStatus::kSuccess) return false;
   result.status = level.solution.status;
   result.message =
       "mesh of " + std::to_string(level.grid.cells()) + " cells: " + level.solution.message;
@@ -422,10 +422,10 @@ void solve_to_accuracy(NldeResult& result, Setup& s, const SolverOptions& option
                       "accuracy %.3g not reached within max_cells = %d: estimate %.3g (finest "
                       "mesh %d cells)",
                       eps, options.max_cells, estimate, levels.at(k).grid.cells());
-        result.status = SolveStatus::failure;
+        result.status = SolveStatus::kFailure;
         result.message = message;
       } else {
-        result.status = SolveStatus::success;
+        result.status = SolveStatus::kSuccess;
         result.message = "reached the last output time; estimated L1 error <= accuracy";
       }
       return;
@@ -447,7 +447,7 @@ NldeResult solve(const NldeProblem& problem, const SolverOptions& options) {
   result.q = 2.0 - problem.nu;
   result.gamma_exact = 2.0 / (3.0 - result.q);
   result.self_similar = uses_self_similar(problem);
-  result.exact_known = problem.initial == InitialKind::exact;
+  result.exact_known = problem.initial == InitialKind::kExact;
   result.accuracy = options.accuracy;
   result.order = problem.order;
   validate(options, result.mesh.cells);

@@ -69,7 +69,7 @@ struct NldeResult {
   double gamma_exact = 0.0;
   bool self_similar = false;  // the mode problem.mode resolved to
   int order = 2;              // spatial order of the returned profiles (4: extrapolated)
-  // True when the initial data are the exact solution's (InitialKind::exact): p_exact and the
+  // True when the initial data are the exact solution's (InitialKind::kExact): p_exact and the
   // errors are then the achieved errors. Otherwise p_exact is the source solution of equal
   // mass, a reference the solution approaches, and error_l1 a distance to it.
   bool exact_known = false;
@@ -84,7 +84,7 @@ struct NldeResult {
   double rtol = 0.0;            // the time tolerances used (atol: the largest entry)
   double atol = 0.0;
   SolverStats stats;  // summed over all meshes solved (last_order, last_step: the last mesh)
-  SolveStatus status = SolveStatus::not_run;
+  SolveStatus status = SolveStatus::kNotRun;
   std::string message = "solve() was not called";
   double wall_seconds = 0.0;
 };

@@ -9,7 +9,7 @@
 // whose stationary solution of mass M is the exact profile at D t = 1, i.e.
 // density(Barenblatt(nu, 1, M), xi, 1). Steady in s, it can be followed to t = 1e8 t0 on a
 // fixed grid. It is discretised in the gradient-flow form of nlde/mol_rhs.hpp
-// (FluxForm::gradient_flow: J = -P_up d/dxi (h'(P) + beta xi^2/2) with the mobility upwinded),
+// (FluxForm::kGradientFlow: J = -P_up d/dxi (h'(P) + beta xi^2/2) with the mobility upwinded),
 // which keeps P >= 0 (no undershoots: a central drift flux would create them at a
 // porous-medium front) and whose steady state is the exact profile at the cell centres.
 #pragma once
@@ -27,7 +27,7 @@ namespace anomdiff::nlde {
   e.nu = nu;
   e.D = 1.0;
   e.drift = 1.0 / (nu + 1.0);
-  e.flux = FluxForm::gradient_flow;
+  e.flux = FluxForm::kGradientFlow;
   return e;
 }
 

@@ -14,7 +14,7 @@ namespace anomdiff::stats {
 std::vector<long> parse_lags(std::string_view text) {
   const std::string shown(text);
   auto bad = [&](const char* why) {
-    return std::invalid_argument("FitSettings.lags '" + shown + "': " + why +
+    return std::invalid_argument("FitOptions.lags '" + shown + "': " + why +
                                  " (expected A:B or a list 1,2,4,8 of frames)");
   };
   std::vector<long> lags;
@@ -58,7 +58,7 @@ void assign_errors(AxisAnalysis& r,
                    const Eigen::MatrixXd& rows,
                    std::span<const double> d,
                    long displacement_lag,
-                   const FitSettings& s) {
+                   const FitOptions& s) {
   r.gamma_err = r.exponent.gamma_err;
   r.gamma_ci_low = r.exponent.ci_low;
   r.gamma_ci_high = r.exponent.ci_high;
@@ -105,7 +105,7 @@ void assign_errors(AxisAnalysis& r,
     mark_undetermined(
         r.link,
         "the time-averaged displacements overlap, and q's observed information "
-        "counts each window as independent: use the track bootstrap (FitSettings.bootstrap)");
+        "counts each window as independent: use the track bootstrap (FitOptions.bootstrap)");
   }
   if (r.q_fit.status != FitStatus::kConverged)
     mark_undetermined(r.link, "q fit " + r.q_fit.message);
@@ -120,17 +120,17 @@ void assign_errors(AxisAnalysis& r,
 
 namespace {
 
-void validate_settings(const FitSettings& s) {
+void validate_settings(const FitOptions& s) {
   if (!(s.level > 0.0 && s.level < 1.0))
     throw InvalidParameter("fit", "level", s.level, "must be in (0, 1)");
   if (s.bootstrap < 0)
-    throw InvalidParameter("fit", "FitSettings.bootstrap", s.bootstrap, "must be >= 0");
+    throw InvalidParameter("fit", "FitOptions.bootstrap", s.bootstrap, "must be >= 0");
   if (s.local_flow_cell < 0.0)
-    throw InvalidParameter("fit", "FitSettings.local_flow_cell", s.local_flow_cell, "must be >= 0");
+    throw InvalidParameter("fit", "FitOptions.local_flow_cell", s.local_flow_cell, "must be >= 0");
 }
 
 // The MSD of the settings' kind, from the aging reference frame --t-ref names.
-MsdOptions msd_options(const TrackSet& tracks, const FitSettings& s) {
+MsdOptions msd_options(const TrackSet& tracks, const FitOptions& s) {
   MsdOptions msd;
   msd.kind = s.kind;
   msd.threads = s.threads;
@@ -139,7 +139,7 @@ MsdOptions msd_options(const TrackSet& tracks, const FitSettings& s) {
     constexpr double kGridTolerance = 1e-6;  // as for the file's own times
     if (std::abs(k - std::round(k)) > kGridTolerance || k < 0.0 ||
         k > static_cast<double>(tracks.n_frames - 1)) {
-      throw InvalidParameter("fit", "FitSettings.t_ref", *s.t_ref,
+      throw InvalidParameter("fit", "FitOptions.t_ref", *s.t_ref,
                              "must be a frame time in [" + format_double(tracks.t0) + ", " +
                                  format_double(tracks.time_of_frame(tracks.n_frames - 1)) +
                                  "] (dt = " + format_double(tracks.frame_dt) + ")");
@@ -158,7 +158,7 @@ double sample_sd(const std::vector<double>& d) {
 }
 
 // The q fit of the normalised displacements, their histograms and the histogram fit.
-void fit_displacement_pdf(AxisAnalysis& r, const std::vector<double>& d, const FitSettings& s) {
+void fit_displacement_pdf(AxisAnalysis& r, const std::vector<double>& d, const FitOptions& s) {
   const std::vector<double> u = normalise_by_sd(d);
   r.displacement_sd = sample_sd(d);
   QFitOptions qo;
@@ -182,7 +182,7 @@ AxisAnalysis analyse_axis(Axis axis,
                           const MsdOptions& msd,
                           const ExponentOptions& eo,
                           const FitAnalysis& a,
-                          const FitSettings& s) {
+                          const FitOptions& s) {
   auto progress = [&s](const std::string& stage) {
     if (s.progress) s.progress(stage);
   };
@@ -202,7 +202,7 @@ AxisAnalysis analyse_axis(Axis axis,
   r.displacement_count = static_cast<long>(d.size());
   constexpr std::size_t kMinimumDisplacements = 10;  // the q fit's own minimum
   if (d.size() < kMinimumDisplacements) {
-    throw InvalidParameter("fit", "FitSettings.displacement_lag",
+    throw InvalidParameter("fit", "FitOptions.displacement_lag",
                            static_cast<double>(a.displacement_lag),
                            "gives only " + std::to_string(d.size()) + " displacements on axis " +
                                axis_name(axis) + " (need >= 10)");
@@ -228,7 +228,7 @@ AxisAnalysis analyse_axis(Axis axis,
 
 }  // namespace
 
-FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
+FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& s) {
   validate_settings(s);
   if (s.progress) {
     s.progress(std::to_string(tracks.tracks.size()) + " tracks, " +
@@ -279,7 +279,7 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& s) {
 namespace {
 
 template <class Input>
-FitAnalysis read_and_analyse(const FitSettings& settings, const Input& read_with) {
+FitAnalysis read_and_analyse(const FitOptions& settings, const Input& read_with) {
   ReadSummary summary;
   ReadOptions read = settings.read;
   if (read.threads == 0) read.threads = settings.threads;
@@ -291,7 +291,7 @@ FitAnalysis read_and_analyse(const FitSettings& settings, const Input& read_with
 
 }  // namespace
 
-FitAnalysis analyse_trajectories(const std::filesystem::path& file, const FitSettings& settings) {
+FitAnalysis analyse_trajectories(const std::filesystem::path& file, const FitOptions& settings) {
   return read_and_analyse(settings, [&](const ReadOptions& read, ReadSummary* summary) {
     return read_trajectories(file, read, summary);
   });
@@ -299,7 +299,7 @@ FitAnalysis analyse_trajectories(const std::filesystem::path& file, const FitSet
 
 FitAnalysis analyse_trajectories(std::istream& in,
                                  const std::string& source,
-                                 const FitSettings& settings) {
+                                 const FitOptions& settings) {
   return read_and_analyse(settings, [&](const ReadOptions& read, ReadSummary* summary) {
     return read_trajectories(in, source, read, summary);
   });

@@ -25,7 +25,7 @@
 
 namespace anomdiff::stats {
 
-struct FitSettings {
+struct FitOptions {
   ReadOptions read;
   bool remove_drift = true;      // subtract the global mean velocity per component
   double local_flow_cell = 0.0;  // > 0: subtract the coarse-grained local mean flow instead
@@ -67,7 +67,7 @@ struct AxisAnalysis {
   // regular and its standard error is unreliable (+-2 SE covers 72% at q = -3): flagged, and the
   // link gives no verdict.
   bool q_regular = true;
-  TrackBootstrap bootstrap;  // resamples == 0 when FitSettings::bootstrap == 0
+  TrackBootstrap bootstrap;  // resamples == 0 when FitOptions::bootstrap == 0
   // The errors the link uses: the track bootstrap's where it is valid, else the sandwich and
   // the observed information; error_method names them.
   double gamma_err = 0.0, gamma_ci_low = 0.0, gamma_ci_high = 0.0, q_err = 0.0;
@@ -93,13 +93,13 @@ struct FitAnalysis {
 };
 
 [[nodiscard]] FitAnalysis analyse_trajectories(const std::filesystem::path& file,
-                                               const FitSettings& settings);
+                                               const FitOptions& settings);
 // The same on a stream (`source` names it in messages): the Python module's tracks, written
 // as the CSV the command would read.
 [[nodiscard]] FitAnalysis analyse_trajectories(std::istream& in,
                                                const std::string& source,
-                                               const FitSettings& settings);
+                                               const FitOptions& settings);
 // The same on tracks already in memory (`source` names them in messages).
-[[nodiscard]] FitAnalysis analyse_tracks(TrackSet tracks, const FitSettings& settings);
+[[nodiscard]] FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& settings);
 
 }  // namespace anomdiff::stats

@@ -1,5 +1,8 @@
-# One GoogleTest executable per module (anomdiff_<module>_tests), its sources mirroring the
-# module's files one-to-one: dem/cell_list.hpp is tested by tests/dem/cell_list_test.cpp.
+# One GoogleTest executable per module (anomdiff_<module>_tests). A test file is named after the
+# source it tests where there is one (dem/neighbor_list.hpp: tests/dem/neighbor_list_test.cpp),
+# after the behaviour where that spans several sources (collision_test, whole_run_test); the
+# headers cite the tests of their claims, and architecture.cited_tests checks that each cited
+# file exists.
 #
 #   anomdiff_test_suite(MODULE SOURCES a_test.cpp ... [DEPENDS targets...] [LABELS ...])
 #
@@ -33,8 +36,11 @@ add_test(NAME architecture.no_flags_in_modules
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/module_flags.py
     core dem nlde stats validation
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture.cited_tests
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/cited_tests.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.function_lengths architecture.no_flags_in_modules
-  PROPERTIES LABELS unit)
+  architecture.cited_tests PROPERTIES LABELS unit)
 add_subdirectory(core)
 add_subdirectory(nlde)
 add_subdirectory(stats)

@@ -204,7 +204,7 @@ Report run_validation(const ValidationOptions& options) {
     std::filesystem::path campaign = options.campaign_dir;
     if (campaign.empty()) {
       campaign = options.out_dir / "campaign";
-      CampaignExecution execution;
+      CampaignOptions execution;
       execution.jobs = options.jobs;
       execution.quiet = options.quiet;
       execution.provenance = options.provenance;
@@ -234,7 +234,7 @@ Report run_validation(const ValidationOptions& options) {
   return report;
 }
 
-Report validate(const ValidationOptions& options) {
+Report run_and_write_report(const ValidationOptions& options) {
   Report report = run_validation(options);
   progress(options, "writing " + (options.out_dir / "report.md").string());
   write_report(report, options.out_dir);

@@ -63,7 +63,8 @@ void require_silo_runs(const std::map<double, std::vector<std::filesystem::path>
 // Everything, returned as a Report (figures already written under options.out_dir).
 [[nodiscard]] Report run_validation(const ValidationOptions& options);
 
-// run_validation, then write_report into options.out_dir.
-Report validate(const ValidationOptions& options);
+// run_validation, then write_report into options.out_dir: the whole `anomdiff validate`. (Named
+// so that `validate` means only what it means everywhere else: checking an options struct.)
+Report run_and_write_report(const ValidationOptions& options);
 
 }  // namespace anomdiff::validation

@@ -16,7 +16,7 @@ int main() {
   SolverOptions options;  // CVODE BDF + band solver; rtol 1e-8, atol 1e-14
   options.rtol = 1e-9;
   const NldeResult result = solve(problem, options);
-  if (result.status != SolveStatus::success) {
+  if (result.status != SolveStatus::kSuccess) {
     std::fprintf(stderr, "solve failed: %s\n", result.message.c_str());
     return 1;
   }

@@ -86,7 +86,7 @@ std::string fit_table(const std::string& columns,
   if (!(args.local_flow >= 0.0) || !std::isfinite(args.local_flow)) {
     throw std::invalid_argument("--local-flow: the value is not a finite number > 0");
   }
-  const stats::FitSettings settings = cli::fit_settings(args);
+  const stats::FitOptions settings = cli::fit_settings(args);
   std::string json;
   {
     py::gil_scoped_release release;

@@ -7,11 +7,11 @@ namespace anomdiff::cli {
 namespace {
 
 TEST(FieldFlags, NamesTheFlagOfEachFieldWhereverItStands) {
-  EXPECT_EQ(with_flag_names("fit: FitSettings.bootstrap = -1 is invalid: must be >= 0"),
+  EXPECT_EQ(with_flag_names("fit: FitOptions.bootstrap = -1 is invalid: must be >= 0"),
             "fit: --bootstrap = -1 is invalid: must be >= 0");
   EXPECT_EQ(with_flag_names("RunSiloOptions.resume d: not a directory"),
             "--resume d: not a directory");
-  EXPECT_EQ(with_flag_names("use the track bootstrap (FitSettings.bootstrap)"),
+  EXPECT_EQ(with_flag_names("use the track bootstrap (FitOptions.bootstrap)"),
             "use the track bootstrap (--bootstrap)");
   EXPECT_EQ(with_flag_names("RunSiloOptions.out_dir d: already holds a run (config.json); use "
                             "RunSiloOptions.resume d or another directory"),
@@ -22,8 +22,8 @@ TEST(FieldFlags, NamesTheFlagOfEachFieldWhereverItStands) {
 TEST(FieldFlags, LeavesOtherWordsAlone) {
   // A field inside a longer name, or followed by more of a name, is not the field.
   EXPECT_EQ(with_flag_names("MyFitSettings.bootstrap"), "MyFitSettings.bootstrap");
-  EXPECT_EQ(with_flag_names("FitSettings.bootstrap_count"), "FitSettings.bootstrap_count");
-  EXPECT_EQ(with_flag_names("FitSettings.lags.x"), "FitSettings.lags.x");
+  EXPECT_EQ(with_flag_names("FitOptions.bootstrap_count"), "FitOptions.bootstrap_count");
+  EXPECT_EQ(with_flag_names("FitOptions.lags.x"), "FitOptions.lags.x");
   EXPECT_EQ(with_flag_names("a file a.csv: bad value"), "a file a.csv: bad value");
   EXPECT_EQ(with_flag_names(""), "");
 }

@@ -18,7 +18,7 @@ namespace {
 // (estimate/achieved 0.72-1.1 over EPS = 1e-4 ... 1e-8, nu = 0.5 and 3); a factor 3 each way.
 constexpr double kEstimateFactor = 3.0;
 
-NldeResult run(double nu, double eps, InitialKind initial = InitialKind::exact) {
+NldeResult run(double nu, double eps, InitialKind initial = InitialKind::kExact) {
   NldeProblem p;
   p.nu = nu;
   p.times = {1000.0};
@@ -45,7 +45,7 @@ class Accuracy : public ::testing::TestWithParam<AccuracyCase> {};
 TEST_P(Accuracy, ReachesTheRequestedL1AndEstimatesIt) {
   const AccuracyCase c = GetParam();
   const NldeResult r = run(c.nu, c.eps);
-  ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+  ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
   const double achieved = r.outputs.back().error_l1;
   std::printf(
       "nu = %.1f accuracy %.1e: achieved %.3e, estimate %.3e, order %d on %d cells, meshes "
@@ -77,8 +77,8 @@ INSTANTIATE_TEST_SUITE_P(Regimes,
 // A Gaussian start is solved in physical mode (no stationary profile); the controller then
 // rests on its estimate alone (the exact solution of this start is not known).
 TEST(Accuracy, GaussianStartInPhysicalModeReportsItsEstimate) {
-  const NldeResult r = run(0.5, 1e-5, InitialKind::gaussian);
-  ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+  const NldeResult r = run(0.5, 1e-5, InitialKind::kGaussian);
+  ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
   EXPECT_FALSE(r.self_similar);
   EXPECT_FALSE(r.exact_known);
   EXPECT_LE(r.error_estimate, 1e-5);
@@ -94,11 +94,11 @@ TEST(Accuracy, PhysicalModeWithAMovingFront) {
     p.nu = nu;
     p.times = {10.0};
     p.half_line = true;
-    p.mode = SolveMode::physical;
+    p.mode = SolveMode::kPhysical;
     SolverOptions o;
     o.accuracy = 1e-4;
     const NldeResult r = solve(p, o);
-    ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+    ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
     const double achieved = r.outputs.back().error_l1;
     std::printf("physical nu = %.0f accuracy 1e-4: achieved %.3e, estimate %.3e on %d cells\n", nu,
                 achieved, r.error_estimate, r.mesh.cells);
@@ -119,7 +119,7 @@ TEST(Accuracy, MaxCellsBoundsTheSequenceAndSaysSo) {
   o.accuracy = 1e-9;  // order 1.5 would need ~1e6 cells
   o.max_cells = 256;
   const NldeResult r = solve(p, o);
-  EXPECT_EQ(r.status, SolveStatus::failure);
+  EXPECT_EQ(r.status, SolveStatus::kFailure);
   EXPECT_NE(r.message.find("not reached"), std::string::npos) << r.message;
   EXPECT_GT(r.error_estimate, 1e-9);
   EXPECT_FALSE(r.outputs.empty());

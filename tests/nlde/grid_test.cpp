@@ -13,7 +13,7 @@ namespace anomdiff::nlde {
 namespace {
 
 TEST(Grid, UniformMeshIsSymmetricAndCoversTheDomain) {
-  const Grid g = make_grid({MeshKind::uniform, 5, 2.0, 1.0, false});
+  const Grid g = make_grid({MeshKind::kUniform, 5, 2.0, 1.0, false});
   ASSERT_EQ(g.cells(), 5);
   EXPECT_EQ(g.faces().front(), -2.0);
   EXPECT_EQ(g.faces().back(), 2.0);
@@ -24,7 +24,7 @@ TEST(Grid, UniformMeshIsSymmetricAndCoversTheDomain) {
 }
 
 TEST(Grid, SinhMeshStretchesGeometricallyInTheTails) {
-  const Grid g = make_grid({MeshKind::sinh, 200, 1e6, 1.0, false});
+  const Grid g = make_grid({MeshKind::kSinh, 200, 1e6, 1.0, false});
   EXPECT_EQ(g.faces()[100], 0.0);
   const double ds = 2 * std::asinh(1e6) / 200;
   // Near 0: h ~ w ds; far out: neighbouring cells grow by exp(ds).
@@ -35,8 +35,8 @@ TEST(Grid, SinhMeshStretchesGeometricallyInTheTails) {
 }
 
 TEST(Grid, HalfLineMassAndMomentCountTheMirrorImage) {
-  const Grid full = make_grid({MeshKind::uniform, 4, 1.0, 1.0, false});
-  const Grid half = make_grid({MeshKind::uniform, 2, 1.0, 1.0, true});
+  const Grid full = make_grid({MeshKind::kUniform, 4, 1.0, 1.0, false});
+  const Grid half = make_grid({MeshKind::kUniform, 2, 1.0, 1.0, true});
   const std::vector<double> pf = {1.0, 2.0, 2.0, 1.0};
   const std::vector<double> ph = {2.0, 1.0};
   constexpr double kTolerance = 8 * testing::kEps;  // sums of four products
@@ -50,8 +50,8 @@ TEST(Grid, RejectsBadMeshes) {
   EXPECT_THROW(Grid({0.0, 1.0, 1.0}), InvalidParameter);
   EXPECT_THROW(Grid({0.0, NAN}), InvalidParameter);
   EXPECT_THROW(Grid({-1.0, 1.0}, true), InvalidParameter);
-  EXPECT_THROW((void)make_grid({MeshKind::uniform, 2, 1.0, 1.0, false}), InvalidParameter);
-  EXPECT_THROW((void)make_grid({MeshKind::sinh, 10, 1.0, -1.0, false}), InvalidParameter);
+  EXPECT_THROW((void)make_grid({MeshKind::kUniform, 2, 1.0, 1.0, false}), InvalidParameter);
+  EXPECT_THROW((void)make_grid({MeshKind::kSinh, 10, 1.0, -1.0, false}), InvalidParameter);
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ class MolJacobian : public ::testing::TestWithParam<JacobianCase> {};
 
 TEST_P(MolJacobian, MatchesCentralDifferencesOfTheRhs) {
   const JacobianCase c = GetParam();
-  const Grid g = make_grid({MeshKind::sinh, 24, 4.0, 0.7, c.half_line});
+  const Grid g = make_grid({MeshKind::kSinh, 24, 4.0, 0.7, c.half_line});
   MolEquation e;
   e.nu = c.nu;
   e.D = 0.8;
@@ -73,14 +73,14 @@ TEST_P(MolJacobian, MatchesCentralDifferencesOfTheRhs) {
 INSTANTIATE_TEST_SUITE_P(
     Regimes,
     MolJacobian,
-    ::testing::Values(JacobianCase{0.5, 0.0, BoundaryKind::zero_flux, false},
-                      JacobianCase{1.0, 0.0, BoundaryKind::dirichlet, false},
-                      JacobianCase{2.0, 0.0, BoundaryKind::dirichlet, true},
-                      JacobianCase{3.0, 1.0 / 4.0, BoundaryKind::zero_flux, false},
-                      JacobianCase{0.8, 1.0 / 1.8, BoundaryKind::dirichlet, false}));
+    ::testing::Values(JacobianCase{0.5, 0.0, BoundaryKind::kZeroFlux, false},
+                      JacobianCase{1.0, 0.0, BoundaryKind::kDirichlet, false},
+                      JacobianCase{2.0, 0.0, BoundaryKind::kDirichlet, true},
+                      JacobianCase{3.0, 1.0 / 4.0, BoundaryKind::kZeroFlux, false},
+                      JacobianCase{0.8, 1.0 / 1.8, BoundaryKind::kDirichlet, false}));
 
 TEST(MolRhs, ZeroFluxRhsConservesMassToRounding) {
-  const Grid g = make_grid({MeshKind::sinh, 301, 50.0, 0.5, false});
+  const Grid g = make_grid({MeshKind::kSinh, 301, 50.0, 0.5, false});
   for (double nu : {0.5, 1.0, 3.0}) {
     MolEquation e;
     e.nu = nu;
@@ -98,7 +98,7 @@ TEST(MolRhs, ZeroFluxRhsConservesMassToRounding) {
 }
 
 TEST(MolRhs, NegativeValuesNeverProduceNaN) {
-  const Grid g = make_grid({MeshKind::uniform, 10, 1.0, 1.0, false});
+  const Grid g = make_grid({MeshKind::kUniform, 10, 1.0, 1.0, false});
   for (double nu : {0.5, 2.0, 3.0}) {
     MolEquation e;
     e.nu = nu;
@@ -124,7 +124,7 @@ TEST(MolRhs, RejectsBadEquations) {
   e.D = -1.0;
   EXPECT_THROW(validate(e), InvalidParameter);
   e.D = 1.0;
-  e.right = {BoundaryKind::dirichlet, -0.1};
+  e.right = {BoundaryKind::kDirichlet, -0.1};
   EXPECT_THROW(validate(e), InvalidParameter);
 }
 

@@ -40,7 +40,7 @@ TEST_P(Conservation, MassToRoundingAndNonnegativeOutputs) {
   SolverOptions options;
   options.rtol = 1e-7;
   const NldeResult r = solve(problem, options);
-  ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+  ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
   ASSERT_EQ(r.outputs.size(), 4u);
   for (const NldeOutput& out : r.outputs) {
     EXPECT_LT(std::abs(out.mass / r.mass_initial - 1.0), kMassTolerance) << "t = " << out.t;
@@ -54,12 +54,12 @@ TEST_P(Conservation, MassToRoundingAndNonnegativeOutputs) {
 
 INSTANTIATE_TEST_SUITE_P(Regimes,
                          Conservation,
-                         ::testing::Values(ConservationCase{0.5, false, MeshKind::sinh},
-                                           ConservationCase{0.5, true, MeshKind::sinh},
-                                           ConservationCase{1.0, false, MeshKind::uniform},
-                                           ConservationCase{2.0, false, MeshKind::uniform},
-                                           ConservationCase{3.0, true, MeshKind::sinh},
-                                           ConservationCase{3.0, false, MeshKind::uniform}));
+                         ::testing::Values(ConservationCase{0.5, false, MeshKind::kSinh},
+                                           ConservationCase{0.5, true, MeshKind::kSinh},
+                                           ConservationCase{1.0, false, MeshKind::kUniform},
+                                           ConservationCase{2.0, false, MeshKind::kUniform},
+                                           ConservationCase{3.0, true, MeshKind::kSinh},
+                                           ConservationCase{3.0, false, MeshKind::kUniform}));
 
 TEST(MolSolver, ConstraintOptionKeepsEveryValueNonnegative) {
   NldeProblem problem;
@@ -69,7 +69,7 @@ TEST(MolSolver, ConstraintOptionKeepsEveryValueNonnegative) {
   SolverOptions options;
   options.nonnegative = true;
   const NldeResult r = solve(problem, options);
-  ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+  ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
   for (const NldeOutput& out : r.outputs) EXPECT_GE(out.min_p, 0.0);
 }
 
@@ -78,11 +78,11 @@ TEST(MolSolver, StepLimitGivesAFailureNamingTheFlagTimeAndStep) {
   problem.nu = 2.0;
   problem.times = {100.0};
   problem.cells = 50;
-  problem.mode = SolveMode::physical;  // the moving front needs far more than 5 steps
+  problem.mode = SolveMode::kPhysical;  // the moving front needs far more than 5 steps
   SolverOptions options;
   options.max_steps = 5;
   const NldeResult r = solve(problem, options);
-  EXPECT_EQ(r.status, SolveStatus::failure);
+  EXPECT_EQ(r.status, SolveStatus::kFailure);
   EXPECT_NE(r.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("at t = "), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("step size h = "), std::string::npos) << r.message;
@@ -91,7 +91,7 @@ TEST(MolSolver, StepLimitGivesAFailureNamingTheFlagTimeAndStep) {
 }
 
 TEST(MolSolver, ExceptionInTheRhsIsRethrownNotPropagatedThroughC) {
-  const Grid g = make_grid({MeshKind::uniform, 10, 1.0, 1.0, false});
+  const Grid g = make_grid({MeshKind::kUniform, 10, 1.0, 1.0, false});
   MolEquation e;
   e.source = [](double, double t) -> double {
     if (t > 0.5) throw std::runtime_error("source failed at t > 0.5");
@@ -116,8 +116,8 @@ TEST(MolSolver, DirichletHeatEquationDecaysAsTheFirstSineMode) {
   const Grid g(faces);
   MolEquation e;
   e.D = kD;
-  e.left = {BoundaryKind::dirichlet, 0.0};
-  e.right = {BoundaryKind::dirichlet, 0.0};
+  e.left = {BoundaryKind::kDirichlet, 0.0};
+  e.right = {BoundaryKind::kDirichlet, 0.0};
   std::vector<double> p0(kCells);
   auto cell_average = [&](int i, double amplitude) {
     return amplitude * (std::cos(M_PI * faces[i]) - std::cos(M_PI * faces[i + 1])) /
@@ -128,7 +128,7 @@ TEST(MolSolver, DirichletHeatEquationDecaysAsTheFirstSineMode) {
   options.rtol = 1e-10;
   const std::vector<double> t_out = {1.0};
   const MolSolution s = integrate(e, g, p0, 0.0, t_out, options);
-  ASSERT_EQ(s.status, SolveStatus::success) << s.message;
+  ASSERT_EQ(s.status, SolveStatus::kSuccess) << s.message;
   double l1 = 0.0;
   for (int i = 0; i < kCells; ++i) {
     l1 += g.widths()[i] * std::abs(s.profiles[0][i] - cell_average(i, std::exp(-M_PI * M_PI * kD)));
@@ -174,7 +174,7 @@ TEST(NldeProblem, RejectsBadInput) {
   p.t0 = INFINITY;
   EXPECT_THROW(validate(p), InvalidParameter);
   p = {};
-  p.initial = InitialKind::profile;
+  p.initial = InitialKind::kProfile;
   p.profile_x = {0.0, 1.0, 1.0};
   p.profile_p = {1.0, 1.0, 1.0};
   EXPECT_THROW(validate(p), InvalidParameter);
@@ -189,14 +189,14 @@ TEST(NldeProblem, DefaultDomainFollowsTheExactSolution) {
   NldeProblem p;
   p.nu = 2.0;
   p.times = {8.0};
-  p.mode = SolveMode::physical;  // the domain in x
+  p.mode = SolveMode::kPhysical;  // the domain in x
   const MeshSpec porous = resolve_mesh(p);
-  EXPECT_EQ(porous.kind, MeshKind::uniform);
+  EXPECT_EQ(porous.kind, MeshKind::kUniform);
   // Front at t = 8: sigma(8)/sqrt(1 - q) with sigma = s_q 8^(1/3); margin 1.1.
   NldeProblem fast = p;
   fast.nu = 0.5;
   const MeshSpec tails = resolve_mesh(fast);
-  EXPECT_EQ(tails.kind, MeshKind::sinh);
+  EXPECT_EQ(tails.kind, MeshKind::kSinh);
   EXPECT_GT(tails.half_width, 1e3 * porous.half_width);  // algebraic tails reach far
 }
 

@@ -31,11 +31,11 @@ TEST_P(ExactConvergence, SecondOrderInL1AgainstExactCellAverages) {
     p.times = {10.0};
     p.cells = n;
     p.half_line = true;
-    p.mode = SolveMode::physical;  // the second-order scheme in x (self-similar: its own test)
+    p.mode = SolveMode::kPhysical;  // the second-order scheme in x (self-similar: its own test)
     SolverOptions o;
     o.rtol = 1e-11;  // time error ~1e-11 relative, far below the finest L1 error (~1e-5)
     const NldeResult r = solve(p, o);
-    ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+    ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
     errors.push_back(r.outputs.back().error_l1);
   }
   const double order = observed_order(kMeshes, errors);
@@ -73,10 +73,10 @@ TEST_P(ManufacturedConvergence, SecondOrderWithASource) {
 
 INSTANTIATE_TEST_SUITE_P(Regimes,
                          ManufacturedConvergence,
-                         ::testing::Values(ManufacturedCase{0.5, MeshKind::uniform},
-                                           ManufacturedCase{1.0, MeshKind::sinh},
-                                           ManufacturedCase{2.0, MeshKind::uniform},
-                                           ManufacturedCase{3.0, MeshKind::sinh}));
+                         ::testing::Values(ManufacturedCase{0.5, MeshKind::kUniform},
+                                           ManufacturedCase{1.0, MeshKind::kSinh},
+                                           ManufacturedCase{2.0, MeshKind::kUniform},
+                                           ManufacturedCase{3.0, MeshKind::kSinh}));
 
 }  // namespace
 }  // namespace anomdiff::nlde

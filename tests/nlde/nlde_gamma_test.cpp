@@ -24,9 +24,9 @@ NldeResult run(double q, double moment_bias) {
   p.times = {kT};
   p.cells = kCells;
   p.half_line = true;
-  p.mesh = MeshKind::sinh;  // resolves sigma(t0) and sigma(T) = 100^beta sigma(t0) alike
+  p.mesh = MeshKind::kSinh;  // resolves sigma(t0) and sigma(T) = 100^beta sigma(t0) alike
   p.moment_bias = moment_bias;
-  p.mode = SolveMode::physical;  // gamma from <x^2>(t) of a moving profile, not by construction
+  p.mode = SolveMode::kPhysical;  // gamma from <x^2>(t) of a moving profile, not by construction
   SolverOptions o;
   o.rtol = 1e-10;  // time error ~1e-10, negligible against the ~1e-5 spatial error in <x^2>
   return solve(p, o);
@@ -38,7 +38,7 @@ TEST_P(GammaExponent, MeasuredFromTheSecondMomentMatchesTwoOverThreeMinusQ) {
   constexpr double kGammaTolerance = 1e-3;  // the bound; measured <= 5e-4 (report)
   const double q = GetParam();
   const NldeResult r = run(q, 1e-6);
-  ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+  ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
   std::printf("q = %4.1f  gamma measured = %.7f  exact = %.7f  diff = %+.2e  (L = %.3g)\n", q,
               r.gamma_measured, r.gamma_exact, r.gamma_measured - r.gamma_exact, r.mesh.half_width);
   EXPECT_NEAR(r.gamma_measured, 2.0 / (3.0 - q), kGammaTolerance);
@@ -54,7 +54,7 @@ TEST(GammaExponent, TruncationBiasOfFastDiffusionIsPredictedAndRemoved) {
   const double q = 1.6;
   const NldeResult tail_only = run(q, 0.0);
   const NldeResult controlled = run(q, 1e-6);
-  ASSERT_EQ(tail_only.status, SolveStatus::success) << tail_only.message;
+  ASSERT_EQ(tail_only.status, SolveStatus::kSuccess) << tail_only.message;
   const Barenblatt b(2.0 - q);
   const double L = tail_only.mesh.half_width;
   const double bias0 = 1 - truncated_second_moment(b, L, kT0) / second_moment(b, kT0);

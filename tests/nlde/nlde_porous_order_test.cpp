@@ -25,11 +25,11 @@ TEST_P(PorousOrder, MeasuredOrderLiesBetweenTheFrontBoundAndTwo) {
     p.times = {10.0};
     p.cells = n;
     p.half_line = true;
-    p.mode = SolveMode::physical;  // the moving front (self-similar, aligned: docs/nlde.md)
+    p.mode = SolveMode::kPhysical;  // the moving front (self-similar, aligned: docs/nlde.md)
     SolverOptions o;
     o.rtol = 1e-10;
     const NldeResult r = solve(p, o);
-    ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+    ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
     errors.push_back(r.outputs.back().error_l1);
     std::printf("nu = %.0f N = %5d L1 = %.4e Linf = %.4e steps = %ld\n", nu, n, errors.back(),
                 r.outputs.back().error_linf, r.stats.steps);

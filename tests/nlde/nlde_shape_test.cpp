@@ -41,12 +41,12 @@ TEST(Shape, UnitVarianceProfileAtQThreeHalvesIsSeedEquation14) {
     p.times = {10.0};
     p.cells = cells;
     p.half_line = true;
-    p.mode = SolveMode::physical;
+    p.mode = SolveMode::kPhysical;
     p.moment_bias = 1e-6;  // the unit-variance scaling needs <x^2>: the domain for it
     SolverOptions o;
     o.rtol = 1e-10;
     const NldeResult r = solve(p, o);
-    ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+    ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
     distances.push_back(unit_variance_l1(r.outputs.back(), seed_eq14_cdf));
   }
   const double gaussian = [] {
@@ -76,14 +76,14 @@ TEST_P(LateTimeShape, GaussianStartApproachesTheQGaussianOfQTwoMinusNu) {
   p.nu = nu;
   p.t0 = 1.0;
   p.times = {10.0, 100.0, 1e3, 1e4};
-  p.initial = InitialKind::gaussian;  // variance = the exact solution's at t0
+  p.initial = InitialKind::kGaussian;  // variance = the exact solution's at t0
   p.cells = 400;
   p.half_line = true;
-  p.mesh = MeshKind::sinh;
+  p.mesh = MeshKind::kSinh;
   SolverOptions o;
   o.rtol = 1e-9;
   const NldeResult r = solve(p, o);
-  ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+  ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
   const QGaussian target = unit_variance_qgaussian(q);
   std::vector<double> to_q, to_gauss;
   for (const NldeOutput& out : r.outputs) {
@@ -98,10 +98,10 @@ TEST_P(LateTimeShape, GaussianStartApproachesTheQGaussianOfQTwoMinusNu) {
   // the discretisation error of this metric. The Gaussian start reaches it within a decade or
   // two and then stays there (the distances above stop falling at ~5e-4 / ~5e-5).
   NldeProblem exact_start = p;
-  exact_start.initial = InitialKind::exact;
-  exact_start.mode = SolveMode::physical;  // the same mesh and variables as the Gaussian start
+  exact_start.initial = InitialKind::kExact;
+  exact_start.mode = SolveMode::kPhysical;  // the same mesh and variables as the Gaussian start
   const NldeResult reference = solve(exact_start, o);
-  ASSERT_EQ(reference.status, SolveStatus::success) << reference.message;
+  ASSERT_EQ(reference.status, SolveStatus::kSuccess) << reference.message;
   const double floor =
       unit_variance_l1(reference.outputs.back(), [&](double x) { return cdf(target, x); });
   std::printf(

@@ -41,7 +41,7 @@ TEST(Richardson, RestrictsByWidthAndRemovesAnHSquaredError) {
 }
 
 TEST(Richardson, MeshesOfNAndTwoNAreNested) {
-  for (MeshKind kind : {MeshKind::uniform, MeshKind::sinh}) {
+  for (MeshKind kind : {MeshKind::kUniform, MeshKind::kSinh}) {
     for (bool half_line : {true, false}) {
       const MeshSpec coarse{kind, 37, 50.0, 0.3, half_line};
       MeshSpec fine = coarse;
@@ -69,7 +69,7 @@ std::vector<double> exact_errors(double nu, const std::vector<int>& meshes, int 
     SolverOptions o;
     o.rtol = 1e-11;
     const NldeResult r = solve(p, o);
-    EXPECT_EQ(r.status, SolveStatus::success) << r.message;
+    EXPECT_EQ(r.status, SolveStatus::kSuccess) << r.message;
     EXPECT_TRUE(r.self_similar);
     errors.push_back(r.outputs.back().error_l1);
   }
@@ -117,9 +117,9 @@ TEST_P(FourthOrderManufactured, ObservedOrderIsFour) {
 
 INSTANTIATE_TEST_SUITE_P(Regimes,
                          FourthOrderManufactured,
-                         ::testing::Values(ManufacturedCase{0.5, MeshKind::uniform},
-                                           ManufacturedCase{1.0, MeshKind::sinh},
-                                           ManufacturedCase{2.0, MeshKind::uniform}));
+                         ::testing::Values(ManufacturedCase{0.5, MeshKind::kUniform},
+                                           ManufacturedCase{1.0, MeshKind::kSinh},
+                                           ManufacturedCase{2.0, MeshKind::kUniform}));
 
 TEST(FourthOrder, RejectsAPorousMediumFront) {
   NldeProblem p;

@@ -35,7 +35,7 @@ NldeResult run(
   p.times = {1e2 * kT0, 1e4 * kT0, 1e8 * kT0};
   p.cells = cells;
   p.half_line = true;
-  p.mode = SolveMode::self_similar;
+  p.mode = SolveMode::kSelfSimilar;
   p.initial = initial;
   p.half_width = half_width;
   SolverOptions o;
@@ -51,8 +51,8 @@ TEST_P(SelfSimilar, FollowsTheExactSolutionToOneHundredMillionT0) {
   const double nu = GetParam();
   std::vector<double> final_errors;
   for (int cells : {200, 400}) {
-    const NldeResult r = run(nu, cells, InitialKind::exact);
-    ASSERT_EQ(r.status, SolveStatus::success) << r.message;
+    const NldeResult r = run(nu, cells, InitialKind::kExact);
+    ASSERT_EQ(r.status, SolveStatus::kSuccess) << r.message;
     ASSERT_EQ(r.outputs.size(), 3u);
     for (const NldeOutput& out : r.outputs) {
       EXPECT_GE(out.min_p_raw, -kUndershoot) << "undershoot at t = " << out.t;
@@ -90,13 +90,13 @@ TEST_P(SelfSimilar, GaussianStartRelaxesToTheExactProfile) {
   probe.times = {1e8 * kT0};
   probe.cells = 200;
   probe.half_line = true;
-  probe.mode = SolveMode::self_similar;
-  probe.initial = InitialKind::gaussian;
+  probe.mode = SolveMode::kSelfSimilar;
+  probe.initial = InitialKind::kGaussian;
   const double L = resolve_mesh(probe).half_width;
-  const NldeResult gauss = run(nu, 200, InitialKind::gaussian, L);
-  const NldeResult exact = run(nu, 200, InitialKind::exact, L);
-  ASSERT_EQ(gauss.status, SolveStatus::success) << gauss.message;
-  ASSERT_EQ(exact.status, SolveStatus::success) << exact.message;
+  const NldeResult gauss = run(nu, 200, InitialKind::kGaussian, L);
+  const NldeResult exact = run(nu, 200, InitialKind::kExact, L);
+  ASSERT_EQ(gauss.status, SolveStatus::kSuccess) << gauss.message;
+  ASSERT_EQ(exact.status, SolveStatus::kSuccess) << exact.message;
   std::printf(
       "self-similar nu = %.1f Gaussian start: L1 distance to exact at 1e2, 1e4, 1e8: "
       "%.3e %.3e %.3e (exact start: %.3e)\n",
@@ -115,8 +115,8 @@ TEST_P(SelfSimilar, GaussianStartRelaxesToTheExactProfile) {
   }
   // CVODE's inequality constraints shrink the BDF undershoots to far below atol (its test
   // tolerates tiny violations: measured -1e-62 and smaller), at a cost in mass conservation.
-  const NldeResult constrained = run(nu, 200, InitialKind::gaussian, L, true);
-  ASSERT_EQ(constrained.status, SolveStatus::success) << constrained.message;
+  const NldeResult constrained = run(nu, 200, InitialKind::kGaussian, L, true);
+  ASSERT_EQ(constrained.status, SolveStatus::kSuccess) << constrained.message;
   for (const NldeOutput& out : constrained.outputs) EXPECT_GE(out.min_p_raw, -1e-6 * kAtol);
 }
 
@@ -136,14 +136,14 @@ TEST(SelfSimilar, FrontAlignedFacesMakeThePorousMediumSteadyStateExact) {
       p.times = {1e3};
       p.cells = cells;
       p.half_line = half_line;
-      p.mode = SolveMode::self_similar;
+      p.mode = SolveMode::kSelfSimilar;
       SolverOptions o;
       o.rtol = 1e-9;  // as above: the steady state to rounding (rtol 1e-6 leaves ~5e-13)
       const NldeResult aligned = solve(p, o);
       p.align_front = false;
       const NldeResult plain = solve(p, o);
-      ASSERT_EQ(aligned.status, SolveStatus::success) << aligned.message;
-      ASSERT_EQ(plain.status, SolveStatus::success) << plain.message;
+      ASSERT_EQ(aligned.status, SolveStatus::kSuccess) << aligned.message;
+      ASSERT_EQ(plain.status, SolveStatus::kSuccess) << plain.message;
       const double xi_f = front(Barenblatt(2.0), 1.0);
       std::printf(
           "nu = 2, %d cells%s: L1 aligned %.3e (L = %.6g, front at %.6g), plain %.3e "

@@ -62,8 +62,8 @@ TEST(QGammaLink, SubtractsTheCovarianceOfGammaAndQ) {
   EXPECT_THROW((void)test_q_gamma_link(1.4, 0.03, 1.5, 0.04, 0.95, 1.5), std::invalid_argument);
 }
 
-FitSettings aging_settings() {
-  FitSettings s;
+FitOptions aging_settings() {
+  FitOptions s;
   s.kind = MsdKind::kAging;
   s.remove_drift = false;
   s.lags = {1, 2, 4, 8, 16, 32, 64};
@@ -95,7 +95,7 @@ TEST(QGammaLink, HasItsNominalSizeOnBrownianMotion) {
   constexpr int kSeeds = 60;
   int rejections = 0;
   for (int seed = 0; seed < kSeeds; ++seed) {
-    FitSettings s = aging_settings();
+    FitOptions s = aging_settings();
     s.bootstrap = 100;
     const FitAnalysis a = analyse_tracks(
         brownian_tracks(300, 65, 1.0, 1.0, 7000 + static_cast<std::uint64_t>(seed)), s);
@@ -121,7 +121,7 @@ TEST(QGammaLink, FalseRejectionRateOnNldeProcessDataIsAtMostItsLevel) {
   for (double q : {1.2, 1.5}) {
     int rejections = 0, undetermined = 0;
     for (int seed = 0; seed < kSeeds; ++seed) {
-      FitSettings s = aging_settings();
+      FitOptions s = aging_settings();
       s.lags = {1, 2, 3, 4, 6, 8, 11, 16, 23, 32};
       s.displacement_lag = 8;
       s.bootstrap = 100;
@@ -164,7 +164,7 @@ TEST(FitAnalysis, FlagsANonRegularQAtOrBelowZero) {
       t.y[k] = t.y[0] + (core::uniform_open01(rng) - 0.5) * static_cast<double>(k);
     }
   }
-  FitSettings f = aging_settings();
+  FitOptions f = aging_settings();
   f.lags = {1, 2, 4, 8};
   f.displacement_lag = 4;
   f.bootstrap = 50;
@@ -185,7 +185,7 @@ TEST(FitAnalysis, ReportsTheMsdTheExponentWasFittedTo) {
     s.tracks[i].x.resize(17);
     s.tracks[i].y.resize(17);
   }
-  FitSettings f = aging_settings();
+  FitOptions f = aging_settings();
   f.lags = {1, 2, 4, 8, 16, 32};
   f.bootstrap = 20;
   const FitAnalysis a = analyse_tracks(s, f);
@@ -212,7 +212,7 @@ TEST(FitAnalysis, ParsesLagSpecifications) {
 }
 
 TEST(FitAnalysis, RefusesATRefOffTheFrameGrid) {
-  FitSettings s = aging_settings();
+  FitOptions s = aging_settings();
   s.t_ref = 2.5;
   EXPECT_THROW((void)analyse_tracks(brownian_tracks(50, 65, 1.0, 1.0, 5), s),
                std::invalid_argument);

@@ -25,7 +25,7 @@ TEST(RunCampaign, RefusesADirectoryMadeWithOtherSettingsBeforeRunningAnything) {
   std::filesystem::create_directories(runs[2].dir);
   std::ofstream(runs[2].dir / "config.json") << dem::to_json(other).dump(2);
   try {
-    run_campaign(s, dir, CampaignExecution{});
+    run_campaign(s, dir, CampaignOptions{});
     FAIL() << "ran into a directory made with another discharge time";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
@@ -38,7 +38,7 @@ TEST(RunCampaign, RefusesADirectoryMadeWithOtherSettingsBeforeRunningAnything) {
 
 TEST(RunCampaign, RefusesBadExecutionSettings) {
   const auto dir = std::filesystem::temp_directory_path() / "anomdiff_campaign_bad_exec";
-  CampaignExecution e;
+  CampaignOptions e;
   e.jobs = 0;
   EXPECT_THROW(run_campaign(quick_campaign_spec(), dir, e), std::invalid_argument);
   e.jobs = 1;
@@ -60,7 +60,7 @@ TEST(RunCampaign, JobsRunInAnyProgramAndReportAWorkersFailureWithItsKind) {
   for (const char* pile : {"seed0001.pile", "seed0002.pile"}) {
     std::ofstream(dir / "piles" / pile) << "not a pile";
   }
-  CampaignExecution e;
+  CampaignOptions e;
   e.jobs = 2;
   try {
     run_campaign(s, dir, e);
@@ -68,8 +68,7 @@ TEST(RunCampaign, JobsRunInAnyProgramAndReportAWorkersFailureWithItsKind) {
   } catch (const std::invalid_argument& error) {
     const std::string what = error.what();
     EXPECT_NE(what.find("campaign: worker 0/2 failed: "), std::string::npos) << what;
-    EXPECT_NE(what.find("seed0001.pile: missing, truncated, corrupted"), std::string::npos)
-        << what;
+    EXPECT_NE(what.find("seed0001.pile: missing, truncated, corrupted"), std::string::npos) << what;
   }
   std::filesystem::remove_all(dir);
 }

@@ -45,7 +45,7 @@ MpiWorld initialise() {
         "campaign: launched by mpirun with " + std::to_string(launched) +
         " processes, but this anomdiff was built without MPI (OpenMPI not found at configure "
         "time, or -DANOMDIFF_MPI=OFF): every process would run the whole campaign; run it "
-        "without mpirun and use CampaignExecution.jobs K");
+        "without mpirun and use CampaignOptions.jobs K");
   }
 #endif
   return w;

@@ -127,7 +127,7 @@ std::filesystem::path pile_path(const CampaignSpec& spec,
 void ensure_pile(const CampaignSpec& spec,
                  const CampaignRun& run,
                  const std::filesystem::path& pile,
-                 const CampaignExecution& exec,
+                 const CampaignOptions& exec,
                  bool show_progress) {
   if (std::filesystem::exists(pile)) return;
   dem::SiloConfig config = run_config(spec, run);
@@ -150,7 +150,7 @@ void ensure_pile(const CampaignSpec& spec,
 bool run_one(const CampaignSpec& spec,
              const CampaignRun& run,
              const std::filesystem::path& pile,
-             const CampaignExecution& exec,
+             const CampaignOptions& exec,
              bool show_run_progress) {
   try {
     const RunState state = inspect_run(spec, run);
@@ -183,7 +183,7 @@ struct ShareOutcome {
 ShareOutcome run_share(const CampaignSpec& spec,
                        const std::filesystem::path& dir,
                        const std::vector<CampaignRun>& runs,
-                       const CampaignExecution& exec,
+                       const CampaignOptions& exec,
                        int k,
                        int n,
                        const Progress& progress,
@@ -226,7 +226,7 @@ void write_timing(const CampaignSpec& spec,
                   const std::filesystem::path& dir,
                   const std::string& mode,
                   int processes,
-                  const CampaignExecution& exec,
+                  const CampaignOptions& exec,
                   long computed,
                   double wall) {
   nlohmann::json t;
@@ -273,13 +273,13 @@ void write_timing(const CampaignSpec& spec,
   core::write_file_atomically(dir / "campaign_timing.json", t.dump(2) + "\n");
 }
 
-void check_execution(const CampaignExecution& exec) {
+void check_execution(const CampaignOptions& exec) {
   if (exec.jobs < 1) {
-    throw std::invalid_argument("CampaignExecution.jobs = " + std::to_string(exec.jobs) +
+    throw std::invalid_argument("CampaignOptions.jobs = " + std::to_string(exec.jobs) +
                                 ": must be >= 1");
   }
   if (exec.threads_per_run < 1) {
-    throw std::invalid_argument("CampaignExecution.threads_per_run = " +
+    throw std::invalid_argument("CampaignOptions.threads_per_run = " +
                                 std::to_string(exec.threads_per_run) + ": must be >= 1");
   }
 }
@@ -301,7 +301,7 @@ std::string unfinished_of(const std::vector<CampaignRun>& runs, int k, int n) {
 std::string run_share_outcome(const CampaignSpec& spec,
                               const std::filesystem::path& dir,
                               const std::vector<CampaignRun>& runs,
-                              const CampaignExecution& exec,
+                              const CampaignOptions& exec,
                               int k,
                               int n) {
   try {
@@ -330,7 +330,7 @@ std::string run_share_outcome(const CampaignSpec& spec,
                                    const CampaignSpec& spec,
                                    const std::filesystem::path& dir,
                                    const std::vector<CampaignRun>& runs,
-                                   const CampaignExecution& exec,
+                                   const CampaignOptions& exec,
                                    int k,
                                    int n) {
   std::string outcome = run_share_outcome(spec, dir, runs, exec, k, n);
@@ -373,7 +373,7 @@ struct Worker {
 void run_jobs(const CampaignSpec& spec,
               const std::vector<CampaignRun>& runs,
               const std::filesystem::path& dir,
-              const CampaignExecution& exec,
+              const CampaignOptions& exec,
               const Progress& progress) {
   const int n = exec.jobs;
   const core::StopSignals signals;
@@ -466,7 +466,7 @@ void inspect_all(const CampaignSpec& spec, const std::vector<CampaignRun>& runs)
 
 void run_campaign(const CampaignSpec& spec,
                   const std::filesystem::path& dir,
-                  const CampaignExecution& execution) {
+                  const CampaignOptions& execution) {
   const auto t0 = Clock::now();
   validate(spec);
   check_execution(execution);

@@ -14,7 +14,7 @@
 
 namespace anomdiff::validation {
 
-struct CampaignExecution {
+struct CampaignOptions {
   int jobs = 1;             // local worker processes when not under mpirun
   int threads_per_run = 1;  // OpenMP threads of each run (dem::OutputParams::threads)
   bool quiet = true;        // no progress on stderr
@@ -40,6 +40,6 @@ struct CampaignInterrupted : std::runtime_error {
 // CampaignInterrupted.
 void run_campaign(const CampaignSpec& spec,
                   const std::filesystem::path& dir,
-                  const CampaignExecution& execution);
+                  const CampaignOptions& execution);
 
 }  // namespace anomdiff::validation

@@ -48,15 +48,15 @@ GammaTable nlde_gamma_table(bool full) {
     // Even data on the half line; the sinh mesh resolves sigma(t0) and sigma(t_last) alike
     // (a uniform mesh sized for t_last under-resolves t0 and biases gamma by ~3e-3).
     problem.half_line = true;
-    problem.mesh = nlde::MeshKind::sinh;
-    problem.mode = nlde::SolveMode::physical;  // gamma from a moving profile
+    problem.mesh = nlde::MeshKind::kSinh;
+    problem.mode = nlde::SolveMode::kPhysical;  // gamma from a moving profile
     problem.moment_bias = 1e-6;  // the domain for <x^2> (nlde::NldeProblem::moment_bias)
     nlde::SolverOptions options;
     options.rtol = 1e-10;  // time error far below the ~1e-5 spatial error of <x^2>
     const nlde::NldeResult r = nlde::solve(problem, options);
     GammaRow row;
     row.q = q;
-    row.solved = r.status == nlde::SolveStatus::success;
+    row.solved = r.status == nlde::SolveStatus::kSuccess;
     row.message = r.message;
     row.gamma_measured = r.gamma_measured;
     row.gamma_exact = r.gamma_exact;
@@ -135,11 +135,11 @@ Claim claim_tends_to_gaussian(bool full) {
     problem.nu = 2.0 - q;
     problem.t0 = 1.0;
     problem.times = {t_last};
-    problem.initial = nlde::InitialKind::gaussian;
+    problem.initial = nlde::InitialKind::kGaussian;
     problem.gaussian_variance = 0.1;
     problem.cells = full ? 1600 : 600;
     const nlde::NldeResult r = nlde::solve(problem);
-    if (r.status != nlde::SolveStatus::success) {
+    if (r.status != nlde::SolveStatus::kSuccess) {
       all_ran = false;
       result += " q = " + format("%g", q, 0, 0) + ": solver failed (" + r.message + ");";
       continue;

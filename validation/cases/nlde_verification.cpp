@@ -28,7 +28,7 @@ nlde::NldeResult solve_half_line(double nu, int cells) {
   p.times = {10.0};
   p.cells = cells;
   p.half_line = true;
-  p.mode = nlde::SolveMode::physical;  // the x-space scheme, as in nlde_convergence_test.cpp
+  p.mode = nlde::SolveMode::kPhysical;  // the x-space scheme, as in nlde_convergence_test.cpp
   nlde::SolverOptions o;
   o.rtol = 1e-11;  // time error far below the finest L1 error (~1e-5)
   return nlde::solve(p, o);
@@ -64,7 +64,7 @@ std::vector<Check> nlde_verification() {
     bool ok = true;
     for (int n : meshes) {
       const nlde::NldeResult r = solve_half_line(nu, n);
-      ok = ok && r.status == nlde::SolveStatus::success;
+      ok = ok && r.status == nlde::SolveStatus::kSuccess;
       errors.push_back(r.outputs.empty() ? std::numeric_limits<double>::quiet_NaN()
                                          : r.outputs.back().error_l1);
     }
@@ -76,10 +76,10 @@ std::vector<Check> nlde_verification() {
   }
   // The manufactured solution (tests/nlde/nlde_convergence_test.cpp): order 2 with a source,
   // porous-medium exponents included, without the exact solution's front.
-  const std::pair<double, nlde::MeshKind> manufactured[] = {{0.5, nlde::MeshKind::uniform},
-                                                            {1.0, nlde::MeshKind::sinh},
-                                                            {2.0, nlde::MeshKind::uniform},
-                                                            {3.0, nlde::MeshKind::sinh}};
+  const std::pair<double, nlde::MeshKind> manufactured[] = {{0.5, nlde::MeshKind::kUniform},
+                                                            {1.0, nlde::MeshKind::kSinh},
+                                                            {2.0, nlde::MeshKind::kUniform},
+                                                            {3.0, nlde::MeshKind::kSinh}};
   for (const auto& [nu, mesh] : manufactured) {
     const std::vector<int> cells = {25, 50, 100, 200};
     double order = std::numeric_limits<double>::quiet_NaN();
@@ -96,7 +96,7 @@ std::vector<Check> nlde_verification() {
   }
   for (double nu : {0.5, 1.0, 2.0}) {
     const nlde::NldeResult r = solve_half_line(nu, 400);
-    const bool ok = r.status == nlde::SolveStatus::success && !r.outputs.empty();
+    const bool ok = r.status == nlde::SolveStatus::kSuccess && !r.outputs.empty();
     const double drift = ok ? std::abs(r.outputs.back().mass - r.mass_initial) / r.mass_initial
                             : std::numeric_limits<double>::quiet_NaN();
     checks.push_back(relative_error_check(section, nu_label("mass conservation, zero flux", nu),
