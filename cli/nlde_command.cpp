@@ -275,14 +275,14 @@ void add_nlde_command(CLI::App& app) {
       "nlde",
       "Solve dp/dt = D d2(p^nu)/dx2 (method of lines, CVODE) and compare with the exact "
       "q-Gaussian source solution");
-  cmd->add_option("--nu", a->nu, "exponent nu > 0 (q = 2 - nu)")->capture_default_str();
-  cmd->add_option("--D", a->D, "diffusivity D > 0")->capture_default_str();
-  cmd->add_option("--t0", a->t0, "initial time (since the point source) > 0")
+  cmd->add_option("--nu", a->problem.nu, "exponent nu > 0 (q = 2 - nu)")->capture_default_str();
+  cmd->add_option("--D", a->problem.D, "diffusivity D > 0")->capture_default_str();
+  cmd->add_option("--t0", a->problem.t0, "initial time (since the point source) > 0")
       ->capture_default_str();
   cmd->add_option("--t", a->t, "final time > t0")->capture_default_str();
-  cmd->add_option("--mass", a->mass, "mass of the exact solution / Gaussian start")
+  cmd->add_option("--mass", a->problem.mass, "mass of the exact solution / Gaussian start")
       ->capture_default_str();
-  cmd->add_option("--cells", a->cells, "finite-volume cells (>= 3)")->capture_default_str();
+  cmd->add_option("--cells", a->problem.cells, "finite-volume cells (>= 3)")->capture_default_str();
   cmd->add_option("--mesh", a->mesh, "uniform|sinh (default: sinh for nu < 1, else uniform)");
   cmd->add_option("--mode", a->mode,
                   "auto|physical|self-similar (auto: self-similar for exact initial data)")
@@ -292,12 +292,12 @@ void add_nlde_command(CLI::App& app) {
                   "target L1 error at t: the solver picks meshes, order, domain and tolerances "
                   "and reports its error estimate (rtol, atol and cells are then ignored); "
                   "default 1e-6 unless --cells, --rtol, --atol or --order is given");
-  cmd->add_option("--order", a->order,
+  cmd->add_option("--order", a->problem.order,
                   "spatial order 2, or 4 (Richardson on cells and 2 cells; nu <= 1)")
       ->capture_default_str();
   cmd->add_flag("--gamma", a->gamma,
                 "choose the domain for <x^2> too (gamma to 1e-3 for 1/3 < nu < 1; wider)");
-  cmd->add_flag("--half-line", a->half_line, "solve on x >= 0 with symmetry at 0");
+  cmd->add_flag("--half-line", a->problem.half_line, "solve on x >= 0 with symmetry at 0");
   cmd->add_option("--initial", a->initial, "exact|gaussian")->capture_default_str();
   cmd->add_option("--rtol", a->rtol, "CVODE relative tolerance")->capture_default_str();
   cmd->add_option("--atol", a->atol, "CVODE absolute tolerance")->capture_default_str();

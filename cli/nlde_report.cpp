@@ -105,11 +105,7 @@ void read_profile(const std::string& path, std::vector<double>& xs, std::vector<
 }
 
 nlde::NldeProblem make_problem(const NldeArgs& a) {
-  nlde::NldeProblem p;
-  p.nu = a.nu;
-  p.D = a.D;
-  p.t0 = a.t0;
-  p.mass = a.mass;
+  nlde::NldeProblem p = a.problem;
   require_finite(kWhere, "--t", a.t);
   if (!a.times.empty()) {
     p.times = parse_times(a.times);
@@ -123,7 +119,6 @@ nlde::NldeProblem make_problem(const NldeArgs& a) {
   } else {
     p.times = {a.t};
   }
-  p.cells = a.cells;
   if (a.mesh == "uniform") {
     p.mesh = nlde::MeshKind::kUniform;
   } else if (a.mesh == "sinh") {
@@ -134,11 +129,9 @@ nlde::NldeProblem make_problem(const NldeArgs& a) {
   } else if (a.mode == "physical") {
     p.mode = nlde::SolveMode::kPhysical;
   }
-  p.order = a.order;
   // The gamma accuracy (1e-3) needs the x^2-weighted tail inside the domain: the
   // moment-bias rule with 1e-6 (docs/nlde.md "Truncated domain").
   if (a.gamma) p.moment_bias = 1e-6;
-  p.half_line = a.half_line;
   if (a.initial == "gaussian") p.initial = nlde::InitialKind::kGaussian;
   if (!a.profile_path.empty()) {
     p.initial = nlde::InitialKind::kProfile;

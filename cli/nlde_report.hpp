@@ -11,21 +11,17 @@
 namespace anomdiff::cli {
 
 struct NldeArgs {
-  double nu = 2.0;
-  double D = 1.0;
-  double t0 = 1.0;
+  // --nu, --D, --t0, --mass, --cells, --order and --half-line, bound to the problem's own fields
+  // (their defaults are the problem's); the rest is read from the flags below.
+  nlde::NldeProblem problem;
   double t = 10.0;
-  double mass = 1.0;
-  int cells = 400;
   std::string mesh;           // "", "uniform", "sinh"
   bool self_similar = false;  // --self-similar: the same as --mode self-similar
   std::string mode = "auto";  // auto, physical, self-similar
   // --accuracy: target L1 error at t. Unset, it is kDefaultAccuracy unless --cells, --rtol,
   // --atol or --order fix the discretisation (then 0: off, that mesh and those tolerances).
   double accuracy = -1.0;
-  int order = 2;
   bool gamma = false;  // --gamma: the domain also bounds the <x^2> truncation (moment_bias)
-  bool half_line = false;
   std::string initial = "exact";
   double rtol = 1e-8;
   double atol = 1e-14;

@@ -13,27 +13,22 @@ namespace anomdiff::cli {
 
 namespace {
 
+// The flags of plain type are bound to the options fields themselves; the paths are read as
+// strings (CLI11 would print a path's default quoted) and the negated flag is turned around.
 struct ValidateArgs {
+  validation::ValidationOptions options;
   bool quick = false;
-  bool full = false;
   std::string out_dir = "validation-report";
-  unsigned long long seed = validation::ValidationOptions{}.seed;
   std::string campaign_dir;
-  int jobs = validation::ValidationOptions{}.jobs;
   bool no_verification = false;
-  bool quiet = false;
   std::string sensitivity;
 };
 
 void run_validate(const ValidateArgs& args) {
-  validation::ValidationOptions options;
-  options.full = args.full;
-  options.seed = args.seed;
+  validation::ValidationOptions options = args.options;
   options.out_dir = args.out_dir;
   options.campaign_dir = args.campaign_dir;
-  options.jobs = args.jobs;
   options.verification = !args.no_verification;
-  options.quiet = args.quiet;
   options.sensitivity = args.sensitivity;
   options.commit = kGitCommit;
   options.provenance = provenance(kClaimsUnits);
@@ -58,18 +53,18 @@ void add_validate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "validate", "Run the verification suite and the seed paper's claims; write a report");
   auto* quick = cmd->add_flag("--quick", args->quick, "reduced-scale run (the default)");
-  cmd->add_flag("--full", args->full, "full-scale run")->excludes(quick);
+  cmd->add_flag("--full", args->options.full, "full-scale run")->excludes(quick);
   cmd->add_option("--out", args->out_dir, "report directory (report.md, claims.json, ...)")
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "seed of every stochastic case")->capture_default_str();
+  cmd->add_option("--seed", args->options.seed, "seed of every stochastic case")->capture_default_str();
   cmd->add_option("--campaign", args->campaign_dir,
                   "analyse the silo runs in this directory (a campaign, or `anomdiff silo` "
                   "output directories) instead of running the campaign");
-  cmd->add_option("--jobs", args->jobs, "local processes for the campaign's runs")
+  cmd->add_option("--jobs", args->options.jobs, "local processes for the campaign's runs")
       ->capture_default_str();
   cmd->add_flag("--no-verification", args->no_verification,
                 "only the paper's claims (e.g. re-analysing a campaign with --campaign)");
-  cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
+  cmd->add_flag("--quiet", args->options.quiet, "no progress lines on stderr");
   cmd->add_option("--sensitivity", args->sensitivity,
                   "sensitivity.json of `anomdiff sensitivity`: claims that flip between readings "
                   "become 'depends on the reading'");

@@ -13,13 +13,11 @@ double on_top_of(double ys, double reach, double dx) {
 }
 }  // namespace
 
-std::optional<Landing> landing_height(double x,
-                                      double r,
-                                      std::size_t self,
-                                      const Particles& p,
-                                      const std::vector<int>& contacts,
-                                      const WallGrains& w,
-                                      bool in_flight_too) {
+std::optional<Landing> landing_height(
+    double x, double r, std::size_t self, const Surroundings& around, bool in_flight_too) {
+  const Particles& p = around.grains;
+  const std::vector<int>& contacts = around.contacts;
+  const WallGrains& w = around.walls;
   std::optional<Landing> best;
   auto consider = [&](double xs, double ys, double rs, long support) {
     const double reach = r + rs, dx = x - xs;
@@ -58,19 +56,18 @@ bool overlaps_any(
 std::optional<Placement> place_on_surface(std::size_t self,
                                           double width,
                                           double gap,
-                                          const Particles& p,
-                                          const std::vector<int>& contacts,
-                                          const WallGrains& w,
+                                          const Surroundings& around,
                                           Random& rng,
                                           int max_tries) {
+  const Particles& p = around.grains;
   const double r = p.radius[self], half_w = 0.5 * width;
   for (int attempt = 0; attempt < max_tries; ++attempt) {
     const double x = -half_w + r + rng.uniform() * (2.0 * (half_w - r));
     const bool in_flight_too = attempt >= kPileOnlyDraws;
-    const std::optional<Landing> land = landing_height(x, r, self, p, contacts, w, in_flight_too);
+    const std::optional<Landing> land = landing_height(x, r, self, around, in_flight_too);
     if (!land) continue;  // only over the orifice, with no grain above it: draw again
     const double y = land->y + gap;
-    if (overlaps_any(x, y, r, self, p, w)) continue;
+    if (overlaps_any(x, y, r, self, p, around.walls)) continue;
     if (land->support < 0) return Placement{x, y, 0.0, 0.0};  // a floor grain: at rest
     const auto j = static_cast<std::size_t>(land->support);
     return Placement{x, y, p.vx[j], p.vy[j]};

@@ -36,6 +36,14 @@ struct Placement {
 
 // contacts[j]: 1 for a grain of the pile, 2 for a reinserted grain in flight, 0 otherwise.
 inline constexpr int kPileGrain = 1, kGrainInFlight = 2;
+
+// What a reinserted grain may land on or overlap: the mobile grains, what each of them is
+// (`contacts`, as above) and the wall grains.
+struct Surroundings {
+  const Particles& grains;
+  const std::vector<int>& contacts;
+  const WallGrains& walls;
+};
 inline constexpr int kPileOnlyDraws = 100;
 inline constexpr int kMaxDraws = 1000;
 
@@ -47,13 +55,8 @@ struct Landing {
   double y = 0.0;
   long support = 0;
 };
-[[nodiscard]] std::optional<Landing> landing_height(double x,
-                                                    double r,
-                                                    std::size_t self,
-                                                    const Particles& p,
-                                                    const std::vector<int>& contacts,
-                                                    const WallGrains& w,
-                                                    bool in_flight_too = false);
+[[nodiscard]] std::optional<Landing> landing_height(
+    double x, double r, std::size_t self, const Surroundings& around, bool in_flight_too = false);
 
 // True when a disk of radius r at (x, y) overlaps a mobile grain other than `self` or a wall.
 [[nodiscard]] bool overlaps_any(
@@ -63,9 +66,7 @@ struct Landing {
 [[nodiscard]] std::optional<Placement> place_on_surface(std::size_t self,
                                                         double width,
                                                         double gap,
-                                                        const Particles& p,
-                                                        const std::vector<int>& contacts,
-                                                        const WallGrains& w,
+                                                        const Surroundings& around,
                                                         Random& rng,
                                                         int max_tries = kMaxDraws);
 

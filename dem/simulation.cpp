@@ -125,7 +125,7 @@ void SiloSimulation::handle_exits() {
     }
     contacts[i] = 0;  // the leaving grain supports nothing
     const std::optional<Placement> at = place_on_surface(
-        i, config_.silo.width, config_.protocol.reinsert_gap, p, contacts, system_.walls, rng_);
+        i, config_.silo.width, config_.protocol.reinsert_gap, {p, contacts, system_.walls}, rng_);
     if (!at) {
       throw std::runtime_error("reinsertion at t = " + std::to_string(t_now) +
                                " tau: no free place on the free surface after " +

@@ -120,32 +120,68 @@ void validate(const MolEquation& e) {
 
 namespace {
 
+// dp_i/dt = -(F_{i+1/2} - F_{i-1/2}) / h_i + source(c_i, t) on every cell. The interior face
+// fluxes come from a per-cell value w_i = cell(i), computed once per cell: F_{i+1/2} =
+// interior(i, w_i, w_{i+1}); the outer faces carry `left` and right(w_{n-1}). Each interior
+// flux is computed once and used by both its cells, so the telescoping sum of h_i dp_i/dt is
+// exactly the boundary fluxes, which is what conserves the mass to rounding.
+template <class Cell, class Interior, class Right>
+void flux_divergence(const MolEquation& e,
+                     const Grid& grid,
+                     double t,
+                     double left,
+                     Cell cell,
+                     Interior interior,
+                     Right right,
+                     std::span<double> dpdt) {
+  const int n = grid.cells();
+  const auto c = grid.centres();
+  const auto h = grid.widths();
+  double w_prev = cell(0);
+  double flux_left = left;
+  for (int i = 0; i < n; ++i) {
+    double flux_right = 0.0;
+    double w_next = 0.0;
+    if (i + 1 < n) {
+      w_next = cell(i + 1);
+      flux_right = interior(i, w_prev, w_next);
+    } else {
+      flux_right = right(w_prev);
+    }
+    dpdt[i] = -(flux_right - flux_left) / h[i];
+    if (e.source) dpdt[i] += e.source(c[i], t);
+    flux_left = flux_right;
+    w_prev = w_next;
+  }
+}
+
+constexpr auto kNoFlux = [](double) { return 0.0; };
+
+// The face between cells i and i+1 with flux derivatives dF/dp_i, dF/dp_{i+1}: cell i gets
+// -dF/h_i, cell i+1 gets +dF/h_{i+1}.
+void add_face(
+    Tridiagonal& jac, std::span<const double> h, int i, double dF_dleft, double dF_dright) {
+  jac.diagonal[i] -= dF_dleft / h[i];
+  jac.upper[i] -= dF_dright / h[i];
+  jac.lower[i + 1] += dF_dleft / h[i + 1];
+  jac.diagonal[i + 1] += dF_dright / h[i + 1];
+}
+
 // nu > 1: F = -p_up (mu_r - mu_l)/d, p_up = p_l if mu_r <= mu_l else p_r (upwind mobility).
 void upwind_gradient_flow_rhs(const MolEquation& e,
                               const Grid& grid,
                               double t,
                               std::span<const double> p,
                               std::span<double> dpdt) {
-  const int n = grid.cells();
   const auto c = grid.centres();
-  const auto h = grid.widths();
   const PorousChemical chem{e.nu, e.D};
-  double mu_prev = chem.h1(p[0]) + 0.5 * e.drift * c[0] * c[0];
-  double flux_left = 0.0;
-  for (int i = 0; i < n; ++i) {
-    double flux_right = 0.0;
-    double mu_next = 0.0;
-    if (i + 1 < n) {
-      mu_next = chem.h1(p[i + 1]) + 0.5 * e.drift * c[i + 1] * c[i + 1];
-      const double dmu = mu_next - mu_prev;
-      const double mobility = std::max(dmu <= 0.0 ? p[i] : p[i + 1], 0.0);
-      flux_right = -mobility * dmu / (c[i + 1] - c[i]);
-    }
-    dpdt[i] = -(flux_right - flux_left) / h[i];
-    if (e.source) dpdt[i] += e.source(c[i], t);
-    flux_left = flux_right;
-    mu_prev = mu_next;
-  }
+  auto mu = [&](int i) { return chem.h1(p[i]) + 0.5 * e.drift * c[i] * c[i]; };
+  auto flux = [&](int i, double mu_l, double mu_r) {
+    const double dmu = mu_r - mu_l;
+    const double mobility = std::max(dmu <= 0.0 ? p[i] : p[i + 1], 0.0);
+    return -mobility * dmu / (c[i + 1] - c[i]);
+  };
+  flux_divergence(e, grid, t, 0.0, mu, flux, kNoFlux, dpdt);
 }
 
 void upwind_gradient_flow_jacobian(const MolEquation& e,
@@ -166,12 +202,8 @@ void upwind_gradient_flow_jacobian(const MolEquation& e,
     const double slope = up > 0.0 ? 1.0 : 0.0;
     // F = -m dmu/d: dF/dp_l = -(dm/dp_l dmu - m h''(p_l))/d, dF/dp_r = -(dm/dp_r dmu + m
     // h''(p_r))/d
-    const double dF_dleft = -((up_left ? slope : 0.0) * dmu - mobility * chem.h2(p[i])) / d;
-    const double dF_dright = -((up_left ? 0.0 : slope) * dmu + mobility * chem.h2(p[i + 1])) / d;
-    jac.diagonal[i] -= dF_dleft / h[i];
-    jac.upper[i] -= dF_dright / h[i];
-    jac.lower[i + 1] += dF_dleft / h[i + 1];
-    jac.diagonal[i + 1] += dF_dright / h[i + 1];
+    add_face(jac, h, i, -((up_left ? slope : 0.0) * dmu - mobility * chem.h2(p[i])) / d,
+             -((up_left ? 0.0 : slope) * dmu + mobility * chem.h2(p[i + 1])) / d);
   }
 }
 
@@ -181,27 +213,16 @@ void gradient_flow_rhs(const MolEquation& e,
                        double t,
                        std::span<const double> p,
                        std::span<double> dpdt) {
-  const int n = grid.cells();
   const auto c = grid.centres();
-  const auto h = grid.widths();
   const Power pw{e.nu};
   const MeanMobility mob{e.nu};
-  double u_prev = pw.u(p[0]);
-  double flux_left = 0.0;
-  for (int i = 0; i < n; ++i) {
-    double flux_right = 0.0;
-    double u_next = 0.0;
-    if (i + 1 < n) {
-      u_next = pw.u(p[i + 1]);
-      const double d = c[i + 1] - c[i];
-      const double k = e.drift * (c[i + 1] + c[i]) * 0.5;  // drift (c_r^2 - c_l^2)/(2 d)
-      flux_right = -e.D * (u_next - u_prev) / d - mob.m(p[i], p[i + 1]) * k;
-    }
-    dpdt[i] = -(flux_right - flux_left) / h[i];
-    if (e.source) dpdt[i] += e.source(c[i], t);
-    flux_left = flux_right;
-    u_prev = u_next;
-  }
+  auto u = [&](int i) { return pw.u(p[i]); };
+  auto flux = [&](int i, double u_l, double u_r) {
+    const double d = c[i + 1] - c[i];
+    const double k = e.drift * (c[i + 1] + c[i]) * 0.5;  // drift (c_r^2 - c_l^2)/(2 d)
+    return -e.D * (u_r - u_l) / d - mob.m(p[i], p[i + 1]) * k;
+  };
+  flux_divergence(e, grid, t, 0.0, u, flux, kNoFlux, dpdt);
 }
 
 void gradient_flow_jacobian(const MolEquation& e,
@@ -219,12 +240,7 @@ void gradient_flow_jacobian(const MolEquation& e,
     double dm_dl = 0.0;
     double dm_dr = 0.0;
     mob.gradient(p[i], p[i + 1], dm_dl, dm_dr);
-    const double dF_dleft = e.D * pw.du(p[i]) / d - dm_dl * k;
-    const double dF_dright = -e.D * pw.du(p[i + 1]) / d - dm_dr * k;
-    jac.diagonal[i] -= dF_dleft / h[i];
-    jac.upper[i] -= dF_dright / h[i];
-    jac.lower[i + 1] += dF_dleft / h[i + 1];
-    jac.diagonal[i + 1] += dF_dright / h[i + 1];
+    add_face(jac, h, i, e.D * pw.du(p[i]) / d - dm_dl * k, -e.D * pw.du(p[i + 1]) / d - dm_dr * k);
   }
 }
 
@@ -243,12 +259,8 @@ void mol_rhs(const MolEquation& e,
   assert(static_cast<int>(p.size()) == n && static_cast<int>(dpdt.size()) == n);
   const auto f = grid.faces();
   const auto c = grid.centres();
-  const auto h = grid.widths();
   const Power pw{e.nu};
 
-  // Flux through the left face of cell i, F_{i-1/2}, carried from one cell to the next so that
-  // each interior flux is computed once: the telescoping sum of h_i dp_i/dt is then exactly
-  // the boundary fluxes (zero), which is what makes the mass conserved to rounding.
   auto dirichlet_flux = [&](const Boundary& b, double u_inside, double p_inside, double distance,
                             double velocity, bool is_left) {
     const double u_b = pw.u(b.value);
@@ -258,27 +270,20 @@ void mol_rhs(const MolEquation& e,
     const bool inflow = is_left ? velocity > 0.0 : velocity < 0.0;
     return diffusive + velocity * (inflow ? b.value : p_inside);
   };
-
-  double u_prev = pw.u(p[0]);
-  double flux_left = 0.0;
+  double left = 0.0;
   if (!grid.half_line() && e.left.kind == BoundaryKind::kDirichlet) {
-    flux_left = dirichlet_flux(e.left, u_prev, p[0], c[0] - f[0], -e.drift * f[0], true);
+    left = dirichlet_flux(e.left, pw.u(p[0]), p[0], c[0] - f[0], -e.drift * f[0], true);
   }
-  for (int i = 0; i < n; ++i) {
-    double flux_right = 0.0;
-    double u_next = 0.0;
-    if (i + 1 < n) {
-      u_next = pw.u(p[i + 1]);
-      const double v = -e.drift * f[i + 1];
-      flux_right = -e.D * (u_next - u_prev) / (c[i + 1] - c[i]) + v * (v > 0.0 ? p[i] : p[i + 1]);
-    } else if (e.right.kind == BoundaryKind::kDirichlet) {
-      flux_right = dirichlet_flux(e.right, u_prev, p[i], f[n] - c[i], -e.drift * f[n], false);
-    }
-    dpdt[i] = -(flux_right - flux_left) / h[i];
-    if (e.source) dpdt[i] += e.source(c[i], t);
-    flux_left = flux_right;
-    u_prev = u_next;
-  }
+  auto u = [&](int i) { return pw.u(p[i]); };
+  auto flux = [&](int i, double u_l, double u_r) {
+    const double v = -e.drift * f[i + 1];
+    return -e.D * (u_r - u_l) / (c[i + 1] - c[i]) + v * (v > 0.0 ? p[i] : p[i + 1]);
+  };
+  auto right = [&](double u_last) {
+    if (e.right.kind != BoundaryKind::kDirichlet) return 0.0;
+    return dirichlet_flux(e.right, u_last, p[n - 1], f[n] - c[n - 1], -e.drift * f[n], false);
+  };
+  flux_divergence(e, grid, t, left, u, flux, right, dpdt);
 }
 
 void mol_jacobian(const MolEquation& e,
@@ -301,16 +306,11 @@ void mol_jacobian(const MolEquation& e,
     return;
   }
   // Interior face between cells i and i+1: F = -D (u_{i+1} - u_i)/d + v p_up.
-  // dF/dp_i and dF/dp_{i+1}; cell i gets -dF/h_i, cell i+1 gets +dF/h_{i+1}.
   for (int i = 0; i + 1 < n; ++i) {
     const double d = c[i + 1] - c[i];
     const double v = -e.drift * f[i + 1];
-    const double dF_dleft = e.D * pw.du(p[i]) / d + (v > 0.0 ? v : 0.0);
-    const double dF_dright = -e.D * pw.du(p[i + 1]) / d + (v > 0.0 ? 0.0 : v);
-    jac.diagonal[i] -= dF_dleft / h[i];
-    jac.upper[i] -= dF_dright / h[i];
-    jac.lower[i + 1] += dF_dleft / h[i + 1];
-    jac.diagonal[i + 1] += dF_dright / h[i + 1];
+    add_face(jac, h, i, e.D * pw.du(p[i]) / d + (v > 0.0 ? v : 0.0),
+             -e.D * pw.du(p[i + 1]) / d + (v > 0.0 ? 0.0 : v));
   }
   if (!grid.half_line() && e.left.kind == BoundaryKind::kDirichlet) {
     const double v = -e.drift * f[0];

@@ -79,7 +79,9 @@ class H5mdReader {
   H5mdReader(const std::filesystem::path& path, const ReadOptions& options)
       : source_(path.string()), options_(options) {}
 
+  // `summary` is cleared first: it describes this read only.
   TrackSet read(ReadSummary& summary) {
+    summary = ReadSummary{};
     const QuietHdf5 quiet;
     Handle file(H5Fopen(source_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file.valid()) layout_error("not a readable HDF5 file");
@@ -241,10 +243,8 @@ TrackSet read_h5md(const std::filesystem::path& path,
                    const ReadOptions& options,
                    ReadSummary* summary) {
   validate(options);
-  ReadSummary local;
-  ReadSummary& s = summary != nullptr ? *summary : local;
-  s = ReadSummary{};
-  return H5mdReader(path, options).read(s);
+  ReadSummary unused;
+  return H5mdReader(path, options).read(summary != nullptr ? *summary : unused);
 }
 
 }  // namespace anomdiff::stats

@@ -39,19 +39,28 @@ BinomialBand binomial_acceptance_band(int trials, double nominal, double alpha) 
   return band;
 }
 
-ExponentCoverage exponent_interval_coverage(const std::function<TrackSet(std::uint64_t)>& make,
-                                            MsdKind kind,
+namespace {
+
+// Calls trial(seed, tracks, msd_options) for each data set of the study, in seed order.
+template <class Trial>
+void for_each_trial(const TrackStudy& study, Trial trial) {
+  MsdOptions m;
+  m.kind = study.kind;
+  m.threads = 1;  // the trials are small; threads would only add overhead
+  for (int k = 0; k < study.trials; ++k) {
+    const std::uint64_t seed = study.first_seed + static_cast<std::uint64_t>(k);
+    trial(seed, study.make(seed), m);
+  }
+}
+
+}  // namespace
+
+ExponentCoverage exponent_interval_coverage(const TrackStudy& study,
                                             double truth,
-                                            std::span<const long> lags,
-                                            int trials,
-                                            std::uint64_t first_seed) {
+                                            std::span<const long> lags) {
   ExponentCoverage c;
-  c.sandwich.trials = c.naive.trials = trials;
-  for (int k = 0; k < trials; ++k) {
-    const TrackSet s = make(first_seed + static_cast<std::uint64_t>(k));
-    MsdOptions m;
-    m.kind = kind;
-    m.threads = 1;  // the trials are small; threads would only add overhead
+  c.sandwich.trials = c.naive.trials = study.trials;
+  for_each_trial(study, [&](std::uint64_t, const TrackSet& s, const MsdOptions& m) {
     ExponentOptions o;
     o.lags.assign(lags.begin(), lags.end());
     const ExponentFit f = fit_exponent(s, Axis::kX, m, o);
@@ -59,25 +68,18 @@ ExponentCoverage exponent_interval_coverage(const std::function<TrackSet(std::ui
     if (f.ci_low <= truth && truth <= f.ci_high) ++c.sandwich.inside;
     const double t = (f.ci_high - f.gamma) / f.gamma_err;  // the interval's own t quantile
     if (std::abs(f.gamma - truth) <= t * f.naive_gamma_err) ++c.naive.inside;
-  }
+  });
   return c;
 }
 
-BootstrapExponentCoverage bootstrap_exponent_coverage(
-    const std::function<TrackSet(std::uint64_t)>& make,
-    MsdKind kind,
-    double truth,
-    std::span<const long> lags,
-    int trials,
-    std::uint64_t first_seed,
-    int resamples) {
+BootstrapExponentCoverage bootstrap_exponent_coverage(const TrackStudy& study,
+                                                      double truth,
+                                                      std::span<const long> lags,
+                                                      int resamples) {
   BootstrapExponentCoverage c;
-  c.bootstrap.trials = c.sandwich.trials = trials;
-  for (int k = 0; k < trials; ++k) {
-    const TrackSet s = make(first_seed + static_cast<std::uint64_t>(k));
-    MsdOptions m;
-    m.kind = kind;
-    m.threads = 1;
+  c.bootstrap.trials = c.sandwich.trials = study.trials;
+  const int trials = study.trials;
+  for_each_trial(study, [&](std::uint64_t seed, const TrackSet& s, const MsdOptions& m) {
     ExponentOptions o;
     o.lags.assign(lags.begin(), lags.end());
     Eigen::MatrixXd rows;
@@ -97,32 +99,23 @@ BootstrapExponentCoverage bootstrap_exponent_coverage(
     in.fit_q = false;
     TrackBootstrapOptions bo;
     bo.gamma_resamples = resamples;
-    bo.seed = first_seed + static_cast<std::uint64_t>(k);
+    bo.seed = seed;
     bo.threads = 1;
     const TrackBootstrap b = bootstrap_tracks(in, bo);
     if (b.gamma_valid && b.gamma_low <= truth && truth <= b.gamma_high) ++c.bootstrap.inside;
-  }
+  });
   return c;
 }
 
-TrackQCoverage track_q_coverage(const std::function<TrackSet(std::uint64_t)>& make,
-                                MsdKind kind,
-                                long lag,
-                                double q,
-                                int trials,
-                                std::uint64_t first_seed,
-                                int resamples,
-                                double k_sigma) {
+TrackQCoverage track_q_coverage(
+    const TrackStudy& study, long lag, double q, int resamples, double k_sigma) {
+  const int trials = study.trials;
   TrackQCoverage c;
   c.bootstrap.trials = c.observed.trials = trials;
   c.bootstrap.nominal = c.observed.nominal =
       2.0 * boost::math::cdf(boost::math::normal(), k_sigma) - 1.0;
   std::vector<double> estimates;
-  for (int k = 0; k < trials; ++k) {
-    const TrackSet s = make(first_seed + static_cast<std::uint64_t>(k));
-    MsdOptions m;
-    m.kind = kind;
-    m.threads = 1;
+  for_each_trial(study, [&](std::uint64_t seed, const TrackSet& s, const MsdOptions& m) {
     const std::vector<double> d = displacements(s, Axis::kX, m, lag);
     QFitOptions qo;
     qo.goodness_of_fit = false;
@@ -143,13 +136,13 @@ TrackQCoverage track_q_coverage(const std::function<TrackSet(std::uint64_t)>& ma
     TrackBootstrapOptions bo;
     bo.q_resamples = resamples;
     bo.gamma_resamples = 0;
-    bo.seed = first_seed + static_cast<std::uint64_t>(k);
+    bo.seed = seed;
     bo.threads = 1;
     const TrackBootstrap b = bootstrap_tracks(in, bo);
     if (b.q_valid && std::abs(f.q - q) <= k_sigma * b.q_err) ++c.bootstrap.inside;
     c.mean_observed_err += f.q_err / trials;
     c.mean_bootstrap_err += b.q_err / trials;
-  }
+  });
   double mean = 0.0;
   for (double v : estimates) mean += v / trials;
   for (double v : estimates) c.q_sd += (v - mean) * (v - mean);

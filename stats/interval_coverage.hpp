@@ -33,52 +33,47 @@ struct CoverageCount {
   }
 };
 
-// The 95% interval of the MSD exponent (stats/anomalous_exponent.hpp) over `trials` data sets
-// make(first_seed + k), fitted on the x component at `lags`. `sandwich` is the interval the
+// A replicate study on synthetic tracks: `trials` data sets make(first_seed + k), each analysed
+// with the MSD of `kind` on the x component (one thread per set: the sets are small).
+struct TrackStudy {
+  std::function<TrackSet(std::uint64_t)> make;
+  MsdKind kind = MsdKind::kTimeAveraged;
+  int trials = 0;
+  std::uint64_t first_seed = 0;
+};
+
+// The 95% interval of the MSD exponent (stats/anomalous_exponent.hpp) over the study's data
+// sets, fitted at `lags`. `sandwich` is the interval the
 // library reports; `naive` the same t quantile times the error that assumes independent lags.
 struct ExponentCoverage {
   CoverageCount sandwich, naive;
 };
-[[nodiscard]] ExponentCoverage exponent_interval_coverage(
-    const std::function<TrackSet(std::uint64_t)>& make,
-    MsdKind kind,
-    double truth,
-    std::span<const long> lags,
-    int trials,
-    std::uint64_t first_seed);
+[[nodiscard]] ExponentCoverage exponent_interval_coverage(const TrackStudy& study,
+                                                          double truth,
+                                                          std::span<const long> lags);
 
 // gamma's track-bootstrap interval (stats/track_bootstrap.hpp, gamma part only) against the
-// sandwich over `trials` data sets, on the x component at `lags`; mean_error = mean of
+// sandwich over the study's data sets, at `lags`; mean_error = mean of
 // gamma_hat - truth (the estimator's bias, to compare with the intervals' widths).
 struct BootstrapExponentCoverage {
   CoverageCount bootstrap, sandwich;
   double mean_error = 0.0;
 };
-[[nodiscard]] BootstrapExponentCoverage bootstrap_exponent_coverage(
-    const std::function<TrackSet(std::uint64_t)>& make,
-    MsdKind kind,
-    double truth,
-    std::span<const long> lags,
-    int trials,
-    std::uint64_t first_seed,
-    int resamples = 1000);
+[[nodiscard]] BootstrapExponentCoverage bootstrap_exponent_coverage(const TrackStudy& study,
+                                                                    double truth,
+                                                                    std::span<const long> lags,
+                                                                    int resamples = 1000);
 
-// q of the displacements at `lag` (x component, normalised by their sd as `fit` does) on
-// track data: how often |q_hat - q| <= k_sigma SE with the observed information and with the
+// q of the displacements at `lag` (normalised by their sd as `fit` does) on the study's data
+// sets: how often |q_hat - q| <= k_sigma SE with the observed information and with the
 // track bootstrap's error (`resamples` resamples). Nominal: 2 Phi(k_sigma) - 1.
 struct TrackQCoverage {
   CoverageCount bootstrap, observed;
   double q_sd = 0.0;  // the true spread of q_hat over the trials
   double mean_observed_err = 0.0, mean_bootstrap_err = 0.0;
 };
-[[nodiscard]] TrackQCoverage track_q_coverage(const std::function<TrackSet(std::uint64_t)>& make,
-                                              MsdKind kind,
-                                              long lag,
-                                              double q,
-                                              int trials,
-                                              std::uint64_t first_seed,
-                                              int resamples,
-                                              double k_sigma);
+[[nodiscard]] TrackQCoverage track_q_coverage(
+    const TrackStudy& study, long lag, double q, int resamples, double k_sigma);
 
 // The maximum-likelihood q (stats/qgaussian_fit.hpp) over `trials` samples of `n` values of
 // the q-Gaussian (q, 0, 1): how often |q_hat - q| <= k_sigma * SE (observed information).

@@ -45,6 +45,21 @@ Track start_track(long id, long n_frames, std::mt19937_64& rng) {
   return t;
 }
 
+// n_tracks tracks from rng(seed), each started by start_track and continued by walk(t, rng),
+// which fills frames 1.. of t; the draws are in track order, so a seed fixes the set.
+template <class Walk>
+TrackSet independent_tracks(
+    long n_tracks, long n_frames, double dt, std::uint64_t seed, Walk walk) {
+  std::mt19937_64 rng(seed);
+  TrackSet s = empty_set(n_frames, dt);
+  for (long i = 0; i < n_tracks; ++i) {
+    Track t = start_track(i, n_frames, rng);
+    walk(t, rng);
+    s.tracks.push_back(std::move(t));
+  }
+  return s;
+}
+
 }  // namespace
 
 TrackSet brownian_tracks(
@@ -52,18 +67,13 @@ TrackSet brownian_tracks(
   check_sizes("brownian_tracks", n_tracks, n_frames, dt);
   if (!(diffusion > 0.0))
     throw InvalidParameter("brownian_tracks", "diffusion", diffusion, "must be > 0");
-  std::mt19937_64 rng(seed);
-  TrackSet s = empty_set(n_frames, dt);
   const double step = std::sqrt(2.0 * diffusion * dt);
-  for (long i = 0; i < n_tracks; ++i) {
-    Track t = start_track(i, n_frames, rng);
+  return independent_tracks(n_tracks, n_frames, dt, seed, [&](Track& t, std::mt19937_64& rng) {
     for (std::size_t k = 1; k < t.x.size(); ++k) {
       t.x[k] = t.x[k - 1] + step * core::standard_normal(rng);
       t.y[k] = t.y[k - 1] + step * core::standard_normal(rng);
     }
-    s.tracks.push_back(std::move(t));
-  }
-  return s;
+  });
 }
 
 TrackSet ballistic_tracks(
@@ -71,19 +81,14 @@ TrackSet ballistic_tracks(
   check_sizes("ballistic_tracks", n_tracks, n_frames, dt);
   if (!(speed_sd > 0.0))
     throw InvalidParameter("ballistic_tracks", "speed_sd", speed_sd, "must be > 0");
-  std::mt19937_64 rng(seed);
-  TrackSet s = empty_set(n_frames, dt);
-  for (long i = 0; i < n_tracks; ++i) {
-    Track t = start_track(i, n_frames, rng);
+  return independent_tracks(n_tracks, n_frames, dt, seed, [&](Track& t, std::mt19937_64& rng) {
     const double vx = speed_sd * core::standard_normal(rng);
     const double vy = speed_sd * core::standard_normal(rng);
     for (std::size_t k = 1; k < t.x.size(); ++k) {
       t.x[k] = t.x[0] + vx * dt * static_cast<double>(k);
       t.y[k] = t.y[0] + vy * dt * static_cast<double>(k);
     }
-    s.tracks.push_back(std::move(t));
-  }
-  return s;
+  });
 }
 
 TrackSet student_t_walk_tracks(
@@ -91,22 +96,17 @@ TrackSet student_t_walk_tracks(
   check_sizes("student_t_walk_tracks", n_tracks, n_frames, dt);
   if (!(dof > 2.0 && std::isfinite(dof)))
     throw InvalidParameter("student_t_walk_tracks", "dof", dof, "must be > 2 and finite");
-  std::mt19937_64 rng(seed);
-  TrackSet s = empty_set(n_frames, dt);
   // t = Z / sqrt(G/dof), G ~ chi^2_dof = 2 Gamma(dof/2).
-  auto step = [&] {
+  auto step = [dof](std::mt19937_64& rng) {
     const double z = core::standard_normal(rng);
     return z / std::sqrt(2.0 * core::gamma_variate(0.5 * dof, rng) / dof);
   };
-  for (long i = 0; i < n_tracks; ++i) {
-    Track t = start_track(i, n_frames, rng);
+  return independent_tracks(n_tracks, n_frames, dt, seed, [&](Track& t, std::mt19937_64& rng) {
     for (std::size_t k = 1; k < t.x.size(); ++k) {
-      t.x[k] = t.x[k - 1] + step();
-      t.y[k] = t.y[k - 1] + step();
+      t.x[k] = t.x[k - 1] + step(rng);
+      t.y[k] = t.y[k - 1] + step(rng);
     }
-    s.tracks.push_back(std::move(t));
-  }
-  return s;
+  });
 }
 
 TrackSet nlde_process_tracks(

@@ -31,4 +31,26 @@ Check relative_error_check(std::string section,
   return check;
 }
 
+Check order_check(double measured,
+                  double deviation,
+                  double expected_order,
+                  std::string section,
+                  std::string name,
+                  std::string reference,
+                  std::string basis) {
+  Check c;
+  c.section = std::move(section);
+  c.name = std::move(name);
+  c.reference = std::move(reference);
+  c.measured = measured;
+  c.tolerance = 0.1;
+  c.basis = std::move(basis);
+  const bool finite = std::isfinite(deviation);
+  c.digits = finite
+                 ? std::clamp(-std::log10(std::max(deviation, 1e-16) / expected_order), 0.0, 15.9)
+                 : 0.0;
+  c.verdict = finite && deviation <= c.tolerance ? Verdict::kHolds : Verdict::kFails;
+  return c;
+}
+
 }  // namespace anomdiff::validation

@@ -29,4 +29,16 @@ struct Check {
                                          std::string basis,
                                          double digit_cap = 15.9);
 
+// An observed order of convergence against the expected one, within the 0.1 the issues ask:
+// holds iff `deviation` = |order - expected_order| (or the worst of several) <= 0.1, NaN and
+// infinity failing; digits = -log10(deviation / expected_order), capped at 15.9. `measured` is
+// what the report prints (the order itself, or the deviation).
+[[nodiscard]] Check order_check(double measured,
+                                double deviation,
+                                double expected_order,
+                                std::string section,
+                                std::string name,
+                                std::string reference,
+                                std::string basis);
+
 }  // namespace anomdiff::validation

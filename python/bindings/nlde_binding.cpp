@@ -55,17 +55,17 @@ void add_nlde(py::module_& m) {
          std::optional<double> rtol, std::optional<double> atol, const std::string& times,
          const std::string& profile) {
         cli::NldeArgs a;
-        a.nu = nu;
-        a.D = D;
-        a.t0 = t0;
+        a.problem.nu = nu;
+        a.problem.D = D;
+        a.problem.t0 = t0;
         a.t = t;
-        a.mass = mass;
-        if (cells) a.cells = *cells;
+        a.problem.mass = mass;
+        if (cells) a.problem.cells = *cells;
         a.mesh = mesh;
         a.mode = mode;
-        if (order) a.order = *order;
+        if (order) a.problem.order = *order;
         a.gamma = gamma;
-        a.half_line = half_line;
+        a.problem.half_line = half_line;
         a.initial = initial;
         if (rtol) a.rtol = *rtol;
         if (atol) a.atol = *atol;

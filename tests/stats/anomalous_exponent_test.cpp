@@ -23,7 +23,7 @@ ExponentCoverage coverage(const std::function<TrackSet(std::uint64_t)>& make,
                           MsdKind kind,
                           double truth,
                           const std::vector<long>& lags) {
-  const ExponentCoverage c = exponent_interval_coverage(make, kind, truth, lags, kSeeds, 1000);
+  const ExponentCoverage c = exponent_interval_coverage({make, kind, kSeeds, 1000}, truth, lags);
   std::printf("coverage of the 95%% interval, %s MSD: sandwich %d/%d, naive %d/%d\n",
               msd_kind_name(kind), c.sandwich.inside, kSeeds, c.naive.inside, kSeeds);
   return c;

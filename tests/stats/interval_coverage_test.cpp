@@ -44,7 +44,8 @@ TEST(BinomialAcceptanceBand, RefusesMeaninglessArguments) {
 TEST(ExponentIntervalCoverage, CountsIntervalsThatContainTheTruth) {
   const std::vector<long> lags = {1, 2, 4, 8};
   auto make = [](std::uint64_t seed) { return brownian_tracks(40, 20, 0.5, 1.0, seed); };
-  const ExponentCoverage far = exponent_interval_coverage(make, MsdKind::kAging, 3.0, lags, 10, 1);
+  const ExponentCoverage far =
+      exponent_interval_coverage({make, MsdKind::kAging, 10, 1}, 3.0, lags);
   EXPECT_EQ(far.sandwich.inside, 0);
   EXPECT_EQ(far.sandwich.trials, 10);
   EXPECT_DOUBLE_EQ(far.sandwich.nominal, 0.95);

@@ -64,8 +64,9 @@ TEST(TrackBootstrap, GammaIntervalHoldsForStudentT3Steps) {
   // under-covers (the issue: 85.5%); the m-out-of-n interval must hold.
   const std::vector<long> lags = lags_to(32);
   const BootstrapExponentCoverage c = bootstrap_exponent_coverage(
-      [](std::uint64_t seed) { return student_t_walk_tracks(300, 33, 3.0, 1.0, seed); },
-      MsdKind::kAging, 1.0, lags, 200, 4000);
+      {[](std::uint64_t seed) { return student_t_walk_tracks(300, 33, 3.0, 1.0, seed); },
+       MsdKind::kAging, 200, 4000},
+      1.0, lags);
   std::printf("Student-t(3) steps: mean gamma error %+.4f\n", c.mean_error);
   expect_in_band(c.bootstrap, "t(3) gamma, m-out-of-n bootstrap");
   // The sandwich of the bias-free estimating equation (stats/anomalous_exponent.hpp) is
@@ -78,8 +79,9 @@ TEST(TrackBootstrap, GammaIntervalHoldsForStudentT3Steps) {
 TEST(TrackBootstrap, GammaIntervalHoldsForStudentT25Steps) {
   const std::vector<long> lags = lags_to(32);
   const BootstrapExponentCoverage c = bootstrap_exponent_coverage(
-      [](std::uint64_t seed) { return student_t_walk_tracks(300, 33, 2.5, 1.0, seed); },
-      MsdKind::kAging, 1.0, lags, 200, 6000);
+      {[](std::uint64_t seed) { return student_t_walk_tracks(300, 33, 2.5, 1.0, seed); },
+       MsdKind::kAging, 200, 6000},
+      1.0, lags);
   std::printf("Student-t(2.5) steps: mean gamma error %+.4f\n", c.mean_error);
   // Measured: 176/200 (88%), three below the band's lower end 179 (the estimator's own bias,
   // +0.036 here, is not corrected by the rescaled subsamples); the sandwich covers 82.5%.
@@ -99,8 +101,9 @@ TEST(TrackBootstrap, GammaIntervalHoldsForGaussianSteps) {
   // Light tails: the rescaled m-out-of-n interval must not be far too wide or narrow either.
   const std::vector<long> lags = lags_to(32);
   const BootstrapExponentCoverage c = bootstrap_exponent_coverage(
-      [](std::uint64_t seed) { return brownian_tracks(60, 33, 0.5, 1.0, seed); }, MsdKind::kAging,
-      1.0, lags, 200, 8000);
+      {[](std::uint64_t seed) { return brownian_tracks(60, 33, 0.5, 1.0, seed); }, MsdKind::kAging,
+       200, 8000},
+      1.0, lags);
   expect_in_band(c.bootstrap, "Brownian gamma, m-out-of-n bootstrap");
   expect_in_band(c.sandwich, "Brownian gamma, sandwich");
 }
@@ -111,8 +114,9 @@ TEST(TrackBootstrap, TimeAveragedQErrorHoldsAtALagAboveOne) {
   // independent; the track bootstrap's +-2 SE must hold. 50 resamples: the SE is then known to
   // ~10%, which lowers the expected coverage of +-2 SE from 95.4% to ~94.5%, far inside the band.
   const TrackQCoverage c =
-      track_q_coverage([](std::uint64_t seed) { return brownian_tracks(60, 33, 1.0, 1.0, seed); },
-                       MsdKind::kTimeAveraged, 8, 1.0, 100, 9000, 50, 2.0);
+      track_q_coverage({[](std::uint64_t seed) { return brownian_tracks(60, 33, 1.0, 1.0, seed); },
+                        MsdKind::kTimeAveraged, 100, 9000},
+                       8, 1.0, 50, 2.0);
   std::printf(
       "time-averaged q at lag 8: true sd %.4f, mean observed-information error %.4f, "
       "mean track-bootstrap error %.4f\n",

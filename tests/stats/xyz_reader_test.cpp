@@ -106,7 +106,8 @@ TEST(XyzReader, ATruncatedLastFrameIsAWarningOrWithStrictAnError) {
   EXPECT_EQ(s.n_frames, 2);
   ReadOptions strict;
   strict.strict = true;
-  EXPECT_NE(error_of(text + "2\nx\nH 3 0 0\n", strict).find("(ReadOptions.strict)"), std::string::npos);
+  EXPECT_NE(error_of(text + "2\nx\nH 3 0 0\n", strict).find("(ReadOptions.strict)"),
+            std::string::npos);
 }
 
 }  // namespace

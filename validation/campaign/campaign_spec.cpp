@@ -57,14 +57,25 @@ std::string first_difference(const nlohmann::json& disk, const nlohmann::json& s
 
 }  // namespace
 
-CampaignSpec full_campaign_spec() {
+namespace {
+
+// What the full and the quick campaign share: the paper's three orifices, seeds from 1, the
+// paper's 50 d wide silo; `runs` runs of `grains` grains discharged for `discharge_time`.
+CampaignSpec paper_silo_campaign(int runs, int grains, double discharge_time) {
   CampaignSpec s;
   s.orifices = {3.8, 11.0, 16.0};
-  s.runs = 20;
+  s.runs = runs;
   s.base_seed = 1;
-  s.silo.silo.grains = 5000;
+  s.silo.silo.grains = grains;
   s.silo.silo.width = 50.0;
-  s.silo.protocol.discharge_time = kFullDischargeTime;
+  s.silo.protocol.discharge_time = discharge_time;
+  return s;
+}
+
+}  // namespace
+
+CampaignSpec full_campaign_spec() {
+  CampaignSpec s = paper_silo_campaign(20, 5000, kFullDischargeTime);
   s.silo.output.checkpoint_every = kFullCheckpointEvery;
   s.silo.output.lammps_dump = false;  // 60 runs: trajectories.csv is what `anomdiff fit` reads
   s.silo.output.follow_time = kFullFollowTime;
@@ -72,13 +83,7 @@ CampaignSpec full_campaign_spec() {
 }
 
 CampaignSpec quick_campaign_spec() {
-  CampaignSpec s;
-  s.orifices = {3.8, 11.0, 16.0};
-  s.runs = 2;
-  s.base_seed = 1;
-  s.silo.silo.grains = 2000;
-  s.silo.silo.width = 50.0;
-  s.silo.protocol.discharge_time = kQuickDischargeTime;
+  CampaignSpec s = paper_silo_campaign(2, 2000, kQuickDischargeTime);
   s.silo.output.sample_dt = 0.01;
   s.silo.output.window_width = 20.0;
   s.silo.output.window_height = 20.0;

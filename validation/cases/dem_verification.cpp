@@ -18,25 +18,6 @@ const std::string kSection = "DEM";
 constexpr double kPaperDt = 1.25e-4;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-Check order_check(std::string name,
-                  std::string reference,
-                  double worst_deviation,
-                  double expected,
-                  std::string basis) {
-  Check c;
-  c.section = kSection;
-  c.name = std::move(name);
-  c.reference = std::move(reference);
-  c.measured = worst_deviation;
-  c.tolerance = 0.1;
-  c.basis = std::move(basis);
-  c.digits = std::isfinite(worst_deviation)
-                 ? std::clamp(-std::log10(std::max(worst_deviation, 1e-16) / expected), 0.0, 15.9)
-                 : 0.0;
-  c.verdict = worst_deviation <= c.tolerance ? Verdict::kHolds : Verdict::kFails;
-  return c;
-}
-
 // Damped collision at v0 = 0.5, 2, 8 (tests/dem/collision_test.cpp): the damping force is
 // evaluated at the half-step velocity, a first-order error bounded by one step's relative
 // damping increment h = gamma_n dt / m*; Richardson 2 X(dt/2) - X(dt) leaves O(h^2).
@@ -75,8 +56,8 @@ void collision_checks(std::vector<Check>& checks) {
   checks.push_back(relative_error_check(kSection,
                                         "contact time, Richardson dt and dt/2 (worst over v0)", ref,
                                         t_rich, h * h, "second-order residual h^2"));
-  checks.push_back(order_check("observed order in dt of e and t_c, |order - 1| (worst)", ref,
-                               order_dev, 1.0,
+  checks.push_back(order_check(order_dev, order_dev, 1.0, kSection,
+                               "observed order in dt of e and t_c, |order - 1| (worst)", ref,
                                "damping at the half-step velocity: order 1; O(h) shifts it"));
 }
 
@@ -115,9 +96,9 @@ void energy_check(std::vector<Check>& checks) {
     if (k > 0) worst = std::max(worst, std::abs(std::log2(prev / o.max_energy_error) - 2.0));
     prev = o.max_energy_error;
   }
-  checks.push_back(order_check("energy error order without damping, |order - 2| (dt/1..8)",
-                               "2 (velocity Verlet, symplectic)", worst, 2.0,
-                               "asymptotic regime, (omega dt)^2 < 1e-3"));
+  checks.push_back(order_check(
+      worst, worst, 2.0, kSection, "energy error order without damping, |order - 2| (dt/1..8)",
+      "2 (velocity Verlet, symplectic)", "asymptotic regime, (omega dt)^2 < 1e-3"));
 }
 
 // The Verlet list against the O(N^2) sweep: 800 disks in 25 x 25 (packing fraction ~1), 5

@@ -39,18 +39,8 @@ Check second_order_check(const std::string& section,
                          std::string name,
                          std::string reference,
                          double order) {
-  Check c;
-  c.section = section;
-  c.name = std::move(name);
-  c.reference = std::move(reference);
-  c.measured = order;
-  c.tolerance = 0.1;
-  c.basis = "the issue's 2 +- 0.1; measured |order - 2| decides";
-  c.digits =
-      std::isfinite(order) ? std::clamp(-std::log10(std::abs(order - 2.0) / 2.0), 0.0, 15.9) : 0.0;
-  c.verdict =
-      std::isfinite(order) && std::abs(order - 2.0) <= 0.1 ? Verdict::kHolds : Verdict::kFails;
-  return c;
+  return order_check(order, std::abs(order - 2.0), 2.0, section, std::move(name),
+                     std::move(reference), "the issue's 2 +- 0.1; measured |order - 2| decides");
 }
 
 }  // namespace

@@ -82,15 +82,17 @@ std::vector<Check> stats_verification(std::uint64_t seed) {
   constexpr int kTrials = 300;
   for (stats::MsdKind kind : {stats::MsdKind::kAging, stats::MsdKind::kTimeAveraged}) {
     const stats::ExponentCoverage c = stats::exponent_interval_coverage(
-        [](std::uint64_t s) { return stats::brownian_tracks(60, 33, 0.5, 1.0, s); }, kind, 1.0,
-        lags, kTrials, seed);
+        {[](std::uint64_t s) { return stats::brownian_tracks(60, 33, 0.5, 1.0, s); }, kind, kTrials,
+         seed},
+        1.0, lags);
     checks.push_back(coverage_check(
         std::string("95% interval of gamma, Brownian, ") + stats::msd_kind_name(kind) + " MSD",
         "gamma = 1 exactly", c.sandwich));
   }
   const stats::ExponentCoverage fbm = stats::exponent_interval_coverage(
-      [](std::uint64_t s) { return stats::fbm_tracks(60, 33, 2.0 / 3.0, 1.0, 1.0, s); },
-      stats::MsdKind::kAging, 4.0 / 3.0, lags, kTrials, seed);
+      {[](std::uint64_t s) { return stats::fbm_tracks(60, 33, 2.0 / 3.0, 1.0, 1.0, s); },
+       stats::MsdKind::kAging, kTrials, seed},
+      4.0 / 3.0, lags);
   checks.push_back(coverage_check("95% interval of gamma, fractional Brownian H = 2/3, aging MSD",
                                   "gamma = 2H = 4/3 exactly", fbm.sandwich));
 
@@ -108,16 +110,18 @@ std::vector<Check> stats_verification(std::uint64_t seed) {
   const std::vector<long> all_lags = {1, 2, 3, 4, 5, 7, 9, 12, 15, 19, 25, 32};
   for (double dof : {3.0, 2.5}) {
     const stats::BootstrapExponentCoverage c = stats::bootstrap_exponent_coverage(
-        [dof](std::uint64_t s) { return stats::student_t_walk_tracks(300, 33, dof, 1.0, s); },
-        stats::MsdKind::kAging, 1.0, all_lags, 200, seed);
+        {[dof](std::uint64_t s) { return stats::student_t_walk_tracks(300, 33, dof, 1.0, s); },
+         stats::MsdKind::kAging, 200, seed},
+        1.0, all_lags);
     char name[120];
     std::snprintf(name, sizeof name,
                   "95%% interval of gamma (track bootstrap, m-out-of-n), Student-t(%g) steps", dof);
     checks.push_back(coverage_check(name, "gamma = 1 exactly", c.bootstrap));
   }
   const stats::TrackQCoverage ta = stats::track_q_coverage(
-      [](std::uint64_t s) { return stats::brownian_tracks(60, 33, 1.0, 1.0, s); },
-      stats::MsdKind::kTimeAveraged, 8, 1.0, 60, seed, 50, 2.0);
+      {[](std::uint64_t s) { return stats::brownian_tracks(60, 33, 1.0, 1.0, s); },
+       stats::MsdKind::kTimeAveraged, 60, seed},
+      8, 1.0, 50, 2.0);
   checks.push_back(coverage_check(
       "q within +-2 SE (track bootstrap), time-averaged displacements at lag 8 of 33 frames",
       "Brownian: q = 1 exactly", ta.bootstrap));
