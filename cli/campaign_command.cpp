@@ -23,6 +23,11 @@ namespace anomdiff::cli {
 
 namespace {
 
+// The command's line in `anomdiff --help`.
+constexpr const char* kCampaignHelp =
+    "The seed paper's silo campaign: orifices x independent runs, resumable, over MPI ranks "
+    "(mpirun -np N) or --jobs local processes, merged in seed order";
+
 struct CampaignArgs {
   bool quick = false, full = false, quiet = false, no_png = false, clamp_normal_force = false;
   std::string out, floor;
@@ -89,10 +94,7 @@ void run(const CampaignArgs& a, const CLI::App& cmd) {
 
 void add_campaign_command(CLI::App& app) {
   auto args = std::make_shared<CampaignArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "campaign",
-      "The seed paper's silo campaign: orifices x independent runs, resumable, over MPI ranks "
-      "(mpirun -np N) or --jobs local processes, merged in seed order");
+  CLI::App* cmd = app.add_subcommand("campaign", kCampaignHelp);
   auto* quick = cmd->add_flag("--quick", args->quick,
                               "3 orifices x 2 runs x 2000 grains, 20 tau (minutes on 2 cores)");
   cmd->add_flag("--full", args->full,

@@ -32,6 +32,11 @@ namespace anomdiff::cli {
 
 namespace {
 
+// The command's line in `anomdiff --help`.
+constexpr const char* kNldeHelp =
+    "Solve dp/dt = D d2(p^nu)/dx2 (method of lines, CVODE) and compare with the exact "
+    "q-Gaussian source solution";
+
 // Where the profile panel ends and the residual panel begins (fractions of the height), and the
 // plot area's horizontal extent, the same for both panels so that their x axes line up; the
 // keys go into the right margin.
@@ -271,10 +276,7 @@ void run_nlde(const NldeArgs& args) {
 
 void add_nlde_command(CLI::App& app) {
   auto a = std::make_shared<NldeArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "nlde",
-      "Solve dp/dt = D d2(p^nu)/dx2 (method of lines, CVODE) and compare with the exact "
-      "q-Gaussian source solution");
+  CLI::App* cmd = app.add_subcommand("nlde", kNldeHelp);
   cmd->add_option("--nu", a->problem.nu, "exponent nu > 0 (q = 2 - nu)")->capture_default_str();
   cmd->add_option("--D", a->problem.D, "diffusivity D > 0")->capture_default_str();
   cmd->add_option("--t0", a->problem.t0, "initial time (since the point source) > 0")

@@ -56,7 +56,8 @@ void add_validate_command(CLI::App& app) {
   cmd->add_flag("--full", args->options.full, "full-scale run")->excludes(quick);
   cmd->add_option("--out", args->out_dir, "report directory (report.md, claims.json, ...)")
       ->capture_default_str();
-  cmd->add_option("--seed", args->options.seed, "seed of every stochastic case")->capture_default_str();
+  cmd->add_option("--seed", args->options.seed, "seed of every stochastic case")
+      ->capture_default_str();
   cmd->add_option("--campaign", args->campaign_dir,
                   "analyse the silo runs in this directory (a campaign, or `anomdiff silo` "
                   "output directories) instead of running the campaign");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <utility>
 
 #include "core/errors.hpp"
 
@@ -157,14 +158,21 @@ void flux_divergence(const MolEquation& e,
 
 constexpr auto kNoFlux = [](double) { return 0.0; };
 
-// The face between cells i and i+1 with flux derivatives dF/dp_i, dF/dp_{i+1}: cell i gets
-// -dF/h_i, cell i+1 gets +dF/h_{i+1}.
-void add_face(
-    Tridiagonal& jac, std::span<const double> h, int i, double dF_dleft, double dF_dright) {
-  jac.diagonal[i] -= dF_dleft / h[i];
-  jac.upper[i] -= dF_dright / h[i];
-  jac.lower[i + 1] += dF_dleft / h[i + 1];
-  jac.diagonal[i + 1] += dF_dright / h[i + 1];
+// The interior faces' part of the Jacobian: face(i, d) gives the derivatives (dF/dp_i,
+// dF/dp_{i+1}) of the flux through the face between cells i and i+1, whose centres are d apart;
+// cell i gets -dF/h_i, cell i+1 gets +dF/h_{i+1}.
+template <class Face>
+void add_interior_faces(const Grid& grid, Tridiagonal& jac, Face face) {
+  const int n = grid.cells();
+  const auto c = grid.centres();
+  const auto h = grid.widths();
+  for (int i = 0; i + 1 < n; ++i) {
+    const auto [dF_dleft, dF_dright] = face(i, c[i + 1] - c[i]);
+    jac.diagonal[i] -= dF_dleft / h[i];
+    jac.upper[i] -= dF_dright / h[i];
+    jac.lower[i + 1] += dF_dleft / h[i + 1];
+    jac.diagonal[i + 1] += dF_dright / h[i + 1];
+  }
 }
 
 // nu > 1: F = -p_up (mu_r - mu_l)/d, p_up = p_l if mu_r <= mu_l else p_r (upwind mobility).
@@ -188,12 +196,9 @@ void upwind_gradient_flow_jacobian(const MolEquation& e,
                                    const Grid& grid,
                                    std::span<const double> p,
                                    Tridiagonal jac) noexcept {
-  const int n = grid.cells();
   const auto c = grid.centres();
-  const auto h = grid.widths();
   const PorousChemical chem{e.nu, e.D};
-  for (int i = 0; i + 1 < n; ++i) {
-    const double d = c[i + 1] - c[i];
+  add_interior_faces(grid, jac, [&](int i, double d) {
     const double dmu = chem.h1(p[i + 1]) + 0.5 * e.drift * c[i + 1] * c[i + 1] -
                        (chem.h1(p[i]) + 0.5 * e.drift * c[i] * c[i]);
     const bool up_left = dmu <= 0.0;
@@ -202,9 +207,9 @@ void upwind_gradient_flow_jacobian(const MolEquation& e,
     const double slope = up > 0.0 ? 1.0 : 0.0;
     // F = -m dmu/d: dF/dp_l = -(dm/dp_l dmu - m h''(p_l))/d, dF/dp_r = -(dm/dp_r dmu + m
     // h''(p_r))/d
-    add_face(jac, h, i, -((up_left ? slope : 0.0) * dmu - mobility * chem.h2(p[i])) / d,
-             -((up_left ? 0.0 : slope) * dmu + mobility * chem.h2(p[i + 1])) / d);
-  }
+    return std::pair(-((up_left ? slope : 0.0) * dmu - mobility * chem.h2(p[i])) / d,
+                     -((up_left ? 0.0 : slope) * dmu + mobility * chem.h2(p[i + 1])) / d);
+  });
 }
 
 // F = -D (u_r - u_l)/d - m(p_l, p_r) drift (c_r^2 - c_l^2)/(2 d) = -m (mu_r - mu_l)/d.
@@ -229,19 +234,16 @@ void gradient_flow_jacobian(const MolEquation& e,
                             const Grid& grid,
                             std::span<const double> p,
                             Tridiagonal jac) noexcept {
-  const int n = grid.cells();
   const auto c = grid.centres();
-  const auto h = grid.widths();
   const Power pw{e.nu};
   const MeanMobility mob{e.nu};
-  for (int i = 0; i + 1 < n; ++i) {
-    const double d = c[i + 1] - c[i];
+  add_interior_faces(grid, jac, [&](int i, double d) {
     const double k = e.drift * (c[i + 1] + c[i]) * 0.5;
     double dm_dl = 0.0;
     double dm_dr = 0.0;
     mob.gradient(p[i], p[i + 1], dm_dl, dm_dr);
-    add_face(jac, h, i, e.D * pw.du(p[i]) / d - dm_dl * k, -e.D * pw.du(p[i + 1]) / d - dm_dr * k);
-  }
+    return std::pair(e.D * pw.du(p[i]) / d - dm_dl * k, -e.D * pw.du(p[i + 1]) / d - dm_dr * k);
+  });
 }
 
 }  // namespace
@@ -306,12 +308,11 @@ void mol_jacobian(const MolEquation& e,
     return;
   }
   // Interior face between cells i and i+1: F = -D (u_{i+1} - u_i)/d + v p_up.
-  for (int i = 0; i + 1 < n; ++i) {
-    const double d = c[i + 1] - c[i];
+  add_interior_faces(grid, jac, [&](int i, double d) {
     const double v = -e.drift * f[i + 1];
-    add_face(jac, h, i, e.D * pw.du(p[i]) / d + (v > 0.0 ? v : 0.0),
-             -e.D * pw.du(p[i + 1]) / d + (v > 0.0 ? 0.0 : v));
-  }
+    return std::pair(e.D * pw.du(p[i]) / d + (v > 0.0 ? v : 0.0),
+                     -e.D * pw.du(p[i + 1]) / d + (v > 0.0 ? 0.0 : v));
+  });
   if (!grid.half_line() && e.left.kind == BoundaryKind::kDirichlet) {
     const double v = -e.drift * f[0];
     const double dF = -e.D * pw.du(p[0]) / (c[0] - f[0]) + (v > 0.0 ? 0.0 : v);

@@ -205,14 +205,16 @@ Level run_level(Setup& s, const MeshSpec& spec, const SolverOptions& options) {
   return level;
 }
 
+// The counters of several solves add up; the last order and step are the last solve's.
 void add_stats(SolverStats& total, const SolverStats& s) {
-  total.steps += s.steps;
-  total.rhs_evals += s.rhs_evals;
-  total.jacobian_evals += s.jacobian_evals;
-  total.linear_setups += s.linear_setups;
-  total.error_test_fails += s.error_test_fails;
-  total.nonlinear_iterations += s.nonlinear_iterations;
-  total.nonlinear_conv_fails += s.nonlinear_conv_fails;
+  constexpr long SolverStats::*kCounters[] = {&SolverStats::steps,
+                                              &SolverStats::rhs_evals,
+                                              &SolverStats::jacobian_evals,
+                                              &SolverStats::linear_setups,
+                                              &SolverStats::error_test_fails,
+                                              &SolverStats::nonlinear_iterations,
+                                              &SolverStats::nonlinear_conv_fails};
+  for (const auto counter : kCounters) total.*counter += s.*counter;
   total.last_order = s.last_order;
   total.last_step = s.last_step;
 }

@@ -77,6 +77,12 @@ MeanError mean_and_error(const std::vector<double>& values) {
   return m;
 }
 
+// NAME_mean and NAME_sem (the standard error of the mean over the runs).
+void put_mean_and_sem(nlohmann::json& o, const std::string& name, const MeanError& m) {
+  o[name + "_mean"] = m.mean;
+  o[name + "_sem"] = m.error;
+}
+
 nlohmann::json merge_campaign(const CampaignSpec& spec,
                               const std::filesystem::path& dir,
                               const nlohmann::json& provenance) {
@@ -147,16 +153,13 @@ nlohmann::json merge_campaign(const CampaignSpec& spec,
     plot.windows = dem::evolution_windows(rows, dem::kDefaultFieldPanels);  // those drawn
 
     const MeanError fr = mean_and_error(rates), pt = mean_and_error(prep);
-    nlohmann::json o;
-    o["orifice"] = orifice;
-    o["runs"] = fr.n;
-    o["flow_rate_mean"] = fr.mean;
-    o["flow_rate_sem"] = fr.error;
-    o["preparation_time_mean"] = pt.mean;
-    o["preparation_time_sem"] = pt.error;
-    o["settled_runs"] = settled;
-    o["longest_gap_between_exits"] = longest_gap;
-    o["velocity_field_csv"] = stem + ".csv";
+    nlohmann::json o = {{"orifice", orifice},
+                        {"runs", fr.n},
+                        {"settled_runs", settled},
+                        {"longest_gap_between_exits", longest_gap},
+                        {"velocity_field_csv", stem + ".csv"}};
+    put_mean_and_sem(o, "flow_rate", fr);
+    put_mean_and_sem(o, "preparation_time", pt);
     o["velocity_field_png"] = std::filesystem::exists(partial / (stem + ".png"))
                                   ? nlohmann::json(stem + ".png")
                                   : nlohmann::json();  // null: gnuplot missing or failed
