@@ -27,6 +27,7 @@
 #include "nlde/accuracy_verdict.hpp"
 #include "nlde/memory_estimate.hpp"
 #include "nlde/nlde_solve.hpp"
+#include "nlde/q_maps.hpp"
 
 namespace anomdiff::cli {
 
@@ -194,8 +195,8 @@ void run_nlde(const NldeArgs& args) {
   std::printf(
       "anomdiff nlde: dp/dt = D d2(p^nu)/dx2, nu = %.17g (q = %.17g), D = %.17g, "
       "mass = %.17g\n  t0 = %.17g, t = %.17g (%zu outputs), initial = %s, %s mode\n",
-      problem.nu, 2 - problem.nu, problem.D, problem.mass, problem.t0, problem.times.back(),
-      problem.times.size(),
+      problem.nu, nlde::q_from_nu(problem.nu), problem.D, problem.mass, problem.t0,
+      problem.times.back(), problem.times.size(),
       args.profile_path.empty() ? args.initial.c_str() : args.profile_path.c_str(),
       self_similar ? "self-similar" : "physical");
   if (options.accuracy > 0.0) {

@@ -21,8 +21,8 @@ void require_time(double t) {
 // s_q from s^(nu+1) = 2 nu (nu+1) (M/C_q)^(nu-1) (docs/nlde_exact_solution.md, Eq. E5),
 // evaluated in logarithms: (M/C_q)^(nu-1) over- or underflows for large nu otherwise.
 double compute_scale_constant(double nu, double mass) {
-  const double log_s_power =
-      std::log(2.0 * nu * (nu + 1.0)) + (nu - 1.0) * (std::log(mass) - log_normalisation(2.0 - nu));
+  const double log_s_power = std::log(2.0 * nu * (nu + 1.0)) +
+                             (nu - 1.0) * (std::log(mass) - log_normalisation(q_from_nu(nu)));
   return std::exp(log_s_power / (nu + 1.0));
 }
 

@@ -14,6 +14,7 @@
 // <x^2>(t) = M sigma(t)^2/(5 - 3q) grows as t^(2/(3-q)) for q < 5/3 (gamma = 2 beta).
 #pragma once
 
+#include "nlde/q_maps.hpp"
 #include "nlde/qgaussian.hpp"
 
 namespace anomdiff::nlde {
@@ -24,7 +25,7 @@ class Barenblatt {
   explicit Barenblatt(double nu, double D = 1.0, double mass = 1.0);
 
   [[nodiscard]] double nu() const noexcept { return nu_; }
-  [[nodiscard]] double q() const noexcept { return 2.0 - nu_; }
+  [[nodiscard]] double q() const { return q_from_nu(nu_); }
   [[nodiscard]] double D() const noexcept { return D_; }
   [[nodiscard]] double mass() const noexcept { return mass_; }
   // beta = 1/(nu + 1): sigma(t) grows as (D t)^beta.

@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "nlde/barenblatt.hpp"
+#include "nlde/q_maps.hpp"
 #include "nlde/qgaussian.hpp"
 #include "nlde/richardson.hpp"
 #include "nlde/self_similar.hpp"
@@ -446,8 +447,8 @@ NldeResult solve(const NldeProblem& problem, const SolverOptions& options) {
   NldeResult result;
   result.problem = problem;
   result.mesh = resolve_mesh(problem);  // validates the problem
-  result.q = 2.0 - problem.nu;
-  result.gamma_exact = 2.0 / (3.0 - result.q);
+  result.q = q_from_nu(problem.nu);
+  result.gamma_exact = msd_exponent_from_q(result.q);
   result.self_similar = uses_self_similar(problem);
   result.exact_known = problem.initial == InitialKind::kExact;
   result.accuracy = options.accuracy;

@@ -40,6 +40,12 @@ double q_from_student_t_dof(double n) {
   return (n + 3.0) / (n + 1.0);
 }
 
+double beta_shape_from_q(double q) {
+  require_finite("beta_shape_from_q", "q", q);
+  if (!(q < 1.0)) throw InvalidParameter("beta_shape_from_q", "q", q, "must be < 1 for a Beta");
+  return (2.0 - q) / (1.0 - q);
+}
+
 double msd_exponent_from_q(double q) {
   require_q_below_3("msd_exponent_from_q", q);
   return 2.0 / (3.0 - q);

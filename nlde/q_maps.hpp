@@ -14,6 +14,8 @@ namespace anomdiff::nlde {
 [[nodiscard]] double student_t_dof_from_q(double q);
 // q = (n + 3)/(n + 1), the inverse map, for n > 0 (infinite n gives q = 1).
 [[nodiscard]] double q_from_student_t_dof(double n);
+// a = (2 - q)/(1 - q), for a compact q-Gaussian (q < 1): (1 + sqrt(1 - q) u)/2 ~ Beta(a, a).
+[[nodiscard]] double beta_shape_from_q(double q);
 
 // gamma = 2/(3 - q): <x^2> ~ t^gamma for the NLDE's source solution (finite variance, q < 5/3).
 [[nodiscard]] double msd_exponent_from_q(double q);

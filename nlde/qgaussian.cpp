@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "nlde/q_maps.hpp"
 
 namespace anomdiff::nlde {
 
@@ -42,12 +43,12 @@ struct TailArgument {
 
 TailArgument tail_argument(double q, double u) {
   if (q > 1.0) {
-    const double n = (3.0 - q) / (q - 1.0);
+    const double n = student_t_dof_from_q(q);
     const double t2 = (3.0 - q) * u * u;
     return {0.5 * n, t2 / (n + t2), n / (n + t2)};
   }
   const double w = std::sqrt(1.0 - q) * std::abs(u);
-  return {(2.0 - q) / (1.0 - q), w * w, (1.0 - w) * (1.0 + w)};
+  return {beta_shape_from_q(q), w * w, (1.0 - w) * (1.0 + w)};
 }
 
 double log_beta_half(double shape) {
@@ -60,7 +61,7 @@ double lower_tail(double q, double u) {
     // Far tail of a heavy q-Gaussian: 1 - r = n/(n + t^2) ~ n/t^2 underflows (t up to ~1e190
     // for q near 3) while the tail probability does not. With x = 1 - r < 1e-250 the leading
     // term I_x(A, 1/2) = x^A / (A B(A, 1/2)) is exact to double precision.
-    const double n = (3.0 - q) / (q - 1.0);
+    const double n = student_t_dof_from_q(q);
     const double log_x = 2.0 * (0.5 * std::log(n) - std::log(std::sqrt(3.0 - q) * std::abs(u)));
     if (log_x < std::log(kTinyTailArgument)) {
       const double shape = 0.5 * n;
@@ -86,7 +87,7 @@ double standard_lower_quantile(double q, double p) {
   if (q == 1.0) return -boost::math::erfc_inv(2.0 * p);
   // Invert 2p = I_{1-r}(A, 1/2): ibeta_inv returns 1 - r and, through its last argument, r
   // itself computed without cancellation, so both limits keep their accuracy.
-  const double shape = q > 1.0 ? 0.5 * (3.0 - q) / (q - 1.0) : (2.0 - q) / (1.0 - q);
+  const double shape = q > 1.0 ? 0.5 * student_t_dof_from_q(q) : beta_shape_from_q(q);
   double r = 0.0;
   const double r_complement = boost::math::ibeta_inv(shape, 0.5, 2.0 * p, &r);
   if (q > 1.0) {

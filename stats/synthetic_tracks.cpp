@@ -8,6 +8,7 @@
 #include "core/errors.hpp"
 #include "core/portable_random.hpp"
 #include "nlde/barenblatt.hpp"
+#include "nlde/q_maps.hpp"
 #include "nlde/qgaussian.hpp"
 #include "nlde/qgaussian_sampling.hpp"
 #include "stats/fft_autocorrelation.hpp"
@@ -116,7 +117,7 @@ TrackSet nlde_process_tracks(
     throw InvalidParameter("nlde_process_tracks", "q", q, "must be in [1, 5/3)");
   if (substeps < 1)
     throw InvalidParameter("nlde_process_tracks", "substeps", substeps, "must be >= 1");
-  const nlde::Barenblatt source(2.0 - q);
+  const nlde::Barenblatt source(nlde::nu_from_q(q));
   const nlde::QGaussian first = nlde::profile(source, dt);
   std::mt19937_64 rng(seed);
   TrackSet s = empty_set(n_frames, dt);

@@ -39,6 +39,16 @@ TEST(QMaps, RejectOutOfDomainArguments) {
   EXPECT_THROW((void)q_from_student_t_dof(0.0), InvalidParameter);
   EXPECT_THROW((void)q_from_msd_exponent(-1.0), InvalidParameter);
   EXPECT_THROW((void)q_from_nu(-1.0), InvalidParameter);
+  EXPECT_THROW((void)beta_shape_from_q(1.0), InvalidParameter);
+  EXPECT_THROW((void)beta_shape_from_q(std::nan("")), InvalidParameter);
+}
+
+// q < 1: (1 + sqrt(1 - q) u)/2 ~ Beta(a, a), a = (2 - q)/(1 - q); q = 0 is the semicircle's
+// relative, a = 2, and a grows without bound as q -> 1 (the Gaussian limit).
+TEST(QMaps, BetaShapeOfACompactQGaussian) {
+  EXPECT_EQ(beta_shape_from_q(0.0), 2.0);
+  EXPECT_EQ(beta_shape_from_q(-1.0), 1.5);
+  EXPECT_GT(beta_shape_from_q(0.999), 1000.0);
 }
 
 }  // namespace

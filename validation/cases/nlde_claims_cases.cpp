@@ -6,6 +6,7 @@
 #include <string>
 
 #include "nlde/nlde_solve.hpp"
+#include "nlde/q_maps.hpp"
 #include "nlde/qgaussian.hpp"
 
 namespace anomdiff::validation {
@@ -41,7 +42,7 @@ GammaTable nlde_gamma_table(bool full) {
   table.t_last = full ? 1e4 : 1e2;
   for (double q : {-1.0, 0.0, 0.5, 1.0, 1.2, 1.5}) {
     nlde::NldeProblem problem;
-    problem.nu = 2.0 - q;
+    problem.nu = nlde::nu_from_q(q);
     problem.t0 = 1.0;
     problem.times = {table.t_last};
     problem.cells = full ? 1600 : 400;
@@ -132,7 +133,7 @@ Claim claim_tends_to_gaussian(bool full) {
   bool all_ran = true;
   for (double q : {0.5, 1.5}) {
     nlde::NldeProblem problem;
-    problem.nu = 2.0 - q;
+    problem.nu = nlde::nu_from_q(q);
     problem.t0 = 1.0;
     problem.times = {t_last};
     problem.initial = nlde::InitialKind::kGaussian;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "nlde/barenblatt.hpp"
+#include "nlde/q_maps.hpp"
 #include "nlde/qgaussian.hpp"
 
 namespace anomdiff::validation {
@@ -51,7 +52,7 @@ Claim claim_printed_solution_solves_nlde() {
   std::string result = "relative PDE residual, printed form with A_q = 1/C_q (exact solution):";
   bool any_solves = false, controls_ok = true;
   for (double q : {-1.0, 0.0, 0.5, 1.0, 1.2, 1.5}) {
-    const double nu = 2.0 - q;
+    const double nu = nlde::nu_from_q(q);
     const auto printed = [&](double x, double t) {
       const double sigma = std::sqrt(3.0 - q) * std::pow(kD * t, 1.0 / (3.0 - q));
       // A_q/sigma e_q(-x^2/sigma^2) with A_q = 1/C_q is the unit-mass q-Gaussian of scale sigma.
