@@ -69,7 +69,7 @@ SiloSimulation::State prepare(const SiloConfig& c, const fs::path& cache) {
                sim.settled() ? "yes" : "no (cap)",
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   Checkpoint ck;
-  ck.config_json = anomdiff::dem::to_json(c).dump();
+  ck.config_json = anomdiff::dem::config_json_text(c);
   ck.simulation = sim.state();
   std::ofstream(cache, std::ios::binary) << anomdiff::dem::serialize(ck);
   return ck.simulation;

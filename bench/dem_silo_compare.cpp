@@ -131,7 +131,7 @@ void ensure_pile(const Options& o, int seed, bool wait = false) {
   if (!lock || fs::exists(pile)) return;
   const auto t0 = Clock::now();
   const dem::PileSummary r = dem::prepare_pile(make_config(o, seed, o.orifices.front()), pile);
-  std::ofstream(seed_dir(o, seed) / "anomdiff_pile.json") << dem::to_json(r).dump(2) << '\n';
+  std::ofstream(seed_dir(o, seed) / "anomdiff_pile.json") << dem::pile_json_text(r);
   log_time(o, "anomdiff pile seed " + std::to_string(seed), seconds_since(t0));
 }
 

@@ -63,7 +63,7 @@ void prepare(SiloArgs& a, const CLI::App& cmd) {
   }
   apply(a, cmd);
   const dem::PileSummary pile = dem::prepare_pile(a.config, a.prepare_pile);
-  nlohmann::json r = dem::to_json(pile);
+  nlohmann::json r = nlohmann::json::parse(dem::pile_json_text(pile));
   r["pile"] = a.prepare_pile;
   r["provenance"] = provenance(kSiloUnits);
   if (!a.json.empty()) {
@@ -104,7 +104,7 @@ void run(SiloArgs& a, const CLI::App& cmd) {
     } catch (const nlohmann::json::exception& e) {
       throw std::invalid_argument("--resume " + a.resume + "/config.json: " + e.what());
     }
-    dem::SiloConfig base = dem::config_from_json(j);
+    dem::SiloConfig base = dem::parse_config_json(j.dump());
     base.output.threads = a.config.output.threads;
     base.output.quiet = a.config.output.quiet;
     base.output.png = a.config.output.png;
@@ -157,8 +157,8 @@ void run(SiloArgs& a, const CLI::App& cmd) {
                                  opt.out_dir / "trajectories.h5md", a.config.output.sample_dt,
                                  kVersion);
   }
-  nlohmann::json all = dem::to_json(r.summary);
-  const nlohmann::json timing = dem::to_json(r.timing);
+  nlohmann::json all = nlohmann::json::parse(dem::summary_json_text(r.summary));
+  const nlohmann::json timing = nlohmann::json::parse(dem::timing_json_text(r.timing));
   for (auto it = timing.begin(); it != timing.end(); ++it) all[it.key()] = it.value();
   all["out"] = opt.out_dir.string();
   all["provenance"] = provenance(kSiloUnits);

@@ -68,7 +68,8 @@ function(anomdiff_module name)
       LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT devel)
     install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
       DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/anomdiff/${name} COMPONENT devel
-      FILES_MATCHING PATTERN "*.hpp")
+      FILES_MATCHING PATTERN "*.hpp"
+      PATTERN "detail" EXCLUDE)  # a module's internals (dem/detail: its JSON objects)
     install(EXPORT anomdiff-${name}-targets NAMESPACE anomdiff::
       DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/anomdiff COMPONENT devel)
   endif()

@@ -1,4 +1,5 @@
 #include "dem/config_json.hpp"
+#include "dem/detail/json_forms.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -112,5 +113,29 @@ SiloConfig config_from_json(const nlohmann::json& j) {
   c.output.lammps_dump = get<bool>(j, "output", "lammps_dump");
   return c;
 }
+
+}  // namespace anomdiff::dem
+
+namespace anomdiff::dem {
+
+namespace {
+std::string file_text(const nlohmann::json& j) { return j.dump(2) + "\n"; }
+}  // namespace
+
+std::string config_json_text(const SiloConfig& config) { return file_text(to_json(config)); }
+
+SiloConfig parse_config_json(std::string_view text) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("config.json: not JSON: ") + e.what());
+  }
+  return config_from_json(j);
+}
+
+std::string summary_json_text(const SiloSummary& summary) { return file_text(to_json(summary)); }
+std::string timing_json_text(const SiloTiming& timing) { return file_text(to_json(timing)); }
+std::string pile_json_text(const PileSummary& pile) { return file_text(to_json(pile)); }
 
 }  // namespace anomdiff::dem

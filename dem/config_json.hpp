@@ -1,36 +1,25 @@
-// dem's JSON: the full effective configuration (config.json, written into every output
-// directory and read back by --resume, which must continue with exactly the same settings),
-// the run's summary.json and timing.json, a pile's report, and the settings a pile is checked
-// against. The only dem header that names a JSON type: the rest of dem is typed.
+// The JSON files of a run as text: config.json (the full effective configuration, which
+// --resume and a campaign compare with their own), summary.json, timing.json and a pile's
+// report; each is 2-space indented with a final newline, exactly as dem writes it. Callers that
+// want to look inside parse the text with their own JSON library; dem's public headers name no
+// JSON type (the objects are dem/detail/json_forms.hpp's, inside dem).
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
 
 #include "dem/params.hpp"
 #include "dem/silo_summary.hpp"
 
 namespace anomdiff::dem {
 
-[[nodiscard]] nlohmann::json to_json(const SiloConfig& c);
-// Throws std::invalid_argument naming the missing or mistyped key.
-[[nodiscard]] SiloConfig config_from_json(const nlohmann::json& j);
+[[nodiscard]] std::string config_json_text(const SiloConfig& config);
+// Throws std::invalid_argument naming the missing or mistyped key ("config.json: silo.width:
+// ..."), or saying that the text is not JSON.
+[[nodiscard]] SiloConfig parse_config_json(std::string_view text);
 
-// The settings that determine a run's results: config.json without the checkpoint interval
-// (a resumed or checkpointed run is byte-identical to a plain one).
-[[nodiscard]] nlohmann::json summary_settings(const SiloConfig& config);
-// The settings a preparation depends on: config.json without the orifice, the discharge
-// (time, reinsertion, exit depth) and the outputs other than energy_dt (the pile carries the
-// preparation's kinetic_energy.csv rows).
-[[nodiscard]] nlohmann::json preparation_settings(const SiloConfig& config);
-
-// summary.json. Read back, every field but `settings` is restored (the caller compares the
-// settings with its own configuration and keeps that); throws nlohmann::json::exception for a
-// missing or mistyped key.
-[[nodiscard]] nlohmann::json to_json(const SiloSummary& s);
-[[nodiscard]] SiloSummary silo_summary_from_json(const nlohmann::json& j);
-// timing.json.
-[[nodiscard]] nlohmann::json to_json(const SiloTiming& t);
-[[nodiscard]] SiloTiming silo_timing_from_json(const nlohmann::json& j);
-[[nodiscard]] nlohmann::json to_json(const PileSummary& p);
+[[nodiscard]] std::string summary_json_text(const SiloSummary& summary);
+[[nodiscard]] std::string timing_json_text(const SiloTiming& timing);
+[[nodiscard]] std::string pile_json_text(const PileSummary& pile);
 
 }  // namespace anomdiff::dem

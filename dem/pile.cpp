@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.hpp"
 #include "dem/config_json.hpp"
+#include "dem/detail/json_forms.hpp"
 #include "dem/memory_estimate.hpp"
 #include "dem/silo_outputs.hpp"
 #include "dem/simulation.hpp"
@@ -82,7 +83,7 @@ PileSummary prepare_pile(const SiloConfig& config, const std::filesystem::path& 
       }
     }
   }
-  ck.config_json = to_json(config).dump(2) + "\n";
+  ck.config_json = config_json_text(config);
   ck.simulation = sim.state();
   core::write_file_atomically(pile, serialize(ck));
   const double n = static_cast<double>(sim.system().particles.size());

@@ -203,7 +203,7 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
   validate(config);
   check_memory(config);  // before the simulation allocates anything
   const std::filesystem::path& dir = options.out_dir;
-  const std::string config_text = to_json(config).dump(2) + "\n";
+  const std::string config_text = config_json_text(config);
   omp_set_num_threads(config.output.threads);
 
   SiloSimulation sim(config);  // validates and checks dt before anything is written
@@ -227,10 +227,10 @@ RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) 
   outputs.finish();
   write_flow_csv(dir, sim.exit_times(), sim.discharge_time(), config.output.flow_bin);
   r.summary = summarize_silo(config, sim, outputs.state());
-  core::write_file_atomically(dir / "summary.json", to_json(r.summary).dump(2) + "\n");
+  core::write_file_atomically(dir / "summary.json", summary_json_text(r.summary));
   r.timing = loop.timing();
   r.timing.from_pile = options.from_pile.string();
-  core::write_file_atomically(dir / "timing.json", to_json(r.timing).dump(2) + "\n");
+  core::write_file_atomically(dir / "timing.json", timing_json_text(r.timing));
   if (config.output.png) write_png(dir, config.output.quiet);
   return r;
 }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
-#include "dem/config_json.hpp"
+#include "dem/detail/json_forms.hpp"
 #include "dem/pile.hpp"
 
 namespace anomdiff::dem {

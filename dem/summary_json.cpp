@@ -1,7 +1,7 @@
 // The JSON forms of dem/silo_summary.hpp's results (declared in dem/config_json.hpp).
 #include <string>
 
-#include "dem/config_json.hpp"
+#include "dem/detail/json_forms.hpp"
 #include "dem/floor.hpp"
 
 namespace anomdiff::dem {

@@ -39,8 +39,11 @@ add_test(NAME architecture.no_flags_in_modules
 add_test(NAME architecture.cited_tests
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/cited_tests.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture.no_json_in_dem_headers
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/public_json.py dem
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.function_lengths architecture.no_flags_in_modules
-  architecture.cited_tests PROPERTIES LABELS unit)
+  architecture.cited_tests architecture.no_json_in_dem_headers PROPERTIES LABELS unit)
 add_subdirectory(core)
 add_subdirectory(nlde)
 add_subdirectory(stats)

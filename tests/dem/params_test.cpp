@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -122,13 +123,14 @@ TEST(ConfigJson, RoundTripsEveryField) {
   c.protocol.seed = 123456789012345ULL;
   c.protocol.reinsert = false;
   c.output.sample_dt = 0.02;
-  const SiloConfig back = config_from_json(to_json(c));
-  EXPECT_EQ(to_json(back), to_json(c));
+  const SiloConfig back = parse_config_json(config_json_text(c));
+  EXPECT_EQ(config_json_text(back), config_json_text(c));
   EXPECT_EQ(back.protocol.seed, 123456789012345ULL);
-  nlohmann::json broken = to_json(c);
+  nlohmann::json broken = nlohmann::json::parse(config_json_text(c));
   broken["silo"].erase("width");
-  EXPECT_NE(message_of([&] { (void)config_from_json(broken); }).find("silo.width"),
+  EXPECT_NE(message_of([&] { (void)parse_config_json(broken.dump()); }).find("silo.width"),
             std::string::npos);
+  EXPECT_NE(message_of([&] { (void)parse_config_json("{"); }).find("not JSON"), std::string::npos);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/config_json.hpp"
+#include "dem/detail/json_forms.hpp"  // the summary as a JSON object
 #include "dem/flow_intermittency.hpp"
 #include "dem/pile.hpp"
 #include "dem/run_silo.hpp"

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "dem/config_json.hpp"
+#include "dem/detail/json_forms.hpp"  // the summary as a JSON object
 #include "dem/run_silo.hpp"
 
 namespace anomdiff::dem {

@@ -46,7 +46,7 @@ CampaignSpec small_spec() {
 // A finished run: config.json, summary.json and a 2-window, 2-cell velocity field whose
 // values depend on (orifice, run) so that the averages below are known.
 void fake_run(const CampaignSpec& s, const CampaignRun& run, double rate) {
-  write(run.dir / "config.json", dem::to_json(run_config(s, run)).dump(2));
+  write(run.dir / "config.json", dem::config_json_text(run_config(s, run)));
   nlohmann::json sum = {{"seed", run.seed},
                         {"orifice", run.orifice},
                         {"discharged", 10 * (run.run + 1)},

@@ -23,7 +23,7 @@ TEST(RunCampaign, RefusesADirectoryMadeWithOtherSettingsBeforeRunningAnything) {
   dem::SiloConfig other = run_config(s, runs[2]);
   other.protocol.discharge_time = 5.0;
   std::filesystem::create_directories(runs[2].dir);
-  std::ofstream(runs[2].dir / "config.json") << dem::to_json(other).dump(2);
+  std::ofstream(runs[2].dir / "config.json") << dem::config_json_text(other);
   try {
     run_campaign(s, dir, CampaignOptions{});
     FAIL() << "ran into a directory made with another discharge time";

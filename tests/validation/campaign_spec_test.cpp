@@ -56,7 +56,8 @@ TEST(CampaignSpec, QuickIsExactlyTheAgreedOne) {
   expected.silo.grains = 2000;
   expected.protocol.discharge_time = 20.0;
   expected.output.follow_time = 10.0;
-  nlohmann::json a = dem::to_json(s.silo), b = dem::to_json(expected);
+  nlohmann::json a = nlohmann::json::parse(dem::config_json_text(s.silo)),
+                 b = nlohmann::json::parse(dem::config_json_text(expected));
   a["output"].erase("checkpoint_every");
   b["output"].erase("checkpoint_every");
   EXPECT_EQ(a, b);
@@ -123,7 +124,7 @@ TEST(InspectRun, ClassifiesAndRefusesAMismatchingDirectory) {
   EXPECT_EQ(inspect_run(s, run), RunState::kAbsent);
   dem::SiloConfig c = run_config(s, run);
   c.output.checkpoint_every = 0.125;  // does not change any result: not a mismatch
-  write(run.dir / "config.json", dem::to_json(c).dump(2));
+  write(run.dir / "config.json", dem::config_json_text(c));
   EXPECT_EQ(inspect_run(s, run), RunState::kStarted);
   write(run.dir / "checkpoint.prev.bin", "x");
   EXPECT_EQ(inspect_run(s, run), RunState::kInterrupted);
@@ -145,7 +146,7 @@ TEST(InspectRun, ClassifiesAndRefusesAMismatchingDirectory) {
   write(run.dir / "trajectories.csv", "");
 
   c.silo.grains = 1999;
-  write(run.dir / "config.json", dem::to_json(c).dump(2));
+  write(run.dir / "config.json", dem::config_json_text(c));
   try {
     static_cast<void>(inspect_run(s, run));
     FAIL() << "a directory made with 1999 grains was accepted for a 2000-grain spec";

@@ -143,7 +143,7 @@ void ensure_pile(const CampaignSpec& spec,
   }
   std::filesystem::path record = pile;
   record.replace_extension(".json");
-  core::write_file_atomically(record, dem::to_json(info).dump(2) + "\n");
+  core::write_file_atomically(record, dem::pile_json_text(info));
 }
 
 // Runs, resumes or skips one run. Returns false when a signal interrupted it (checkpointed).

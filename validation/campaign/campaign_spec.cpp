@@ -159,7 +159,8 @@ RunState inspect_run(const CampaignSpec& spec, const CampaignRun& run) {
     throw std::invalid_argument("campaign run " + run_name(run) + ": " + config.string() + ": " +
                                 e.what());
   }
-  const nlohmann::json expected = comparable(dem::to_json(run_config(spec, run)));
+  const nlohmann::json expected =
+      comparable(nlohmann::json::parse(dem::config_json_text(run_config(spec, run))));
   if (!disk.is_object() || !disk.contains("output") || !disk["output"].is_object()) {
     throw std::invalid_argument("campaign run " + run_name(run) + ": " + config.string() +
                                 ": not a silo configuration");
@@ -199,7 +200,7 @@ nlohmann::json to_json(const CampaignSpec& spec) {
   j["orifices"] = spec.orifices;
   j["runs"] = spec.runs;
   j["base_seed"] = spec.base_seed;
-  j["silo"] = dem::to_json(spec.silo);
+  j["silo"] = nlohmann::json::parse(dem::config_json_text(spec.silo));
   j["silo"]["silo"].erase("orifice");   // per run
   j["silo"]["protocol"].erase("seed");  // per run
   return j;
@@ -214,7 +215,7 @@ CampaignSpec campaign_spec_from_json(const nlohmann::json& j) {
     nlohmann::json silo = j.at("silo");
     silo["silo"]["orifice"] = s.orifices.empty() ? 1.0 : s.orifices.front();
     silo["protocol"]["seed"] = s.base_seed;
-    s.silo = dem::config_from_json(silo);
+    s.silo = dem::parse_config_json(silo.dump());
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("campaign spec: ") + e.what());
   }
