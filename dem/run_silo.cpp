@@ -199,7 +199,15 @@ class StepLoop {
 
 }  // namespace
 
+void validate(const RunSiloOptions& options) {
+  if (options.out_dir.empty()) {
+    throw std::invalid_argument(
+        "RunSiloOptions.out_dir is empty: a run writes its files into a directory of its own");
+  }
+}
+
 RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options) {
+  validate(options);
   validate(config);
   check_memory(config);  // before the simulation allocates anything
   const std::filesystem::path& dir = options.out_dir;

@@ -29,6 +29,9 @@ struct RunSiloResult {
   SiloTiming timing;        // timing.json's content (wall clock)
 };
 
+// Throws std::invalid_argument for an empty out_dir (a run needs its own directory).
+void validate(const RunSiloOptions& options);
+
 // Throws std::invalid_argument for bad settings, for an out_dir that already holds a run (when
 // not resuming) and for a resume whose settings differ from the checkpoint's.
 RunSiloResult run_silo(const SiloConfig& config, const RunSiloOptions& options);

@@ -73,14 +73,28 @@ std::vector<long> automatic_lags(const TrackSet& tracks, const MsdOptions& msd, 
   return log_spaced_lags(1, max_lag, count);
 }
 
+void validate(const ExponentOptions& options) {
+  if (!(options.level > 0.0 && options.level < 1.0)) {
+    throw InvalidParameter("fit_exponent", "level", options.level, "must be in (0, 1)");
+  }
+  for (const long lag : options.lags) {
+    if (lag < 1) {
+      throw InvalidParameter("ExponentOptions", "lags", static_cast<double>(lag),
+                             "must be >= 1 frame each");
+    }
+  }
+  if (options.automatic_count < 2) {
+    throw InvalidParameter("ExponentOptions", "automatic_count",
+                           static_cast<double>(options.automatic_count), "must be >= 2");
+  }
+}
+
 ExponentFit fit_exponent(const TrackSet& tracks,
                          Axis axis,
                          const MsdOptions& msd,
                          const ExponentOptions& options,
                          Eigen::MatrixXd* rows) {
-  if (!(options.level > 0.0 && options.level < 1.0)) {
-    throw InvalidParameter("fit_exponent", "level", options.level, "must be in (0, 1)");
-  }
+  validate(options);
   std::vector<long> lags =
       options.lags.empty() ? automatic_lags(tracks, msd, options.automatic_count) : options.lags;
   std::sort(lags.begin(), lags.end());

@@ -33,6 +33,10 @@ struct ExponentOptions {
   long automatic_count = 12;
 };
 
+// Throws InvalidParameter for a level outside (0, 1), a lag below 1 frame or an
+// automatic_count below 2 (a line needs two points); fit_exponent calls it first.
+void validate(const ExponentOptions& options);
+
 struct ExponentFit {
   MsdKind kind = MsdKind::kTimeAveraged;
   Axis axis = Axis::kX;

@@ -11,6 +11,7 @@ std::vector<double> displacements(const TrackSet& tracks,
                                   Axis axis,
                                   const MsdOptions& msd,
                                   long lag) {
+  validate(msd);
   if (lag < 1)
     throw InvalidParameter("displacements", "lag", static_cast<double>(lag), "must be >= 1 frame");
   std::vector<double> d;

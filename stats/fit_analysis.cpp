@@ -118,9 +118,7 @@ void assign_errors(AxisAnalysis& r,
 
 }  // namespace
 
-namespace {
-
-void validate_settings(const FitOptions& s) {
+void validate(const FitOptions& s) {
   if (!(s.level > 0.0 && s.level < 1.0))
     throw InvalidParameter("fit", "level", s.level, "must be in (0, 1)");
   if (s.bootstrap < 0)
@@ -128,6 +126,8 @@ void validate_settings(const FitOptions& s) {
   if (s.local_flow_cell < 0.0)
     throw InvalidParameter("fit", "FitOptions.local_flow_cell", s.local_flow_cell, "must be >= 0");
 }
+
+namespace {
 
 // The MSD of the settings' kind, from the aging reference frame --t-ref names.
 MsdOptions msd_options(const TrackSet& tracks, const FitOptions& s) {
@@ -229,7 +229,7 @@ AxisAnalysis analyse_axis(Axis axis,
 }  // namespace
 
 FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& s) {
-  validate_settings(s);
+  validate(s);
   if (s.progress) {
     s.progress(std::to_string(tracks.tracks.size()) + " tracks, " +
                std::to_string(tracks.sample_count()) + " samples, " +

@@ -46,6 +46,10 @@ struct FitOptions {
   std::function<void(const std::string&)> progress;
 };
 
+// Throws InvalidParameter naming the field (level outside (0, 1), a negative bootstrap count,
+// ...); analyse_tracks calls it first.
+void validate(const FitOptions& options);
+
 // "A:B" (12 log-spaced lags from A to B) or "1,2,4,8" (frames). Throws std::invalid_argument.
 [[nodiscard]] std::vector<long> parse_lags(std::string_view text);
 

@@ -177,12 +177,25 @@ MsdCurve aging(const TrackSet& set, Axis axis, const MsdOptions& options, bool s
 
 }  // namespace
 
+void validate(const MsdOptions& options) {
+  if (options.reference_frame < 0) {
+    throw InvalidParameter("MsdOptions", "reference_frame",
+                           static_cast<double>(options.reference_frame), "must be >= 0");
+  }
+  if (options.max_lag < 0) {
+    throw InvalidParameter("MsdOptions", "max_lag", static_cast<double>(options.max_lag),
+                           "must be >= 0 (0: every lag the data have)");
+  }
+}
+
 MsdCurve compute_msd(const TrackSet& tracks, Axis axis, const MsdOptions& options) {
+  validate(options);
   return options.kind == MsdKind::kAging ? aging(tracks, axis, options, true)
                                          : time_averaged(tracks, axis, options, true);
 }
 
 MsdCurve mean_displacement(const TrackSet& tracks, Axis axis, const MsdOptions& options) {
+  validate(options);
   return options.kind == MsdKind::kAging ? aging(tracks, axis, options, false)
                                          : time_averaged(tracks, axis, options, false);
 }
@@ -240,6 +253,7 @@ Eigen::MatrixXd per_track_msd(const TrackSet& tracks,
                               Axis axis,
                               const MsdOptions& options,
                               std::span<const long> lags) {
+  validate(options);
   if (lags.empty()) throw std::invalid_argument("per_track_msd: no lags given");
   const long max_lag = *std::max_element(lags.begin(), lags.end());
   if (*std::min_element(lags.begin(), lags.end()) < 1) {

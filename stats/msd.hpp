@@ -41,6 +41,10 @@ struct MsdOptions {
   int threads = 0;           // 0: std::thread::hardware_concurrency()
 };
 
+// Throws InvalidParameter for a negative reference_frame or max_lag; every function taking
+// MsdOptions calls it first.
+void validate(const MsdOptions& options);
+
 struct MsdCurve {
   MsdKind kind = MsdKind::kTimeAveraged;
   Axis axis = Axis::kX;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/errors.hpp"
 #include "stats/anomalous_exponent.hpp"
 #include "stats/displacement_pdf.hpp"
 #include "stats/qgaussian_fit.hpp"
@@ -257,7 +258,24 @@ void bootstrap_q(const TrackBootstrapInput& in,
 
 }  // namespace
 
+void validate(const TrackBootstrapOptions& o) {
+  if (o.q_resamples < 0) {
+    throw InvalidParameter("TrackBootstrapOptions", "q_resamples", o.q_resamples, "must be >= 0");
+  }
+  if (o.gamma_resamples < 0) {
+    throw InvalidParameter("TrackBootstrapOptions", "gamma_resamples", o.gamma_resamples,
+                           "must be >= 0");
+  }
+  if (!(o.level > 0.0 && o.level < 1.0)) {
+    throw InvalidParameter("TrackBootstrapOptions", "level", o.level, "must be in (0, 1)");
+  }
+  if (o.max_q_values < 1) {
+    throw InvalidParameter("TrackBootstrapOptions", "max_q_values", 0.0, "must be >= 1");
+  }
+}
+
 TrackBootstrap bootstrap_tracks(const TrackBootstrapInput& in, const TrackBootstrapOptions& o) {
+  validate(o);
   if (in.tracks == nullptr || in.rows == nullptr || in.lags.empty()) {
     throw std::logic_error("bootstrap_tracks: tracks, rows and lags are required");
   }

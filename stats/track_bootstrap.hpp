@@ -55,6 +55,10 @@ struct TrackBootstrapOptions {
   int threads = 0;  // 0: hardware concurrency; results do not depend on it
 };
 
+// Throws InvalidParameter for negative resample counts, a level outside (0, 1) or
+// max_q_values 0; bootstrap_tracks calls it first.
+void validate(const TrackBootstrapOptions& options);
+
 struct TrackBootstrap {
   // gamma (m-out-of-n)
   double gamma_low = 0.0, gamma_high = 0.0;

@@ -61,7 +61,15 @@ std::vector<OrificeEvidence> analyse(const RunsByOrifice& runs,
 
 }  // namespace
 
+void validate(const SensitivityOptions& options) {
+  if (options.runs < 0) {
+    throw std::invalid_argument("sensitivity: SensitivityOptions.runs " +
+                                std::to_string(options.runs) + ": must be >= 0");
+  }
+}
+
 SensitivityTable run_sensitivity(const SensitivityOptions& options) {
+  validate(options);
   const RunsByOrifice base = runs_of(options.default_campaign);
   std::vector<RunsByOrifice> alts;
   int fewest = std::numeric_limits<int>::max();
@@ -76,10 +84,6 @@ SensitivityTable run_sensitivity(const SensitivityOptions& options) {
       }
       fewest = std::min(fewest, static_cast<int>(it->second.size()));
     }
-  }
-  if (options.runs < 0) {
-    throw std::invalid_argument("sensitivity: SensitivityOptions.runs " +
-                                std::to_string(options.runs) + ": must be >= 0");
   }
   SensitivityTable t;
   t.runs = options.runs > 0 ? std::min(options.runs, fewest) : fewest;

@@ -26,6 +26,9 @@ struct SensitivityOptions {
   bool quiet = false;
 };
 
+// Throws std::invalid_argument naming the field for runs < 0; run_sensitivity calls it first.
+void validate(const SensitivityOptions& options);
+
 struct SensitivityRow {
   int id = 0;
   std::string claim;

@@ -73,7 +73,7 @@ void progress(const ValidationOptions& options, const std::string& text) {
 
 }  // namespace
 
-void validate_options(const ValidationOptions& options) {
+void validate(const ValidationOptions& options) {
   if (options.jobs < 1) {
     throw InvalidParameter("validate", "jobs", options.jobs, "must be >= 1");
   }
@@ -177,7 +177,7 @@ CampaignSettings campaign_settings(const std::map<double, std::vector<std::files
 }
 
 Report run_validation(const ValidationOptions& options) {
-  validate_options(options);
+  validate(options);
   Report report;
   report.mode = options.full ? "full" : "quick";
   report.commit = options.commit;

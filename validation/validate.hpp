@@ -40,7 +40,7 @@ inline constexpr double kSiloClaimOrifices[] = {3.8, 11.0, 16.0};
 // Throws anomdiff::InvalidParameter for invalid options, and std::invalid_argument for a
 // campaign_dir that is not a directory or (with silo_claims) fails require_silo_runs: checked
 // before anything runs.
-void validate_options(const ValidationOptions& options);
+void validate(const ValidationOptions& options);
 
 // The silo run directories under `dir`, grouped by orifice (summary.json's "orifice"), each
 // group in seed order. A campaign directory (campaign_spec.json) lists its finished runs.

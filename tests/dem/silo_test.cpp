@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/forces.hpp"
+#include "dem/run_silo.hpp"
 #include "dem/simulation.hpp"
 
 namespace anomdiff::dem {
@@ -99,6 +100,14 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
   EXPECT_EQ(a.particles.id, b.particles.id);
   EXPECT_EQ(a.exit_times, b.exit_times);
   EXPECT_GT(a.steps, 0);
+}
+
+TEST(RunSiloOptions, AnEmptyOutDirIsRefusedBeforeAnythingRuns) {
+  RunSiloOptions o;
+  EXPECT_THROW(validate(o), std::invalid_argument);
+  EXPECT_THROW((void)run_silo(SiloConfig{}, o), std::invalid_argument);
+  o.out_dir = "somewhere";
+  EXPECT_NO_THROW(validate(o));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "core/errors.hpp"
 #include "stats/interval_coverage.hpp"
 #include "stats/synthetic_tracks.hpp"
 
@@ -131,6 +132,19 @@ TEST(FitTwoRegimes, LocatesTheBallisticToDiffusiveCrossover) {
   constexpr double kCurvature = 0.1;  // the bend pulls each fitted slope towards the other
   EXPECT_NEAR(f.gamma_short, 2.0, kCurvature);
   EXPECT_NEAR(f.gamma_long, 1.0, kCurvature);
+}
+
+TEST(ExponentOptions, ValidateRefusesABadLevelLagOrCount) {
+  ExponentOptions o;
+  EXPECT_NO_THROW(validate(o));
+  o.level = 1.0;
+  EXPECT_THROW(validate(o), InvalidParameter);
+  o = ExponentOptions{};
+  o.lags = {1, 0};
+  EXPECT_THROW(validate(o), InvalidParameter);
+  o = ExponentOptions{};
+  o.automatic_count = 1;
+  EXPECT_THROW(validate(o), InvalidParameter);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <random>
 
+#include "core/errors.hpp"
 #include "core/portable_random.hpp"
 #include "stats/drift.hpp"
 #include "stats/synthetic_tracks.hpp"
@@ -255,6 +256,18 @@ TEST(Drift, LocalFlowRemovalTakesOutASpatiallyVaryingFlow) {
   const MsdCurve c = compute_msd(lanes, Axis::kY, o);
   constexpr double kRounding = 1e-20;  // exact cancellation of equal steps, squared
   for (double m : c.msd) EXPECT_LE(m, kRounding);
+}
+
+TEST(MsdOptions, ValidateRefusesNegativeFramesAndLags) {
+  MsdOptions o;
+  EXPECT_NO_THROW(validate(o));
+  o.reference_frame = -1;
+  EXPECT_THROW(validate(o), InvalidParameter);
+  o = MsdOptions{};
+  o.max_lag = -2;
+  EXPECT_THROW(validate(o), InvalidParameter);
+  const TrackSet s = brownian_tracks(4, 10, 1.0, 1.0, 3);
+  EXPECT_THROW((void)compute_msd(s, Axis::kX, o), InvalidParameter);
 }
 
 }  // namespace

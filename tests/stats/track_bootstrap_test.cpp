@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "core/portable_random.hpp"
 #include "stats/anomalous_exponent.hpp"
 #include "stats/displacement_pdf.hpp"
@@ -172,6 +173,22 @@ TEST(TrackBootstrap, RefusesRowsThatDoNotComeFromTheTracks) {
   in.displacement_lag = 2;
   in.displacements = d;
   EXPECT_THROW((void)bootstrap_tracks(in), std::logic_error);
+}
+
+TEST(TrackBootstrapOptions, ValidateRefusesNegativeCountsAndABadLevel) {
+  TrackBootstrapOptions o;
+  EXPECT_NO_THROW(validate(o));
+  o.q_resamples = -1;
+  EXPECT_THROW(validate(o), InvalidParameter);
+  o = TrackBootstrapOptions{};
+  o.gamma_resamples = -1;
+  EXPECT_THROW(validate(o), InvalidParameter);
+  o = TrackBootstrapOptions{};
+  o.level = 0.0;
+  EXPECT_THROW(validate(o), InvalidParameter);
+  o = TrackBootstrapOptions{};
+  o.max_q_values = 0;
+  EXPECT_THROW(validate(o), InvalidParameter);
 }
 
 }  // namespace

@@ -73,5 +73,20 @@ TEST(RunCampaign, JobsRunInAnyProgramAndReportAWorkersFailureWithItsKind) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(CampaignOptions, ValidateNamesTheField) {
+  CampaignOptions o;
+  EXPECT_NO_THROW(validate(o));
+  o.jobs = 0;
+  try {
+    validate(o);
+    ADD_FAILURE() << "jobs = 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("CampaignOptions.jobs"), std::string::npos) << e.what();
+  }
+  o = CampaignOptions{};
+  o.threads_per_run = 0;
+  EXPECT_THROW(validate(o), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace anomdiff::validation

@@ -97,5 +97,12 @@ TEST(Sensitivity, OnlyAHoldAgainstAFailIsAConflict) {
   EXPECT_FALSE(decided_verdicts_conflict(all_fail));
 }
 
+TEST(SensitivityOptions, ValidateRefusesNegativeRuns) {
+  SensitivityOptions o;
+  EXPECT_NO_THROW(validate(o));
+  o.runs = -1;
+  EXPECT_THROW(validate(o), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace anomdiff::validation

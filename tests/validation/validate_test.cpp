@@ -29,7 +29,7 @@ void fake_run(const std::filesystem::path& dir, double orifice, int seed, long g
 
 std::string refusal(const ValidationOptions& options) {
   try {
-    validate_options(options);
+    validate(options);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }

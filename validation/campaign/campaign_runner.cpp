@@ -273,7 +273,9 @@ void write_timing(const CampaignSpec& spec,
   core::write_file_atomically(dir / "campaign_timing.json", t.dump(2) + "\n");
 }
 
-void check_execution(const CampaignOptions& exec) {
+}  // namespace
+
+void validate(const CampaignOptions& exec) {
   if (exec.jobs < 1) {
     throw std::invalid_argument("CampaignOptions.jobs = " + std::to_string(exec.jobs) +
                                 ": must be >= 1");
@@ -283,6 +285,8 @@ void check_execution(const CampaignOptions& exec) {
                                 std::to_string(exec.threads_per_run) + ": must be >= 1");
   }
 }
+
+namespace {
 
 // The names of the unfinished runs of worker k of n, for its failure message.
 std::string unfinished_of(const std::vector<CampaignRun>& runs, int k, int n) {
@@ -469,7 +473,7 @@ void run_campaign(const CampaignSpec& spec,
                   const CampaignOptions& execution) {
   const auto t0 = Clock::now();
   validate(spec);
-  check_execution(execution);
+  validate(execution);
   const MpiWorld world = mpi_world();
   const std::vector<CampaignRun> runs = campaign_runs(spec, dir);
   inspect_all(spec, runs);

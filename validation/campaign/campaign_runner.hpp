@@ -25,6 +25,9 @@ struct CampaignOptions {
   nlohmann::json provenance;
 };
 
+// Throws std::invalid_argument naming the field for jobs or threads_per_run below 1.
+void validate(const CampaignOptions& options);
+
 // Thrown when SIGINT or SIGTERM stopped the campaign: every interrupted run wrote a checkpoint;
 // running the same command again resumes (the CLI exits with 130).
 struct CampaignInterrupted : std::runtime_error {
