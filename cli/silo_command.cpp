@@ -18,6 +18,7 @@
 #include "cli/version.hpp"
 #include "dem/config_json.hpp"
 #include "dem/h5md_writer.hpp"
+#include "dem/lammps_deck.hpp"
 #include "dem/params.hpp"
 #include "dem/pile.hpp"
 #include "dem/run_silo.hpp"
@@ -30,6 +31,7 @@ struct SiloArgs {
   dem::SiloConfig config;
   std::vector<double> window;  // W H [centre_y]
   std::string out, resume, json, lever_arm = "radius", floor = "rough", prepare_pile, from_pile;
+  std::string lammps_deck;
   bool no_reinsert = false, no_png = false, no_dump = false;
   bool h5md = false;  // --h5md: trajectories.h5md beside trajectories.csv, at the end
 };
@@ -78,7 +80,28 @@ void prepare(SiloArgs& a, const CLI::App& cmd) {
   }
 }
 
+// --lammps-deck DIR: the configuration as a LAMMPS input (dem/lammps_deck.hpp); nothing runs.
+void write_deck(SiloArgs& a, const CLI::App& cmd) {
+  for (const char* other : {"--out", "--resume", "--from-pile", "--prepare-pile", "--json"}) {
+    if (cmd.count(other) > 0) {
+      throw std::invalid_argument(std::string("--lammps-deck: ") + other +
+                                  " does not apply (the deck is written, nothing runs)");
+    }
+  }
+  apply(a, cmd);
+  dem::write_lammps_deck(a.config, a.lammps_deck);
+  if (!a.config.output.quiet) {
+    std::printf("silo: LAMMPS deck for orifice %.4g d, %d grains, %.4g tau in %s: run %s/run.sh\n",
+                a.config.silo.orifice, a.config.silo.grains, a.config.protocol.discharge_time,
+                a.lammps_deck.c_str(), a.lammps_deck.c_str());
+  }
+}
+
 void run(SiloArgs& a, const CLI::App& cmd) {
+  if (!a.lammps_deck.empty()) {
+    write_deck(a, cmd);
+    return;
+  }
   if (!a.prepare_pile.empty()) {
     prepare(a, cmd);
     return;
@@ -247,6 +270,9 @@ void add_silo_command(CLI::App& app) {
                   "only fill and settle (outlet closed) and write the pile to this file");
   cmd->add_option("--from-pile", args->from_pile,
                   "skip the preparation: open the outlet of this pile (same settings)");
+  cmd->add_option("--lammps-deck", args->lammps_deck,
+                  "write this configuration as a self-contained LAMMPS input into this directory "
+                  "(run.sh; docs/dem_lammps.md) and run nothing");
   cmd->callback([args, cmd]() { run(*args, *cmd); });
 }
 

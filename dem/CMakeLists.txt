@@ -26,8 +26,21 @@ anomdiff_module(dem
     velocity_field_plot.cpp
     velocity_field_average.cpp
     h5md_writer.cpp
+    lammps_deck.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/lammps_decks.cpp
   DEPENDS anomdiff::core OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json PkgConfig::ANOMDIFF_HDF5
   PACKAGES "OpenMP COMPONENTS CXX" "nlohmann_json 3.10" "pkg-config:ANOMDIFF_HDF5:hdf5"
   PC_REQUIRES nlohmann_json hdf5
   PC_CFLAGS -fopenmp
   PC_LIBS -fopenmp)
+
+# The LAMMPS decks of `silo --lammps-deck` are bench/peers' (the whole-run check against LAMMPS
+# runs the same files), embedded as text; editing one reconfigures.
+set(deck_dir ${PROJECT_SOURCE_DIR}/bench/peers)
+file(READ ${deck_dir}/dem_silo_protocol_prepare.lmp ANOMDIFF_DECK_PREPARE)
+file(READ ${deck_dir}/dem_silo_protocol.lmp ANOMDIFF_DECK_DISCHARGE)
+file(READ ${deck_dir}/dem_silo_grain.mol ANOMDIFF_DECK_GRAIN)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${deck_dir}/dem_silo_protocol_prepare.lmp ${deck_dir}/dem_silo_protocol.lmp
+  ${deck_dir}/dem_silo_grain.mol)
+configure_file(lammps_decks.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/lammps_decks.cpp @ONLY)

@@ -49,3 +49,8 @@ add_test(NAME dem.h5md_mdanalysis
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/h5md_mdanalysis_test.py
     $<TARGET_FILE:anomdiff> ${CMAKE_CURRENT_BINARY_DIR}/h5md_mdanalysis)
 set_tests_properties(dem.h5md_mdanalysis PROPERTIES LABELS unit)
+
+# `silo --lammps-deck` run by LAMMPS (lmp) on a 150-grain silo, its dump read by `fit` (seconds).
+add_test(NAME dem.lammps_deck
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps_deck_test.sh $<TARGET_FILE:anomdiff>)
+set_tests_properties(dem.lammps_deck PROPERTIES LABELS unit TIMEOUT 300)
