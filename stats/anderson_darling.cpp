@@ -42,15 +42,13 @@ AdResult anderson_darling_test_sorted(std::span<const double> cdf_at_sorted,
   const std::size_t n = cdf_at_sorted.size();
   // F = 0 or 1 happens at the ends of a compact support (q < 1) or in underflow; the clamp
   // keeps the logarithms finite (a point there is a gross misfit and A^2 becomes huge).
+  // (The logarithms are taken as the sum needs them, not stored: two arrays of n fewer.)
   constexpr double kFloor = 1e-300;
-  std::vector<double> log_f(n), log_s(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    log_f[i] = std::log(std::max(cdf_at_sorted[i], kFloor));
-    log_s[i] = std::log(std::max(survival_at_sorted[i], kFloor));
-  }
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    sum += (2.0 * static_cast<double>(i) + 1.0) * (log_f[i] + log_s[n - 1 - i]);
+    const double log_f = std::log(std::max(cdf_at_sorted[i], kFloor));
+    const double log_s = std::log(std::max(survival_at_sorted[n - 1 - i], kFloor));
+    sum += (2.0 * static_cast<double>(i) + 1.0) * (log_f + log_s);
   }
   const double nd = static_cast<double>(n);
   AdResult r;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "core/errors.hpp"
 
@@ -11,11 +12,29 @@ std::vector<double> displacements(const TrackSet& tracks,
                                   Axis axis,
                                   const MsdOptions& msd,
                                   long lag) {
+  std::vector<double> d;
+  displacements(tracks, axis, msd, lag, d);
+  return d;
+}
+
+void displacements(
+    const TrackSet& tracks, Axis axis, const MsdOptions& msd, long lag, std::vector<double>& d) {
   validate(msd);
   if (lag < 1)
     throw InvalidParameter("displacements", "lag", static_cast<double>(lag), "must be >= 1 frame");
-  std::vector<double> d;
   const long r = msd.reference_frame;
+  // Counted first and reserved: growing by push_back copied the 10^5-10^6 time-averaged
+  // windows ~20 times over and touched fresh pages each time (17 ms of a 1000 x 500 fit).
+  std::size_t count = 0;
+  for (const Track& t : tracks.tracks) {
+    if (msd.kind == MsdKind::kAging) {
+      count += t.first_frame <= r && t.last_frame() >= r + lag ? 1 : 0;
+    } else if (t.size() > lag) {
+      count += static_cast<std::size_t>(t.size() - lag);
+    }
+  }
+  d.clear();
+  d.reserve(count);
   for (const Track& t : tracks.tracks) {
     const std::vector<double>& x = t.component(axis);
     if (msd.kind == MsdKind::kAging) {
@@ -28,10 +47,12 @@ std::vector<double> displacements(const TrackSet& tracks,
       }
     }
   }
-  return d;
 }
 
-std::vector<double> normalise_by_sd(std::span<const double> v) {
+namespace {
+
+// The sample's mean and its sd (n - 1), checked as normalise_by_sd promises.
+std::pair<double, double> mean_and_sd(std::span<const double> v) {
   if (v.size() < 2)
     throw InvalidParameter("normalise_by_sd", "values", static_cast<double>(v.size()), "need >= 2");
   const double n = static_cast<double>(v.size());
@@ -41,9 +62,19 @@ std::vector<double> normalise_by_sd(std::span<const double> v) {
   const double sd = std::sqrt(ss / (n - 1.0));
   if (!(sd > 0.0))
     throw InvalidParameter("normalise_by_sd", "standard deviation", sd, "must be > 0");
-  std::vector<double> u(v.begin(), v.end());
-  for (double& x : u) x = (x - mean) / sd;
-  return u;
+  return {mean, sd};
+}
+
+}  // namespace
+
+std::vector<double> normalise_by_sd(std::span<const double> v) {
+  return normalise_by_sd(std::vector<double>(v.begin(), v.end()));
+}
+
+std::vector<double> normalise_by_sd(std::vector<double>&& v) {
+  const auto [mean, sd] = mean_and_sd(v);
+  for (double& x : v) x = (x - mean) / sd;
+  return std::move(v);
 }
 
 namespace {

@@ -19,9 +19,16 @@ namespace anomdiff::stats {
                                                 Axis axis,
                                                 const MsdOptions& msd,
                                                 long lag);
+// The same into `out` (its contents replaced, its capacity kept): a caller that takes the
+// displacements of both axes in turn touches the memory of one array only once (a fresh page
+// costs microseconds on a virtual machine).
+void displacements(
+    const TrackSet& tracks, Axis axis, const MsdOptions& msd, long lag, std::vector<double>& out);
 
 // (v - mean)/sd with the sample sd (n - 1). Throws InvalidParameter for < 2 values or sd = 0.
 [[nodiscard]] std::vector<double> normalise_by_sd(std::span<const double> v);
+// The same in v's own storage (the same digits): no second array of 10^5-10^6 values.
+[[nodiscard]] std::vector<double> normalise_by_sd(std::vector<double>&& v);
 
 struct Histogram {
   bool logarithmic = false;    // bins of |u|, log-spaced

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "stats/log_lags.hpp"
@@ -157,10 +158,12 @@ double sample_sd(const std::vector<double>& d) {
   return std::sqrt(ss / static_cast<double>(d.size() - 1));
 }
 
-// The q fit of the normalised displacements, their histograms and the histogram fit.
-void fit_displacement_pdf(AxisAnalysis& r, const std::vector<double>& d, const FitOptions& s) {
-  const std::vector<double> u = normalise_by_sd(d);
+// The q fit of the normalised displacements, their histograms and the histogram fit; `d` is
+// normalised in its own storage (and left so).
+void fit_displacement_pdf(AxisAnalysis& r, std::vector<double>& d, const FitOptions& s) {
   r.displacement_sd = sample_sd(d);
+  d = normalise_by_sd(std::move(d));
+  const std::vector<double>& u = d;
   QFitOptions qo;
   qo.threads = s.threads;
   r.q_fit = fit_qgaussian_ml(u, qo);
@@ -176,13 +179,15 @@ void fit_displacement_pdf(AxisAnalysis& r, const std::vector<double>& d, const F
 }
 
 // One axis: MSD, gamma, local slope and crossover, the displacement PDF's q, their errors and
-// the link.
+// the link. `d` holds the axis's displacements (its storage is the caller's, reused by the next
+// axis).
 AxisAnalysis analyse_axis(Axis axis,
                           const TrackSet& tracks,
                           const MsdOptions& msd,
                           const ExponentOptions& eo,
                           const FitAnalysis& a,
-                          const FitOptions& s) {
+                          const FitOptions& s,
+                          std::vector<double>& d) {
   auto progress = [&s](const std::string& stage) {
     if (s.progress) s.progress(stage);
   };
@@ -198,7 +203,7 @@ AxisAnalysis analyse_axis(Axis axis,
         std::all_of(r.msd.msd.begin(), r.msd.msd.end(), [](double v) { return v > 0.0; });
     if (positive) r.crossover = fit_two_regimes(r.msd.tau, r.msd.msd);
   }
-  const std::vector<double> d = displacements(tracks, axis, msd, a.displacement_lag);
+  displacements(tracks, axis, msd, a.displacement_lag, d);
   r.displacement_count = static_cast<long>(d.size());
   constexpr std::size_t kMinimumDisplacements = 10;  // the q fit's own minimum
   if (d.size() < kMinimumDisplacements) {
@@ -211,11 +216,15 @@ AxisAnalysis analyse_axis(Axis axis,
            " displacements" +
            (s.bootstrap > 0 ? ", then " + std::to_string(s.bootstrap) + " track resamples"
                             : std::string()));
+  // d is normalised in place below; the track bootstrap resamples the raw displacements, which
+  // are kept in a copy only when it runs.
+  std::vector<double> raw;
+  if (s.bootstrap > 0) raw = d;
   fit_displacement_pdf(r, d, s);
   r.fitted_msd.resize(static_cast<std::size_t>(rows.cols()));
   for (Eigen::Index j = 0; j < rows.cols(); ++j)
     r.fitted_msd[static_cast<std::size_t>(j)] = rows.col(j).mean();
-  assign_errors(r, tracks, msd, rows, d, a.displacement_lag, s);
+  assign_errors(r, tracks, msd, rows, raw, a.displacement_lag, s);
   const std::vector<long>& lags = eo.lags;
   r.link.basis =
       std::string(msd_kind_name(s.kind)) + " MSD" +
@@ -269,8 +278,9 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& s) {
           ? s.displacement_lag
           : std::max(1L,
                      std::lround(std::sqrt(static_cast<double>(eo.lags.front() * eo.lags.back()))));
+  std::vector<double> displacement_storage;  // of one axis at a time, reused by the next
   for (Axis axis : kAxes) {
-    a.axes.push_back(analyse_axis(axis, tracks, msd, eo, a, s));
+    a.axes.push_back(analyse_axis(axis, tracks, msd, eo, a, s, displacement_storage));
     a.axes.back().mean_flow_displacement = flow;
   }
   return a;

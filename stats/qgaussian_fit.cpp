@@ -254,6 +254,9 @@ bool usable_hessian(const Problem& p, const Eigen::Vector3d& theta, const Eigen:
 struct NewtonResult {
   Eigen::Vector3d theta;
   double f = kInf;
+  // -log L's Hessian at theta, as nll gave it with f (unset when f is infinite): the observed
+  // information, without another pass over the sample.
+  Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
   int iterations = 0;
   bool converged = false;
   bool at_bound = false;
@@ -262,7 +265,7 @@ struct NewtonResult {
 NewtonResult newton(const Problem& p, Eigen::Vector3d theta, int max_iterations = 100) {
   NewtonResult r;
   Eigen::Vector3d g;
-  Eigen::Matrix3d H;
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
   double f = nll(p, theta, &g, &H);
   for (int it = 0; it < max_iterations; ++it) {
     r.iterations = it + 1;
@@ -305,22 +308,33 @@ NewtonResult newton(const Problem& p, Eigen::Vector3d theta, int max_iterations 
   }
   r.theta = theta;
   r.f = f;
+  r.hessian = H;
   const bool low = theta(0) <= p.options.q_min + 1e-12 && g(0) > 0.0;
   const bool high = theta(0) >= p.options.q_max - 1e-12 && g(0) < 0.0;
   r.at_bound = low || high;
   return r;
 }
 
-double median_of(std::vector<double> v) {
+// Order statistics of `v`, which they reorder: the k-th smallest value does not depend on the
+// order it is found in, so one scratch copy serves every call.
+double median_of(std::vector<double>& v) {
   const auto mid = v.begin() + static_cast<long>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
 }
 
-double quantile_of(std::vector<double> v, double p) {
+double quantile_of(std::vector<double>& v, double p) {
   const auto k = static_cast<long>(p * static_cast<double>(v.size() - 1));
   std::nth_element(v.begin(), v.begin() + k, v.end());
   return v[static_cast<std::size_t>(k)];
+}
+
+// Every k-th value of x, from the first.
+std::vector<double> every_kth(std::span<const double> x, std::size_t k) {
+  std::vector<double> out;
+  out.reserve((x.size() + k - 1) / k);
+  for (std::size_t i = 0; i < x.size(); i += k) out.push_back(x[i]);
+  return out;
 }
 
 // A feasible scale for q < 1: every point strictly inside the support.
@@ -339,10 +353,11 @@ NewtonResult fit_from_starts(std::span<const double> x,
   // interquartile range matched to the member's own.
   const std::size_t k =
       std::max<std::size_t>(1, (x.size() + options.start_subsample - 1) / options.start_subsample);
-  std::vector<double> sub;
-  for (std::size_t i = 0; i < x.size(); i += k) sub.push_back(x[i]);
-  const double mu0 = median_of(sub);
-  const double iqr = quantile_of(sub, 0.75) - quantile_of(sub, 0.25);
+  const std::vector<double> sub = every_kth(x, k);
+  std::vector<double> scratch = sub;
+  const double mu0 = median_of(scratch);
+  const double iqr = quantile_of(scratch, 0.75) - quantile_of(scratch, 0.25);
+  scratch = {};
   const Problem ps{sub, options, pool};
   // Rank the starts by their likelihood and run Newton from the best two (a third never won
   // in the tests' q range, and each run costs ~7 passes over the subsample per iteration).
@@ -419,10 +434,9 @@ QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& opti
   fit.log_likelihood = -r.f;
   fit.status = r.at_bound ? FitStatus::kAtBound
                           : (r.converged ? FitStatus::kConverged : FitStatus::kMaxIterations);
-  Eigen::Matrix3d H;
+  const Eigen::Matrix3d& H = r.hessian;
   const Problem p{x, options, &pool};
-  if (nll(p, r.theta, nullptr, &H) < kInf && usable_hessian(p, r.theta, H) &&
-      H.llt().info() == Eigen::Success) {
+  if (r.f < kInf && usable_hessian(p, r.theta, H) && H.llt().info() == Eigen::Success) {
     fit.covariance = H.inverse();
     fit.q_err = std::sqrt(fit.covariance(0, 0));
     fit.location_err = std::sqrt(fit.covariance(1, 1));
@@ -488,8 +502,7 @@ QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& opti
     // points rejects any model for its tiniest imperfection.
     const std::size_t k = std::max<std::size_t>(
         1, (x.size() + options.goodness_of_fit_max - 1) / options.goodness_of_fit_max);
-    std::vector<double> tested;
-    for (std::size_t i = 0; i < x.size(); i += k) tested.push_back(x[i]);
+    std::vector<double> tested = every_kth(x, k);
     std::sort(tested.begin(), tested.end());
     const detail::CdfTable cdf = detail::tabulate_cdf(g, tested, pool);
     fit.ks = kolmogorov_smirnov_test_sorted(cdf.lower);

@@ -7,6 +7,7 @@ anomdiff_test_suite(stats
     xyz_reader_test.cpp
     h5md_reader_test.cpp
     msd_test.cpp
+    displacement_pdf_test.cpp
     log_lags_test.cpp
     anomalous_exponent_test.cpp
     qgaussian_cdf_table_test.cpp
