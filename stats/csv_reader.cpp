@@ -264,6 +264,50 @@ struct ParsedBatch {
   long first_line = 0;
 };
 
+// The frames expected in a frame-major file (every particle once per time, the times in order,
+// as our writers put them), from its first two frames: their rows and bytes give a frame's, the
+// input's size the number of frames (0.2 % spare, as the LAMMPS reader's hint). The collector
+// then sizes each particle's arrays once instead of doubling them, which copied them and
+// touched fresh pages (a fifth of reading a 1000 x 500 file). No hint for anything else:
+// particle-major rows, frames of unequal size, a stream of unknown size.
+class FrameShape {
+ public:
+  // Looks at a batch's rows, in file order, until the second frame has ended; returns the
+  // number of frames then (once), else 0.
+  std::size_t observe(const std::vector<FastRow>& rows,
+                      const std::vector<std::string_view>& lines,
+                      std::size_t input_size) {
+    for (std::size_t i = 0; i < rows.size() && !done_; ++i) {
+      const FastRow& r = rows[i];
+      if (r.kind != FastRow::kOk) {
+        done_ = true;  // a blank line or a row to check: no guess
+        return 0;
+      }
+      if (rows_[0] > 0 && r.t != t_) {
+        if (frame_ == 1) {
+          done_ = true;
+          if (input_size == 0 || rows_[0] < 2 || rows_[1] != rows_[0]) return 0;
+          const double frames =
+              static_cast<double>(input_size) / (0.5 * static_cast<double>(bytes_));
+          return static_cast<std::size_t>(1.002 * frames) + 1;
+        }
+        frame_ = 1;
+      }
+      t_ = r.t;
+      ++rows_[frame_];
+      bytes_ += lines[i].size() + 1;
+    }
+    return 0;
+  }
+
+ private:
+  bool done_ = false;
+  int frame_ = 0;
+  double t_ = 0.0;
+  std::size_t rows_[2] = {0, 0};
+  std::size_t bytes_ = 0;  // of the rows seen, with their line ends
+};
+
 // Gives the collector a batch whose every row the fast path accepted (or skipped).
 void ingest(ParseContext& ctx, const ParsedBatch& b) {
   for (std::size_t i = 0; i < b.rows.size(); ++i) {
@@ -291,6 +335,7 @@ void parse_csv(ParseContext& ctx, TrajectoryFormat format, std::string_view head
   std::vector<std::string_view> batch;
   ParsedBatch current, pending;
   bool have_pending = false;
+  FrameShape shape;
   for (;;) {
     batch.clear();
     std::exception_ptr read_error;
@@ -323,6 +368,8 @@ void parse_csv(ParseContext& ctx, TrajectoryFormat format, std::string_view head
       }
     });
     have_pending = false;
+    const std::size_t frames = shape.observe(current.rows, batch, ctx.lines.input_size());
+    if (frames > 0) ctx.collector.expect_samples_per_particle(frames);
     const bool whole =
         !cut && std::none_of(current.rows.begin(), current.rows.end(),
                              [](const FastRow& r) { return r.kind == FastRow::kCheck; });

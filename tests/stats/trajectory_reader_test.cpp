@@ -534,6 +534,55 @@ void expect_same_tracks(const TrackSet& got, const TrackSet& want) {
   }
 }
 
+// Our CSV of `particles` x `frames` samples, frame-major or particle-major; positions printed
+// with `long_from` or more significant digits from frame `long_from` on (so that the first
+// two frames, from which the reader guesses the frames to come, are shorter or longer than
+// the rest).
+std::string grid_csv(int particles, int frames, bool frame_major, int long_from, bool long_first) {
+  std::string out = "id,t,x,y\n";
+  auto row = [&](int id, int f) {
+    const bool long_row = (f >= long_from) != long_first;
+    const double x = 0.25 * id + 0.001 * f, y = -0.5 * id + 0.002 * f;
+    char line[128];
+    std::snprintf(line, sizeof line, long_row ? "%d,%d,%.15f,%.15f\n" : "%d,%d,%.3f,%.3f\n", id, f,
+                  x, y);
+    out += line;
+  };
+  for (int a = 0; a < (frame_major ? frames : particles); ++a) {
+    for (int b = 0; b < (frame_major ? particles : frames); ++b) {
+      if (frame_major)
+        row(b + 1, a);
+      else
+        row(a + 1, b);
+    }
+  }
+  return out;
+}
+
+TEST(TrajectoryReader, FrameMajorCsvGivesTheSameTracksWhateverItsFirstFramesSuggest) {
+  // The reader sizes each particle's arrays from the first two frames of a frame-major file:
+  // too many frames guessed (short first rows), too few (long first rows), or no guess
+  // (particle-major rows). Every order gives the same tracks, and no track keeps more than an
+  // eighth of spare capacity (the memory bound of the collector, stats/sample_collector.hpp).
+  constexpr int kParticles = 40, kFrames = 600;
+  for (const bool long_first : {false, true}) {
+    const TrackSet guessed = read(grid_csv(kParticles, kFrames, true, 2, long_first));
+    const TrackSet unguessed = read(grid_csv(kParticles, kFrames, false, 2, long_first));
+    ASSERT_EQ(guessed.tracks.size(), static_cast<std::size_t>(kParticles));
+    ASSERT_EQ(unguessed.tracks.size(), guessed.tracks.size());
+    for (std::size_t i = 0; i < guessed.tracks.size(); ++i) {
+      const Track& a = guessed.tracks[i];
+      const Track& b = unguessed.tracks[i];
+      EXPECT_EQ(a.id, b.id);
+      EXPECT_EQ(a.first_frame, b.first_frame);
+      EXPECT_EQ(a.x, b.x) << "long first rows: " << long_first << ", track " << i;
+      EXPECT_EQ(a.y, b.y);
+      EXPECT_EQ(a.size(), kFrames);
+      EXPECT_LE(a.x.capacity(), a.x.size() + a.x.size() / 8) << "long first rows: " << long_first;
+    }
+  }
+}
+
 TEST(TrajectoryReader, BuildsTheTracksAOneSampleAtATimeReferenceBuilds) {
   // 80 particles x 40 frames: batches of more than 1024 rows, so the parallel path runs.
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
