@@ -77,48 +77,100 @@ struct Sums {
 // Per point, with u = (x - mu)/s, w = u^2, eps = 1 - q, a = eps w and L = log(1 - a)/eps the
 // log-density's w-dependence: dL/dw = -1/(1 - a), d2L/dw2 = -eps/(1 - a)^2,
 // d2L/(dw deps) = -w/(1 - a)^2 and d2L/deps2 = (2a/(1 - a) - a^2/(1 - a)^2 + 2 log(1 - a))/eps^3.
+// `t` holds one point's L, dL/deps and d2L/deps2 (0 without the Hessian); adds the point's terms.
+struct PointTerms {
+  double L, dL_deps, d2L_deps2;
+};
+template <bool kWithHessian>
+void add_point(Sums& s, double u, double w, double a, const PointTerms& t) {
+  const double dL_dw = -1.0 / (1.0 - a);
+  s.L += t.L;
+  s.dL_deps += t.dL_deps;
+  s.u_dL_dw += u * dL_dw;
+  s.w_dL_dw += w * dL_dw;
+  if constexpr (kWithHessian) {
+    const double r2 = dL_dw * dL_dw;
+    s.d2L_deps2 += t.d2L_deps2;
+    s.r -= dL_dw;
+    s.w_r2 += w * r2;
+    s.uw_r2 += u * w * r2;
+    s.ww_r2 += w * w * r2;
+  }
+}
+
+// L and its eps-derivatives of a point with |a| < kSeriesBelow:
+// L = -w sum_{k>=1} a^(k-1)/k,  dL/deps = -w^2 sum_{k>=2} (k-1)/k a^(k-2),
+// d2L/deps2 = -w^3 sum_{k>=3} (k-1)(k-2)/k a^(k-3), each by Horner's rule.
+template <bool kWithHessian>
+PointTerms series_terms(double w, double a) {
+  PointTerms t{-w * horner(kSeriesL, a), -w * w * horner(kSeriesD, a), 0.0};
+  if constexpr (kWithHessian) t.d2L_deps2 = -w * w * w * horner(kSeriesH, a);
+  return t;
+}
+
+// The same by the closed forms, for |a| >= kSeriesBelow (and a < 1).
+template <bool kWithHessian>
+PointTerms closed_terms(double eps, double a) {
+  const double l1p = std::log1p(-a);
+  PointTerms t{l1p / eps, (-a / (1.0 - a) - l1p) / (eps * eps), 0.0};
+  if constexpr (kWithHessian) {
+    // Cancellation costs ~1e-16 (2a)/(2a^3/3) = 3e-16/a^2 relative: <= 3e-12 for |a| >= 1e-2.
+    const double ar = a / (1.0 - a);
+    t.d2L_deps2 = (2.0 * ar - ar * ar + 2.0 * l1p) / (eps * eps * eps);
+  }
+  return t;
+}
+
+// Points are taken kChunk at a time. Near q = 1 (the Gaussian, where most fits land) every point
+// of a chunk usually takes the series; the chunk's series terms are then computed in a loop
+// without branches or calls, which the compiler runs two points to an instruction. Each lane
+// does the one-point code's operations in its order, and the sums take the terms in the points'
+// order, so the digits are those of one point at a time. A chunk with any other point goes one
+// point at a time.
+constexpr std::size_t kChunk = 64;
+struct Chunk {
+  std::array<double, kChunk> u, w, a;
+  std::array<PointTerms, kChunk> terms;
+};
+
+// Fills c.u, c.w, c.a for the n points at x; true (and c.terms filled) when all take the series.
+template <bool kWithHessian>
+bool chunk_series(const double* x, std::size_t n, double eps, double mu, double inv_s, Chunk& c) {
+  bool all_series = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double u = (x[i] - mu) * inv_s;
+    c.u[i] = u;
+    c.w[i] = u * u;
+    c.a[i] = eps * c.w[i];
+    all_series &= std::abs(c.a[i]) < kSeriesBelow;
+  }
+  if (!all_series) return false;
+  for (std::size_t i = 0; i < n; ++i) c.terms[i] = series_terms<kWithHessian>(c.w[i], c.a[i]);
+  return true;
+}
+
 // The Hessian sums are taken only when asked for; they do not change the first-order ones, so the
 // likelihood and its gradient have the same digits with or without them.
 template <bool kWithHessian>
 Sums block_sums(std::span<const double> x, double eps, double mu, double inv_s) {
   Sums s;
-  for (double xi : x) {
-    const double u = (xi - mu) * inv_s;
-    const double w = u * u;
-    const double a = eps * w;
-    if (a >= 1.0) {
-      s.feasible = false;
-      return s;
+  Chunk c;
+  for (std::size_t begin = 0; begin < x.size(); begin += kChunk) {
+    const std::size_t n = std::min(kChunk, x.size() - begin);
+    if (chunk_series<kWithHessian>(x.data() + begin, n, eps, mu, inv_s, c)) {
+      for (std::size_t i = 0; i < n; ++i)
+        add_point<kWithHessian>(s, c.u[i], c.w[i], c.a[i], c.terms[i]);
+      continue;
     }
-    double L, dL_deps, d2L_deps2 = 0.0;
-    if (std::abs(a) < kSeriesBelow) {
-      // L = -w sum_{k>=1} a^(k-1)/k,  dL/deps = -w^2 sum_{k>=2} (k-1)/k a^(k-2),
-      // d2L/deps2 = -w^3 sum_{k>=3} (k-1)(k-2)/k a^(k-3), each by Horner's rule.
-      L = -w * horner(kSeriesL, a);
-      dL_deps = -w * w * horner(kSeriesD, a);
-      if constexpr (kWithHessian) d2L_deps2 = -w * w * w * horner(kSeriesH, a);
-    } else {
-      const double l1p = std::log1p(-a);
-      L = l1p / eps;
-      dL_deps = (-a / (1.0 - a) - l1p) / (eps * eps);
-      if constexpr (kWithHessian) {
-        // Cancellation costs ~1e-16 (2a)/(2a^3/3) = 3e-16/a^2 relative: <= 3e-12 for |a| >= 1e-2.
-        const double ar = a / (1.0 - a);
-        d2L_deps2 = (2.0 * ar - ar * ar + 2.0 * l1p) / (eps * eps * eps);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double u = c.u[i], w = c.w[i], a = c.a[i];
+      if (a >= 1.0) {
+        s.feasible = false;
+        return s;
       }
-    }
-    const double dL_dw = -1.0 / (1.0 - a);
-    s.L += L;
-    s.dL_deps += dL_deps;
-    s.u_dL_dw += u * dL_dw;
-    s.w_dL_dw += w * dL_dw;
-    if constexpr (kWithHessian) {
-      const double r2 = dL_dw * dL_dw;
-      s.d2L_deps2 += d2L_deps2;
-      s.r -= dL_dw;
-      s.w_r2 += w * r2;
-      s.uw_r2 += u * w * r2;
-      s.ww_r2 += w * w * r2;
+      add_point<kWithHessian>(s, u, w, a,
+                              std::abs(a) < kSeriesBelow ? series_terms<kWithHessian>(w, a)
+                                                         : closed_terms<kWithHessian>(eps, a));
     }
   }
   return s;

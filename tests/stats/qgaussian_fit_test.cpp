@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -84,6 +85,39 @@ TEST(QGaussianNll, HessianMatchesFiniteDifferencesOfTheGradient) {
     const double fd_qq = (4 * second_difference(5e-4) - second_difference(1e-3)) / 3;
     constexpr double kSecondDifference = 1e-6;
     EXPECT_NEAR(H(0, 0), fd_qq, kSecondDifference * (1.0 + std::abs(fd_qq))) << "q " << q;
+  }
+}
+
+TEST(QGaussianNll, CountsEveryPointWhicheverBranchItsNeighboursTake) {
+  // The likelihood takes its points in chunks, a chunk whose every point is in the series range
+  // (|(1 - q) u^2| < 1e-2) at once: sample sizes around the chunk length, all in the series
+  // range or with one point beyond it at the start, the middle or the end, against the sum in
+  // long double of L_q(u^2) = log(1 - (1 - q) u^2)/(1 - q). Bound: the double sum's rounding,
+  // n eps sum |L_q| (n additions), plus eps |L_q| per term for its own evaluation, plus two
+  // roundings of n log C_q. A point left out or counted twice is off by ~1.
+  const double q = 1.0007, mu = 0.1, log_s = 0.0;
+  for (const std::size_t n : {1u, 63u, 64u, 65u, 127u, 128u, 129u, 1000u}) {
+    for (const int outlier : {-1, 0, 1, 2}) {  // none, first, middle, last point
+      std::vector<double> x(n);
+      for (std::size_t i = 0; i < n; ++i) x[i] = mu + std::sin(0.7 * static_cast<double>(i));
+      if (outlier >= 0) x[outlier == 0 ? 0 : outlier == 1 ? n / 2 : n - 1] = mu + 9.0;
+      long double sum = 0.0L, magnitude = 0.0L;
+      for (const double v : x) {
+        const long double w = static_cast<long double>(v - mu) * (v - mu);
+        const long double eps = 1.0L - q;
+        const long double l = std::log1p(-eps * w) / eps;
+        sum += l;
+        magnitude += std::abs(l);
+      }
+      const double nd = static_cast<double>(n);
+      const long double reference = nd * (nlde::log_normalisation(q) + log_s) - sum;
+      const double nll = qgaussian_negative_log_likelihood(x, Eigen::Vector3d(q, mu, log_s));
+      const double eps = std::numeric_limits<double>::epsilon();
+      const double bound = static_cast<double>((nd + 1.0) * magnitude) * eps +
+                           2.0 * nd * std::abs(nlde::log_normalisation(q)) * eps;
+      EXPECT_NEAR(nll, static_cast<double>(reference), bound)
+          << "n " << n << ", outlier at " << outlier;
+    }
   }
 }
 
