@@ -12,28 +12,14 @@
 #include <string>
 
 #include "core/atomic_file.hpp"
+#include "tests/testing/temp_dir_test.hpp"
 
 namespace anomdiff::core {
 namespace {
 
 namespace fs = std::filesystem;
 
-class AtomicFile : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("anomdiff_atomic_file_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  static std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
-  fs::path dir_;
-};
+class AtomicFile : public testing::TempDirTest {};
 
 TEST_F(AtomicFile, ReplacesARegularFile) {
   std::ofstream(dir_ / "a.json") << "old";

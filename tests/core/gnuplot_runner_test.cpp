@@ -8,13 +8,13 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
 
 #include "tests/testing/scoped_env.hpp"
+#include "tests/testing/temp_dir_test.hpp"
 
 namespace anomdiff::core {
 namespace {
@@ -23,21 +23,8 @@ namespace fs = std::filesystem;
 
 using testing::ScopedEnv;
 
-class GnuplotRunner : public ::testing::Test {
+class GnuplotRunner : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("anomdiff_gnuplot_runner_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  static std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
   // An executable shell script standing in for gnuplot.
   fs::path fake_gnuplot(const std::string& body) const {
     const fs::path exe = dir_ / "fake-gnuplot";
@@ -64,7 +51,6 @@ class GnuplotRunner : public ::testing::Test {
         << r.error;
     EXPECT_EQ(r.error.find('\n'), std::string::npos) << "one line: " << r.error;
   }
-  fs::path dir_;
 };
 
 TEST_F(GnuplotRunner, AnOverrideThatDoesNotExistIsNotFound) {

@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "tests/testing/scoped_env.hpp"
+#include "tests/testing/temp_dir_test.hpp"
 
 namespace anomdiff::dem {
 namespace {
@@ -18,23 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::ScopedEnv;
 
-class VelocityFieldHeatMap : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("anomdiff_velocity_field_plot_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  static std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
-  fs::path dir_;
-};
+class VelocityFieldHeatMap : public testing::TempDirTest {};
 
 TEST_F(VelocityFieldHeatMap, VelocityMapsUseADivergingPaletteSymmetricAboutRest) {
   // Without gnuplot the script is kept, so its colour settings can be read on any machine.
