@@ -71,6 +71,7 @@ endif()
 if(ANOMDIFF_BUILD_DEM)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
+  find_package(hwy REQUIRED)  # Google Highway: the pair pass's run-time SIMD dispatch
 endif()
 if(ANOMDIFF_BUILD_CLI)
   find_package(CLI11 REQUIRED)

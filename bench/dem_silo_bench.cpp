@@ -21,6 +21,7 @@
 
 #include "dem/checkpoint.hpp"
 #include "dem/config_json.hpp"
+#include "dem/pair_pass.hpp"
 #include "dem/run_silo.hpp"
 #include "dem/simulation.hpp"
 
@@ -250,9 +251,12 @@ int main(int argc, char** argv) {
                                  : 0.0;
     std::printf(
         "speed-up anomdiff / LAMMPS at %d core(s): %.2f wall, %.2f per CPU-second "
-        "(goal >= 3)\n",
+        "(goal >= 5)\n",
         k + 1, ratio, cpu_ratio);
   }
+  std::printf("anomdiff 2 threads / 1 thread: %.2f wall (goal >= 1.6); pair pass on %s\n",
+              results[0].psteps_per_s > 0 ? results[1].psteps_per_s / results[0].psteps_per_s : 0.0,
+              anomdiff::dem::pair_pass_target().c_str());
   const double diff = results[0].flow - results[2].flow;
   const double err = std::hypot(results[0].flow_err, results[2].flow_err);
   std::printf("flow rate difference anomdiff - LAMMPS (1 core): %.2f +- %.2f (%.1f sigma)\n", diff,

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/pair_pass.hpp"
 #include "dem/system.hpp"
 
 namespace {
@@ -94,10 +95,21 @@ int main(int argc, char** argv) {
   std::vector<int> threads;
   for (int k = 3; k < argc; ++k) threads.push_back(std::atoi(argv[k]));
   if (threads.empty()) threads = {1, 2};
+  // PAIR_TARGET=AVX2 (or SSE4, SCALAR, ...): the vector pair pass on that dispatch target.
+  if (const char* want = std::getenv("PAIR_TARGET")) {
+    for (const std::int64_t t : anomdiff::dem::pair_pass_targets()) {
+      anomdiff::dem::force_pair_pass_target(t);
+      if (anomdiff::dem::pair_pass_target() == want) break;
+      anomdiff::dem::force_pair_pass_target(0);
+    }
+  }
+  std::fprintf(stderr, "pair pass on %s\n", anomdiff::dem::pair_pass_target().c_str());
   constexpr double kExitY = -2.0;  // [d] dem_silo_bench: the box face of the LAMMPS deck
   for (int t : threads) {
     omp_set_num_threads(t);
     anomdiff::dem::System sys;
+    if (const char* skin = std::getenv("SKIN"))
+      sys.list = anomdiff::dem::NeighborList(std::atof(skin));
     if (!read_data(argv[1], sys)) {
       std::fprintf(stderr, "%s: no grains read\n", argv[1]);
       return 2;
@@ -114,6 +126,7 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < p.size();) {
         if (p.y[i] < kExitY) {
           p.swap_remove(i);
+          sys.grains_changed();
         } else {
           ++i;
         }

@@ -6,6 +6,7 @@ anomdiff_module(dem
     particles.cpp
     neighbor_list.cpp
     forces.cpp
+    pair_pass.cpp
     integrator.cpp
     system.cpp
     floor.cpp
@@ -29,10 +30,16 @@ anomdiff_module(dem
     lammps_deck.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/lammps_decks.cpp
   DEPENDS anomdiff::core OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json PkgConfig::ANOMDIFF_HDF5
-  PACKAGES "OpenMP COMPONENTS CXX" "nlohmann_json 3.10" "pkg-config:ANOMDIFF_HDF5:hdf5"
-  PC_REQUIRES nlohmann_json hdf5
+    hwy::hwy
+  PACKAGES "OpenMP COMPONENTS CXX" "nlohmann_json 3.10" "pkg-config:ANOMDIFF_HDF5:hdf5" "hwy"
+  PC_REQUIRES nlohmann_json hdf5 libhwy
   PC_CFLAGS -fopenmp
   PC_LIBS -fopenmp)
+
+# Bit-identical forces on every dispatch target (dem/pair_pass.hpp): no fused multiply-adds
+# where the AVX2 and AVX-512 targets would allow them. (-Wno-psabi: GCC's note that 32- and
+# 64-byte vector arguments are passed differently since GCC 4.6 concerns no interface here.)
+set_source_files_properties(pair_pass.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
 
 # The LAMMPS decks of `silo --lammps-deck` are bench/peers' (the whole-run check against LAMMPS
 # runs the same files), embedded as text; editing one reconfigures.

@@ -19,7 +19,8 @@
 
 namespace anomdiff::dem {
 
-// V = double or Lanes2 (dem/lanes.hpp): one formula for the scalar and the SIMD pair kernel.
+// V = double or a vector lane type (dem/lanes.hpp, dem/pair_pass.cpp): one formula for the
+// scalar and the SIMD pair kernel.
 template <class V>
 struct BasicContactForce {
   V normal;      // along n, on grain i [m g]

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 
 #include "dem/particles.hpp"
 
@@ -47,7 +48,14 @@ class HalfKick {
   double h_, gravity_;
 };
 
-void half_kick_and_drift(Particles& p, double dt, double gravity);
+// Returns the largest squared displacement of a grain from (x0[i], y0[i]) after the drift (the
+// neighbour list's positions at its build: the list check of dem/neighbor_list.hpp folded into
+// the drift's pass), or +inf when x0 does not hold one position per grain.
+double half_kick_and_drift(Particles& p,
+                           double dt,
+                           double gravity,
+                           std::span<const double> x0 = {},
+                           std::span<const double> y0 = {});
 void half_kick(Particles& p, double dt, double gravity);
 
 }  // namespace anomdiff::dem

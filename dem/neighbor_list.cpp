@@ -57,7 +57,6 @@ void NeighborList::Grid::bin(std::span<const double> x, std::span<const double> 
 
 bool NeighborList::needs_rebuild(const Particles& p) const {
   if (!valid_ || p.size() != built_size_) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
   const std::size_t n = p.size();
   const double* x = p.x.data();
   const double* y = p.y.data();
@@ -70,7 +69,7 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
     const double dy = y[i] - y0[i];
     max2 = std::max(max2, dx * dx + dy * dy);
   }
-  return max2 > limit2;
+  return needs_rebuild(n, max2);
 }
 
 bool NeighborList::fill(const Particles& p, const WallGrains& w) {

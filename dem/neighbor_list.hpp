@@ -29,6 +29,14 @@ class NeighborList {
   // True when the largest displacement since the last build exceeds skin/2, when the number of
   // grains changed, or before the first build.
   [[nodiscard]] bool needs_rebuild(const Particles& p) const;
+  // The same test with the largest squared displacement since the build already known (the
+  // drift computes it, dem/integrator.hpp): no pass over the grains.
+  [[nodiscard]] bool needs_rebuild(std::size_t grains, double max_displacement2) const noexcept {
+    return !valid_ || grains != built_size_ || max_displacement2 > 0.25 * skin_ * skin_;
+  }
+  // The positions at the last build (empty before the first).
+  [[nodiscard]] std::span<const double> built_x() const noexcept { return x0_; }
+  [[nodiscard]] std::span<const double> built_y() const noexcept { return y0_; }
   // Forces a rebuild at the next needs_rebuild() (the walls changed).
   void invalidate() noexcept { valid_ = false; }
 

@@ -1,8 +1,8 @@
 // The pair kernel of the force loop (dem/pair_loop.hpp): the geometry of one contact (n, s,
 // the overlap, v_n, v_s, the lever arms) and the contact law of dem/contact.hpp, written once
 // as a template over the lane type (dem/lanes.hpp) and used everywhere a contact force is
-// needed: the half list's mobile pairs (two at a time with SSE2, one at a time elsewhere and
-// for the odd pair), the walls, the O(N^2) reference and the wall load.
+// needed: the half list's mobile pairs (as many at a time as the CPU's vector unit holds,
+// dem/pair_pass.hpp), the walls, the O(N^2) reference and the wall load.
 //
 // No branch: a quarter of the pairs of a dense pile are out of contact, in no pattern a branch
 // predictor could learn. A pair out of contact is evaluated at xi = -0 (finite: its distance
@@ -17,7 +17,7 @@
 
 namespace anomdiff::dem {
 
-// One grain as the kernel sees it (V = double, or Lanes2 for two grains).
+// One grain as the kernel sees it (V = double, or a vector lane type for several grains).
 template <class V>
 struct GrainLanes {
   V x, y, vx, vy, omega, radius;
@@ -86,28 +86,5 @@ struct PairInputs {
   const BasicPairForce<double> f = pair_force(c, g.grain(i), g.grain(j));
   return {f.fx, f.fy, f.torque_first, f.torque_second};
 }
-
-#if defined(__SSE2__)
-// Pairs {i0, j0} and {i1, j1} into out[0] and out[1]: half_pair_force in two lanes.
-inline void half_pair_force_x2(const ContactParams& c,
-                               const PairInputs& g,
-                               int i0,
-                               int j0,
-                               int i1,
-                               int j1,
-                               PairForce* out) noexcept {
-  auto lanes = [&](int l0, int l1) {
-    return GrainLanes<Lanes2>{Lanes2::gather(g.x, l0, l1),     Lanes2::gather(g.y, l0, l1),
-                              Lanes2::gather(g.vx, l0, l1),    Lanes2::gather(g.vy, l0, l1),
-                              Lanes2::gather(g.omega, l0, l1), Lanes2::gather(g.radius, l0, l1)};
-  };
-  const BasicPairForce<Lanes2> f = pair_force(c, lanes(i0, i1), lanes(j0, j1));
-  // (fx, fy) and (torque_first, torque_second) are adjacent doubles of a PairForce.
-  _mm_storeu_pd(&out[0].fx, _mm_unpacklo_pd(f.fx.v, f.fy.v));
-  _mm_storeu_pd(&out[0].torque_first, _mm_unpacklo_pd(f.torque_first.v, f.torque_second.v));
-  _mm_storeu_pd(&out[1].fx, _mm_unpackhi_pd(f.fx.v, f.fy.v));
-  _mm_storeu_pd(&out[1].torque_first, _mm_unpackhi_pd(f.torque_first.v, f.torque_second.v));
-}
-#endif
 
 }  // namespace anomdiff::dem

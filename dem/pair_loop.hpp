@@ -17,12 +17,14 @@
 // unchanged).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
 
 #include "dem/neighbor_list.hpp"
 #include "dem/pair_kernel.hpp"
+#include "dem/pair_pass.hpp"
 #include "dem/params.hpp"
 #include "dem/particles.hpp"
 
@@ -30,6 +32,9 @@ namespace anomdiff::dem {
 
 // Scratch space of the pair pass, kept between steps so that it is not reallocated.
 using PairForces = std::vector<PairForce>;
+// Pairs per call of the vector pair pass: a multiple of every target's lane count, small
+// enough that the static schedule splits a few thousand pairs evenly between threads.
+inline constexpr std::size_t kPairChunk = 64;
 
 // The finish action of a loop that only computes forces.
 struct NoFinish {
@@ -62,18 +67,12 @@ void for_each_contact_force(const ContactParams& c,
                       p.vy.data(), p.omega.data(), p.radius.data()};
 #pragma omp parallel
   {
-    // Blocks of two pairs; the last block may hold one.
+    // Chunks of kPairChunk pairs, each evaluated by dem/pair_pass.hpp with the CPU's widest
+    // vector unit (the last chunk may be shorter).
 #pragma omp for schedule(static)
-    for (std::size_t b = 0; b < (pairs + 1) / 2; ++b) {
-      const std::size_t k = 2 * b;
-#if defined(__SSE2__)
-      if (k + 1 < pairs) {
-        half_pair_force_x2(cp, in, first[k], second[k], first[k + 1], second[k + 1], pf + k);
-        continue;
-      }
-#endif
-      pf[k] = half_pair_force(cp, in, first[k], second[k]);
-      if (k + 1 < pairs) pf[k + 1] = half_pair_force(cp, in, first[k + 1], second[k + 1]);
+    for (std::size_t b = 0; b < (pairs + kPairChunk - 1) / kPairChunk; ++b) {
+      const std::size_t begin = b * kPairChunk;
+      evaluate_pairs(cp, in, first, second, begin, std::min(begin + kPairChunk, pairs), pf);
     }
     // (implicit barrier: every pair is evaluated before any grain sums)
 #pragma omp for schedule(static)

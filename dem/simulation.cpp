@@ -113,6 +113,7 @@ void SiloSimulation::handle_exits() {
     }
     exit_times_.push_back(t_now);
     exit_ids_.push_back(p.id[i]);
+    system_.grains_changed();  // removed or moved to the surface: the list is checked anew
     if (!config_.protocol.reinsert) {
       p.swap_remove(i);  // the grain now in slot i is examined next
       continue;

@@ -10,7 +10,11 @@ void System::refresh_forces() {
 }
 
 void System::kick() {
-  if (list.needs_rebuild(particles)) list.build(particles, walls);
+  const bool stale = drift_displacement2_ == kUnknown
+                         ? list.needs_rebuild(particles)
+                         : list.needs_rebuild(particles.size(), drift_displacement2_);
+  drift_displacement2_ = kUnknown;
+  if (stale) list.build(particles, walls);
   // F(t + dt), then the integrator's second half kick of each grain in the same pass.
   for_each_contact_force(contact, particles, walls, list, pair_forces,
                          HalfKick(particles, dt, gravity));

@@ -23,7 +23,13 @@ struct System {
 
   // Forces for the current state (before the first step, or after a change of the walls).
   void refresh_forces();
-  void drift() { half_kick_and_drift(particles, dt, gravity); }
+  void drift() {
+    drift_displacement2_ =
+        half_kick_and_drift(particles, dt, gravity, list.built_x(), list.built_y());
+  }
+  // Whoever moves, adds or removes grains between drift() and kick() says so (the largest
+  // displacement the drift measured no longer holds): the list is checked anew.
+  void grains_changed() noexcept { drift_displacement2_ = kUnknown; }
   void kick();
   void step() {
     drift();
@@ -31,6 +37,10 @@ struct System {
   }
   // Total kinetic energy, translational + rotational [m g d]. Serial: a fixed summation order.
   [[nodiscard]] double kinetic_energy() const;
+
+ private:
+  static constexpr double kUnknown = -1.0;
+  double drift_displacement2_ = kUnknown;  // since the list's build, as of the last drift()
 };
 
 }  // namespace anomdiff::dem

@@ -9,7 +9,7 @@ set -euo pipefail
 readonly PACKAGES=(
   cmake g++ make pkg-config git
   libeigen3-dev libsundials-dev libgsl-dev libboost-dev libgtest-dev
-  libcli11-dev nlohmann-json3-dev gnuplot-nox
+  libcli11-dev nlohmann-json3-dev gnuplot-nox libhwy-dev
   python3 python3-numpy python3-scipy
   libfftw3-dev python3-mdanalysis clang-14 libclang-rt-14-dev libomp-14-dev
   lammps

@@ -1,18 +1,21 @@
 // The half-list force pass (dem/pair_kernel.hpp, dem/forces.cpp) against the reference: the
-// half list indexes the full list consistently, the SSE2 two-pair kernel equals the scalar one
-// bit for bit, and the forces through the list equal the O(N^2) sweep bit for bit for every
-// lever-arm choice, with and without attraction, and for any number of threads.
+// half list indexes the full list consistently, the vector pair pass equals the scalar kernel
+// bit for bit on every dispatch target, and the forces through the list equal the O(N^2) sweep bit
+// for bit for every lever-arm choice, with and without attraction, and for any number of threads.
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cstdint>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "dem/forces.hpp"
 #include "dem/integrator.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/pair_kernel.hpp"
+#include "dem/pair_pass.hpp"
 #include "validation/reference/random_packing.hpp"
 
 namespace anomdiff::dem {
@@ -73,33 +76,51 @@ TEST(HalfList, IndexesEveryFullListEntryOnce) {
   EXPECT_GT(list.pair_count(), 500u);  // the packing is dense enough to matter
 }
 
-#if defined(__SSE2__)
-TEST(PairKernel, TwoLanesEqualTheScalarKernelBitForBit) {
-  const Particles p = random_packing(500, 18.0, 0.3, 9);
+// Every dispatch target this CPU runs (dem/pair_pass.hpp) against the scalar kernel, bit for
+// bit, on a chunk whose ends are not multiples of any lane count (the vector body and the
+// scalar tail both run), leaving the entries outside the chunk untouched. Pairs at rest
+// (v_s = +0: no tangential force) and pairs exactly at touching distance (out of contact) are
+// in the list besides the random packing's.
+TEST(PairKernel, EveryDispatchTargetEqualsTheScalarKernelBitForBit) {
+  Particles p = random_packing(500, 18.0, 0.3, 9);
+  for (int k = 0; k < 16; ++k) {  // eight pairs, apart from the packing (y = 40 + ...)
+    const double x = 3.0 * (k / 2), y = 40.0 + (k % 2) * (k < 8 ? 0.95 : 1.0);
+    p.add(x, y, 0.5, 1.0, 1000 + k);  // k < 8: overlap 0.05 at rest; k >= 8: r = R_i + R_j
+  }
   NeighborList list(0.3);
   list.build(p, WallGrains{});
   const PairInputs in{p.x.data(),  p.y.data(),     p.vx.data(),
                       p.vy.data(), p.omega.data(), p.radius.data()};
-  const auto first = list.pair_first(), second = list.pair_second();
-  for (const ContactParams& c : every_variant()) {
-    int contacts = 0;
-    for (std::size_t k = 0; k + 1 < list.pair_count(); k += 2) {
-      PairForce two[2];
-      half_pair_force_x2(c, in, first[k], second[k], first[k + 1], second[k + 1], two);
-      for (std::size_t l = 0; l < 2; ++l) {
-        const PairForce one = half_pair_force(c, in, first[k + l], second[k + l]);
-        EXPECT_TRUE(same_bits(one.fx, two[l].fx)) << "pair " << k + l;
-        EXPECT_TRUE(same_bits(one.fy, two[l].fy)) << "pair " << k + l;
-        EXPECT_TRUE(same_bits(one.torque_first, two[l].torque_first)) << "pair " << k + l;
-        EXPECT_TRUE(same_bits(one.torque_second, two[l].torque_second)) << "pair " << k + l;
+  const int* first = list.pair_first().data();
+  const int* second = list.pair_second().data();
+  const std::size_t pairs = list.pair_count(), begin = 3, end = pairs - 5;
+  const PairForce untouched{-1.0, -2.0, -3.0, -4.0};
+  const std::vector<std::int64_t> targets = pair_pass_targets();
+  ASSERT_FALSE(targets.empty());
+  const std::string best = pair_pass_target();
+  for (const std::int64_t target : targets) {
+    force_pair_pass_target(target);
+    const std::string name = pair_pass_target();
+    for (const ContactParams& c : every_variant()) {
+      std::vector<PairForce> out(pairs, untouched);
+      evaluate_pairs(c, in, first, second, begin, end, out.data());
+      int contacts = 0;
+      for (std::size_t k = 0; k < pairs; ++k) {
+        const PairForce one =
+            (k >= begin && k < end) ? half_pair_force(c, in, first[k], second[k]) : untouched;
+        EXPECT_TRUE(same_bits(one.fx, out[k].fx)) << name << " pair " << k;
+        EXPECT_TRUE(same_bits(one.fy, out[k].fy)) << name << " pair " << k;
+        EXPECT_TRUE(same_bits(one.torque_first, out[k].torque_first)) << name << " pair " << k;
+        EXPECT_TRUE(same_bits(one.torque_second, out[k].torque_second)) << name << " pair " << k;
         contacts += one.fx != 0.0 || one.fy != 0.0;
       }
+      EXPECT_GT(contacts, 100);  // both contacts and misses were exercised
+      EXPECT_LT(contacts, static_cast<int>(pairs));
     }
-    EXPECT_GT(contacts, 100);  // both contacts and misses were exercised
-    EXPECT_LT(contacts, static_cast<int>(list.pair_count()));
   }
+  force_pair_pass_target(0);
+  EXPECT_EQ(pair_pass_target(), best);  // the mock is undone
 }
-#endif
 
 TEST(PairKernel, ForcesEqualTheBruteForceSweepForEveryVariant) {
   for (const ContactParams& c : every_variant()) {

@@ -1,0 +1,110 @@
+// Highway's dynamic dispatch (hwy/foreach_target.h): this file is compiled once per target,
+// each time into the namespace N_<TARGET>, with that target's instruction set enabled for the
+// functions between HWY_BEFORE_NAMESPACE and HWY_AFTER_NAMESPACE.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "dem/pair_pass.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "dem/pair_pass.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace anomdiff::dem::HWY_NAMESPACE {
+
+namespace hn = hwy::HWY_NAMESPACE;
+
+using Doubles = hn::ScalableTag<double>;
+using Indices = hn::RebindToSigned<Doubles>;            // int64 lanes, as a gather wants them
+using ListIndices = hn::Rebind<std::int32_t, Doubles>;  // the list's int indices
+
+// The lane type of dem/pair_kernel.hpp's templates for this target: each operation is the
+// IEEE operation of its double twin in dem/lanes.hpp, lane by lane. (Plain inline, not
+// Highway's always-inline: the kernel templates are defined outside this target's region, so
+// they are inlined into the flattened evaluate_pairs_lanes, and these into it there.)
+struct Lanes {
+  hn::Vec<Doubles> v;
+};
+
+inline hn::Vec<Doubles> splat(double a) { return hn::Set(Doubles(), a); }
+
+inline Lanes operator+(Lanes a, Lanes b) { return {hn::Add(a.v, b.v)}; }
+inline Lanes operator-(Lanes a, Lanes b) { return {hn::Sub(a.v, b.v)}; }
+inline Lanes operator*(Lanes a, Lanes b) { return {hn::Mul(a.v, b.v)}; }
+inline Lanes operator*(double a, Lanes b) { return {hn::Mul(splat(a), b.v)}; }
+inline Lanes operator/(double a, Lanes b) { return {hn::Div(splat(a), b.v)}; }
+inline Lanes operator-(Lanes a) { return {hn::Xor(a.v, splat(-0.0))}; }  // the sign bit, as -x
+inline Lanes square_root(Lanes a) { return {hn::Sqrt(a.v)}; }
+inline Lanes magnitude(Lanes a) { return {hn::AndNot(splat(-0.0), a.v)}; }
+// std::max(a, 0.0) = (a < 0) ? 0 : a
+inline Lanes clamp_below_zero(Lanes a) {
+  const hn::Vec<Doubles> zero = hn::Zero(Doubles());
+  return {hn::IfThenElse(hn::Lt(a.v, zero), zero, a.v)};
+}
+// std::min(a, b) = (b < a) ? b : a
+inline Lanes smaller(Lanes a, Lanes b) { return {hn::IfThenElse(hn::Lt(b.v, a.v), b.v, a.v)}; }
+// std::copysign(m, -v): m's bits without the sign, the sign bit of -v.
+inline Lanes copysign_of_minus(Lanes m, Lanes v) {
+  const hn::Vec<Doubles> sign = splat(-0.0);
+  return {hn::Or(hn::AndNot(sign, m.v), hn::AndNot(v.v, sign))};
+}
+inline Lanes contact_mask(Lanes a, Lanes b) {
+  return {hn::IfThenElseZero(hn::Lt(a.v, b.v), splat(1.0))};
+}
+
+// Grains at[l] of g, one per lane.
+inline GrainLanes<Lanes> gather(const PairInputs& g, hn::Vec<Indices> at) {
+  auto field = [&](const double* a) { return Lanes{hn::GatherIndex(Doubles(), a, at)}; };
+  return {field(g.x), field(g.y), field(g.vx), field(g.vy), field(g.omega), field(g.radius)};
+}
+
+// The list's int indices as int64 lanes.
+inline hn::Vec<Indices> list_indices(const int* index) {
+  return hn::PromoteTo(Indices(), hn::LoadU(ListIndices(), index));
+}
+
+__attribute__((flatten)) void evaluate_pairs_lanes(const ContactParams& c,
+                                                   const PairInputs& g,
+                                                   const int* first,
+                                                   const int* second,
+                                                   std::size_t begin,
+                                                   std::size_t end,
+                                                   PairForce* out) {
+  const Doubles d;
+  const std::size_t lanes = hn::Lanes(d);
+  std::size_t k = begin;
+  for (; k + lanes <= end; k += lanes) {
+    const BasicPairForce<Lanes> f =
+        pair_force(c, gather(g, list_indices(first + k)), gather(g, list_indices(second + k)));
+    // PairForce is (fx, fy, torque_first, torque_second): four doubles per pair, interleaved.
+    static_assert(offsetof(PairForce, torque_second) == 3 * sizeof(double));
+    hn::StoreInterleaved4(f.fx.v, f.fy.v, f.torque_first.v, f.torque_second.v, d, &out[k].fx);
+  }
+  for (; k < end; ++k) out[k] = half_pair_force(c, g, first[k], second[k]);
+}
+
+}  // namespace anomdiff::dem::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace anomdiff::dem {
+
+HWY_EXPORT(evaluate_pairs_lanes);
+
+void evaluate_pairs(const ContactParams& c,
+                    const PairInputs& g,
+                    const int* first,
+                    const int* second,
+                    std::size_t begin,
+                    std::size_t end,
+                    PairForce* out) {
+  HWY_DYNAMIC_DISPATCH(evaluate_pairs_lanes)(c, g, first, second, begin, end, out);
+}
+
+std::vector<std::int64_t> pair_pass_targets() { return hwy::SupportedAndGeneratedTargets(); }
+
+std::string pair_pass_target() { return hwy::TargetName(pair_pass_targets().front()); }
+
+void force_pair_pass_target(std::int64_t target) { hwy::SetSupportedTargetsForTest(target); }
+
+}  // namespace anomdiff::dem
+#endif
