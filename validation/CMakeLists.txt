@@ -14,6 +14,7 @@ anomdiff_module(validation
     campaign/campaign_merge.cpp
     campaign/campaign_runner.cpp
     cases/silo_run_data.cpp
+    cases/lammps_run_data.cpp
     cases/silo_tracks.cpp
     cases/window_start_msd.cpp
     cases/silo_readings.cpp

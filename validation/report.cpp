@@ -53,6 +53,10 @@ std::string describe(const CampaignSettings& settings) {
     if (o.planned > 0) text += " (of " + std::to_string(o.planned) + " planned)";
     text += " of " + range(static_cast<double>(o.grains_min), static_cast<double>(o.grains_max)) +
             " grains, " + range(o.duration_min, o.duration_max) + " tau of discharge";
+    if (o.lammps_runs > 0) {
+      text += o.lammps_runs == o.runs ? ", made by LAMMPS"
+                                      : ", " + std::to_string(o.lammps_runs) + " made by LAMMPS";
+    }
   }
   return text;
 }
@@ -123,7 +127,8 @@ std::string claims_json(const Report& report) {
                         {"grains_min", o.grains_min},
                         {"grains_max", o.grains_max},
                         {"discharge_time_min", o.duration_min},
-                        {"discharge_time_max", o.duration_max}});
+                        {"discharge_time_max", o.duration_max},
+                        {"lammps_runs", o.lammps_runs}});
   }
   nlohmann::json array = nlohmann::json::array();
   for (const Claim& c : report.claims) {

@@ -19,6 +19,7 @@ struct OrificeRuns {
   int planned = 0;       // runs per orifice in campaign_spec.json; 0: not a campaign directory
   long grains_min = 0, grains_max = 0;            // summary.json "grains"
   double duration_min = 0.0, duration_max = 0.0;  // "simulated_time" after the opening [tau]
+  int lammps_runs = 0;  // of `runs`, those made by LAMMPS (validation/cases/lammps_run_data.hpp)
 };
 
 struct CampaignSettings {

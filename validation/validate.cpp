@@ -11,11 +11,13 @@
 #include "core/errors.hpp"
 #include "validation/campaign/campaign.hpp"
 #include "validation/cases/dem_verification.hpp"
+#include "validation/cases/lammps_run_data.hpp"
 #include "validation/cases/nlde_claims_cases.hpp"
 #include "validation/cases/nlde_printed_solution_case.hpp"
 #include "validation/cases/nlde_verification.hpp"
 #include "validation/cases/qgaussian_cases.hpp"
 #include "validation/cases/silo_claims.hpp"
+#include "validation/cases/silo_run_data.hpp"
 #include "validation/cases/stats_verification.hpp"
 #include "validation/sensitivity.hpp"
 
@@ -31,15 +33,9 @@ struct FoundRun {
 void scan(const std::filesystem::path& dir,
           int depth,
           std::map<double, std::vector<FoundRun>>& out) {
-  if (std::filesystem::exists(dir / "summary.json")) {
-    std::ifstream in(dir / "summary.json");
-    try {
-      const nlohmann::json s = nlohmann::json::parse(in);
-      out[s.at("orifice").get<double>()].push_back({s.at("seed").get<std::uint64_t>(), dir});
-    } catch (const nlohmann::json::exception& e) {
-      throw std::invalid_argument((dir / "summary.json").string() + ": no orifice/seed (" +
-                                  e.what() + ")");
-    }
+  if (std::filesystem::exists(dir / "summary.json") || is_lammps_run(dir)) {
+    const RunInfo info = read_run_info(dir);
+    out[info.orifice].push_back({info.seed, dir});
     return;
   }
   if (depth == 0) return;
@@ -100,7 +96,7 @@ std::map<double, std::vector<std::filesystem::path>> find_silo_runs(
   if (std::filesystem::exists(dir / "campaign_spec.json")) {
     const CampaignSpec spec = campaign_spec_from_json(read_json(dir / "campaign_spec.json"));
     for (const CampaignRun& run : campaign_runs(spec, dir)) {
-      if (std::filesystem::exists(run.dir / "summary.json")) {
+      if (std::filesystem::exists(run.dir / "summary.json") || is_lammps_run(run.dir)) {
         found[run.orifice].push_back({run.seed, run.dir});
       }
     }
@@ -123,7 +119,8 @@ void require_silo_runs(const std::map<double, std::vector<std::filesystem::path>
     throw std::invalid_argument(
         "validate: no anomdiff silo runs (summary.json) under " + dir.string() +
         (campaign ? " (a campaign directory, none of whose runs has finished)"
-                  : " (searched 3 levels down)"));
+                  : " (searched 3 levels down)") +
+        ", nor LAMMPS runs of decks (config.json, trajectories.lammpstrj, exits.txt)");
   }
   std::string lacking, found;
   for (double orifice : kSiloClaimOrifices) {
@@ -155,16 +152,10 @@ CampaignSettings campaign_settings(const std::map<double, std::vector<std::files
     o.planned = planned;
     bool first = true;
     for (const std::filesystem::path& run : dirs) {
-      const nlohmann::json summary = read_json(run / "summary.json");
-      long grains = 0;
-      double duration = 0.0;
-      try {
-        grains = summary.at("grains").get<long>();
-        duration = summary.at("simulated_time").get<double>();
-      } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument((run / "summary.json").string() +
-                                    ": no grains/simulated_time (" + e.what() + ")");
-      }
+      const RunInfo info = read_run_info(run);
+      const long grains = info.grains;
+      const double duration = info.duration;
+      o.lammps_runs += info.lammps ? 1 : 0;
       o.grains_min = first ? grains : std::min(o.grains_min, grains);
       o.grains_max = first ? grains : std::max(o.grains_max, grains);
       o.duration_min = first ? duration : std::min(o.duration_min, duration);

@@ -16,6 +16,7 @@ anomdiff_test_suite(validation
     silo_claims_test.cpp
     silo_flow_evidence_test.cpp
     validate_test.cpp
+    lammps_run_data_test.cpp
   DEPENDS anomdiff::validation nlohmann_json::nlohmann_json)
 
 # The silo campaign (validation/campaign/): spec, run list, merge, refusals (fast, synthetic).
@@ -43,3 +44,9 @@ if(ANOMDIFF_HAVE_MPI)
   set_tests_properties(campaign.mpi_merge PROPERTIES LABELS unit TIMEOUT 300
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
+
+# A campaign made by LAMMPS from `silo --lammps-deck` decks, analysed by `validate --campaign`
+# (issue 17, item 5): six LAMMPS runs, about a minute on 2 cores, so under the long label.
+add_test(NAME validation.lammps_campaign
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps_campaign_test.sh $<TARGET_FILE:anomdiff>)
+set_tests_properties(validation.lammps_campaign PROPERTIES LABELS long TIMEOUT 900)

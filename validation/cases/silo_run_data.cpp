@@ -2,14 +2,17 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "dem/config_json.hpp"
 #include "dem/flow_intermittency.hpp"
 #include "dem/velocity_field_plot.hpp"
 #include "stats/trajectory_reader.hpp"
+#include "validation/cases/lammps_run_data.hpp"
 
 namespace anomdiff::validation {
 
@@ -49,7 +52,43 @@ std::vector<FlowBin> read_flow_rate(const std::filesystem::path& csv) {
   return bins;
 }
 
+dem::SiloConfig read_run_config(const std::filesystem::path& config_json) {
+  std::ifstream in = open(config_json);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    return dem::parse_config_json(text);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(config_json.string() + ": " + e.what());
+  }
+}
+
+RunInfo read_run_info(const std::filesystem::path& dir) {
+  RunInfo info;
+  if (is_lammps_run(dir)) {
+    const dem::SiloConfig c = read_run_config(dir / "config.json");
+    info.orifice = c.silo.orifice;
+    info.seed = c.protocol.seed;
+    info.grains = c.silo.grains;
+    info.duration = c.protocol.discharge_time;
+    info.lammps = true;
+    return info;
+  }
+  std::ifstream in = open(dir / "summary.json");
+  try {
+    const nlohmann::json s = nlohmann::json::parse(in);
+    info.orifice = s.at("orifice").get<double>();
+    info.seed = s.at("seed").get<std::uint64_t>();
+    info.grains = s.at("grains").get<long>();
+    info.duration = s.at("simulated_time").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument((dir / "summary.json").string() +
+                                ": no orifice/seed/grains/simulated_time (" + e.what() + ")");
+  }
+  return info;
+}
+
 RunData read_run(const std::filesystem::path& dir) {
+  if (is_lammps_run(dir)) return read_lammps_run(dir);
   RunData run;
   run.dir = dir;
   {

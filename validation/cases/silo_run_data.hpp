@@ -2,9 +2,11 @@
 // the seed paper about the silo (claims 6-14) are computed from, read into memory.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
+#include "dem/params.hpp"
 #include "dem/velocity_field_plot.hpp"
 #include "stats/trajectory.hpp"
 #include "validation/cases/silo_tracks.hpp"
@@ -31,7 +33,21 @@ struct RunData {
   double follow_time = 0.0;  // [tau]
 };
 
-// Throws std::invalid_argument naming the file and line for a missing or malformed file.
+// What a run directory says of itself: an anomdiff run's summary.json, or a LAMMPS run's
+// config.json (validation/cases/lammps_run_data.hpp).
+struct RunInfo {
+  double orifice = 0.0;  // [d]
+  std::uint64_t seed = 0;
+  long grains = 0;
+  double duration = 0.0;  // discharge time [tau]
+  bool lammps = false;    // made by LAMMPS from an `anomdiff silo --lammps-deck` deck
+};
+// Throws std::invalid_argument naming the file for a missing or malformed one.
+[[nodiscard]] RunInfo read_run_info(const std::filesystem::path& dir);
+[[nodiscard]] dem::SiloConfig read_run_config(const std::filesystem::path& config_json);
+
+// Either engine's run (is_lammps_run decides). Throws std::invalid_argument naming the file and
+// line for a missing or malformed file.
 [[nodiscard]] std::vector<FlowBin> read_flow_rate(const std::filesystem::path& csv);
 [[nodiscard]] RunData read_run(const std::filesystem::path& dir);
 
