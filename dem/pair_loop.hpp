@@ -63,6 +63,7 @@ void for_each_contact_force(const ContactParams& c,
   double* fy = p.fy.data();
   double* tq = p.torque.data();
   const ContactParams cp = c;  // a local copy: the stores to pf cannot alias it
+  const Finish done = finish;  // likewise: its pointers stay in registers across the stores
   const PairInputs in{p.x.data(),  p.y.data(),     p.vx.data(),
                       p.vy.data(), p.omega.data(), p.radius.data()};
 #pragma omp parallel
@@ -105,7 +106,7 @@ void for_each_contact_force(const ContactParams& c,
       fx[i] = sfx;
       fy[i] = sfy;
       tq[i] = stq;
-      finish(i);
+      done(i);
     }
   }
 }
