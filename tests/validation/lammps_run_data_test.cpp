@@ -2,8 +2,9 @@
 // run gives, on a hand-made deck directory whose every derived number is worked out here: the
 // window centred at the grains' mean height at the opening, the velocity field binned and
 // windowed as SiloOutputs does it (the opening's sample in window 0, the sample at a window's
-// end in that window), the exits binned per flow_bin; and refusals of an unfinished run, of
-// frames not sample_dt apart and of a dump without ITEM: TIME. find_silo_runs finds the run.
+// end in that window), the exits binned per flow_bin; and refusals of a truncated dump, of
+// frames not sample_dt apart and of a dump without ITEM: TIME. find_silo_runs finds the run, and
+// passes it by while its log does not say the discharge is done.
 #include "validation/cases/lammps_run_data.hpp"
 
 #include <gtest/gtest.h>
@@ -39,6 +40,8 @@ class LammpsRunData : public testing::TempDirTest {
     config_.output.flow_bin = 1.0;
     std::ofstream(dir_ / "config.json") << dem::config_json_text(config_);
     std::ofstream(dir_ / "exits.txt") << "0.25 2\n1 1\n1.5 3\n";
+    std::ofstream(dir_ / "discharge.log")
+        << "LAMMPS (7 Jan 2022)\ndischarge done: 16000 steps, 2 atoms\n";
   }
 
   // Grain 1 rests in cell (0, 0) with v_y = -1; grain 2 falls through cell (2, 1) with
@@ -118,15 +121,16 @@ std::string refusal(const std::filesystem::path& dir) {
   return "";
 }
 
-TEST_F(LammpsRunData, RefusesAnUnfinishedRunMissingFramesAndAMissingTime) {
+TEST_F(LammpsRunData, RefusesAShortDumpMissingFramesAndAMissingTimeAndSkipsARunningOne) {
   write_dump({0, 1, 2, 3});
-  EXPECT_NE(refusal(dir_).find("unfinished run"), std::string::npos) << refusal(dir_);
+  EXPECT_NE(refusal(dir_).find("a truncated dump"), std::string::npos) << refusal(dir_);
   write_dump({0, 1, 3, 4});
   EXPECT_NE(refusal(dir_).find("where frame 2 of sample_dt"), std::string::npos) << refusal(dir_);
   write_dump({0, 1, 2, 3, 4}, false);
   EXPECT_NE(refusal(dir_).find("without ITEM: TIME"), std::string::npos) << refusal(dir_);
-  std::filesystem::remove(dir_ / "exits.txt");
-  EXPECT_FALSE(is_lammps_run(dir_));
+  std::ofstream(dir_ / "discharge.log") << "LAMMPS (7 Jan 2022)\nStep Atoms\n";  // still running
+  EXPECT_FALSE(is_lammps_run(dir_));  // not a run yet: the campaign scan passes it by
+  EXPECT_TRUE(find_silo_runs(dir_).empty());
 }
 
 // The reader against SiloOutputs itself: an anomdiff run whose trajectory window holds the whole
@@ -153,6 +157,7 @@ TEST_F(LammpsRunData, ReproducesTheFilesOfAnAnomdiffRunFromItsOwnDump) {
   const std::filesystem::path deck = dir_ / "deck";
   std::filesystem::create_directories(deck);
   std::filesystem::copy_file(options.out_dir / "config.json", deck / "config.json");
+  std::ofstream(deck / "discharge.log") << "discharge done: as LAMMPS ends its log\n";
   std::filesystem::copy_file(options.out_dir / "trajectories.lammpstrj",
                              deck / "trajectories.lammpstrj");
   {

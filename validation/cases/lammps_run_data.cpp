@@ -21,6 +21,22 @@ namespace {
 
 constexpr const char* kDump = "trajectories.lammpstrj";
 constexpr const char* kExits = "exits.txt";
+constexpr const char* kLog = "discharge.log";
+// The discharge deck's last line (bench/peers/dem_silo_protocol.lmp): the run got to its end.
+constexpr std::string_view kDone = "discharge done:";
+
+// True when a line of the log's last kilobytes starts with kDone (the print's output; the echo
+// of the print command itself, just before it, does not start with it).
+bool log_says_done(const std::filesystem::path& log) {
+  std::ifstream in(log, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 4096);
+  in.seekg(size - tail);
+  std::string text(static_cast<std::size_t>(tail), '\0');
+  in.read(text.data(), tail);
+  return text.rfind(kDone, 0) == 0 || text.find("\n" + std::string(kDone)) != std::string::npos;
+}
 
 [[noreturn]] void bad(const std::filesystem::path& file, long line, const std::string& what) {
   throw std::invalid_argument(file.string() + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
@@ -181,7 +197,8 @@ DumpScan scan_dump(const std::filesystem::path& file, const dem::SiloConfig& c, 
   if (scan.frames == 0 || scan.last_time < duration - 0.5 * sample_dt) {
     bad(file, 0,
         "ends at t = " + std::to_string(scan.last_time) + " tau, before the discharge time " +
-            std::to_string(duration) + " tau of config.json (an unfinished run)");
+            std::to_string(duration) +
+            " tau of config.json, though discharge.log says the run is done (a truncated dump?)");
   }
   return scan;
 }
@@ -220,7 +237,7 @@ bool is_lammps_run(const std::filesystem::path& dir) {
   return !std::filesystem::exists(dir / "summary.json") &&
          std::filesystem::is_regular_file(dir / "config.json") &&
          std::filesystem::is_regular_file(dir / kDump) &&
-         std::filesystem::is_regular_file(dir / kExits);
+         std::filesystem::is_regular_file(dir / kExits) && log_says_done(dir / kLog);
 }
 
 RunData read_lammps_run(const std::filesystem::path& dir) {

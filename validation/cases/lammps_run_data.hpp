@@ -6,8 +6,10 @@
 //   trajectories.lammpstrj   every mobile grain every sample_dt: id type x y vx vy radius mass,
 //                            with ITEM: TIME in tau since the opening
 //   exits.txt                "t count": the grains that left in the 80 steps before t
-// and no summary.json. What an anomdiff run writes is computed from these the way SiloOutputs
-// computes it (dem/silo_outputs.cpp):
+//   discharge.log            LAMMPS's log, whose last line says "discharge done: ..."
+// and no summary.json. A run whose log does not say so has not finished and is not a run yet
+// (as an anomdiff run without summary.json is not). What an anomdiff run writes is computed from
+// these the way SiloOutputs computes it (dem/silo_outputs.cpp):
 //   - the trajectory window: width x height centred at x = 0 and at window_centre_y, or, when
 //     that is < 0, at the mean height of the grains at the opening (the dump's first frame);
 //     follow_time from the configuration;
@@ -24,11 +26,12 @@
 
 namespace anomdiff::validation {
 
-// True when `dir` holds config.json, trajectories.lammpstrj and exits.txt but no summary.json.
+// True when `dir` holds config.json, trajectories.lammpstrj, exits.txt and a discharge.log that
+// says the discharge is done, but no summary.json.
 [[nodiscard]] bool is_lammps_run(const std::filesystem::path& dir);
 
 // Throws std::invalid_argument naming the file (and line) for a missing or malformed file, a
-// dump that does not reach the configuration's discharge time (an unfinished run) or frames
+// dump that does not reach the configuration's discharge time (a truncated dump) or frames
 // that are not sample_dt apart.
 [[nodiscard]] RunData read_lammps_run(const std::filesystem::path& dir);
 
