@@ -84,6 +84,86 @@ bool read_data(const char* path, anomdiff::dem::System& s) {
   return s.particles.size() > 0;
 }
 
+struct Timing {
+  double wall_rate = 0.0, cpu_rate = 0.0;  // particle-steps per second
+  std::size_t grains = 0, pairs = 0, contacts = 0;
+  long builds = 0;
+  std::uint64_t hash = 0;
+};
+
+// STEPS discharge steps of the silo in SILO_DATA on `threads` threads.
+bool time_steps(const char* silo_data, long steps, int threads, Timing& out) {
+  constexpr double kExitY = -2.0;  // [d] dem_silo_bench: the box face of the LAMMPS deck
+  omp_set_num_threads(threads);
+  anomdiff::dem::System sys;
+  if (const char* skin = std::getenv("SKIN"))
+    sys.list = anomdiff::dem::NeighborList(std::atof(skin));
+  if (!read_data(silo_data, sys)) return false;
+  sys.refresh_forces();
+  auto& p = sys.particles;
+  double grain_steps = 0.0;
+  const long builds0 = sys.list.builds();
+  const double c0 = cpu_seconds();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long s = 0; s < steps; ++s) {
+    grain_steps += static_cast<double>(p.size());
+    sys.drift();
+    for (std::size_t i = 0; i < p.size();) {
+      if (p.y[i] < kExitY) {
+        p.swap_remove(i);
+        sys.grains_changed();
+      } else {
+        ++i;
+      }
+    }
+    sys.kick();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = cpu_seconds() - c0;
+  Hash h;
+  h.add(p.x);
+  h.add(p.y);
+  h.add(p.vx);
+  h.add(p.vy);
+  h.add(p.omega);
+  h.add(p.fx);
+  h.add(p.fy);
+  h.add(p.torque);
+  h.add(p.id);
+  out = {grain_steps / wall,
+         grain_steps / cpu,
+         p.size(),
+         sys.list.pair_count(),
+         sys.list.mobile_pairs(p, 0.0).size(),
+         sys.list.builds() - builds0,
+         h.h};
+  return true;
+}
+
+// PAIR_TARGET=all: every dispatch target this CPU runs, one thread each, side by side.
+int compare_targets(const char* silo_data, long steps) {
+  std::printf(
+      "| pair pass target | particle-steps/s (1 thread) | vs scalar | state hash |\n"
+      "|---|---|---|---|\n");
+  std::vector<std::pair<std::string, Timing>> rows;
+  for (const std::int64_t t : anomdiff::dem::pair_pass_targets()) {
+    anomdiff::dem::force_pair_pass_target(t);
+    Timing timing;
+    if (!time_steps(silo_data, steps, 1, timing)) return 2;
+    rows.emplace_back(anomdiff::dem::pair_pass_target(), timing);
+  }
+  anomdiff::dem::force_pair_pass_target(0);
+  const Timing& scalar = rows.back().second;  // the last target is the scalar fallback
+  bool same = true;
+  for (const auto& [name, timing] : rows) {
+    same = same && timing.hash == scalar.hash;
+    std::printf("| %s | %.4g | %.2f | %016llx |\n", name.c_str(), timing.wall_rate,
+                timing.wall_rate / scalar.wall_rate, static_cast<unsigned long long>(timing.hash));
+  }
+  std::printf("state hashes %s across the targets\n", same ? "equal" : "DIFFER");
+  return same ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -95,8 +175,11 @@ int main(int argc, char** argv) {
   std::vector<int> threads;
   for (int k = 3; k < argc; ++k) threads.push_back(std::atoi(argv[k]));
   if (threads.empty()) threads = {1, 2};
-  // PAIR_TARGET=AVX2 (or SSE4, SCALAR, ...): the vector pair pass on that dispatch target.
-  if (const char* want = std::getenv("PAIR_TARGET")) {
+  // PAIR_TARGET=AVX2 (or SSE4, SCALAR, ...): the vector pair pass on that dispatch target;
+  // PAIR_TARGET=all: every target side by side.
+  const char* want = std::getenv("PAIR_TARGET");
+  if (want && std::string(want) == "all") return compare_targets(argv[1], steps);
+  if (want) {
     for (const std::int64_t t : anomdiff::dem::pair_pass_targets()) {
       anomdiff::dem::force_pair_pass_target(t);
       if (anomdiff::dem::pair_pass_target() == want) break;
@@ -104,54 +187,17 @@ int main(int argc, char** argv) {
     }
   }
   std::fprintf(stderr, "pair pass on %s\n", anomdiff::dem::pair_pass_target().c_str());
-  constexpr double kExitY = -2.0;  // [d] dem_silo_bench: the box face of the LAMMPS deck
   for (int t : threads) {
-    omp_set_num_threads(t);
-    anomdiff::dem::System sys;
-    if (const char* skin = std::getenv("SKIN"))
-      sys.list = anomdiff::dem::NeighborList(std::atof(skin));
-    if (!read_data(argv[1], sys)) {
+    Timing r;
+    if (!time_steps(argv[1], steps, t, r)) {
       std::fprintf(stderr, "%s: no grains read\n", argv[1]);
       return 2;
     }
-    sys.refresh_forces();
-    auto& p = sys.particles;
-    double grain_steps = 0.0;
-    const long builds0 = sys.list.builds();
-    const double c0 = cpu_seconds();
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long s = 0; s < steps; ++s) {
-      grain_steps += static_cast<double>(p.size());
-      sys.drift();
-      for (std::size_t i = 0; i < p.size();) {
-        if (p.y[i] < kExitY) {
-          p.swap_remove(i);
-          sys.grains_changed();
-        } else {
-          ++i;
-        }
-      }
-      sys.kick();
-    }
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu = cpu_seconds() - c0;
-    Hash h;
-    h.add(p.x);
-    h.add(p.y);
-    h.add(p.vx);
-    h.add(p.vy);
-    h.add(p.omega);
-    h.add(p.fx);
-    h.add(p.fy);
-    h.add(p.torque);
-    h.add(p.id);
     std::printf(
         "threads %d: %ld steps, %zu grains left, %.4g particle-steps/s wall, %.4g per CPU-s, "
         "%ld list builds, %zu pairs in the list of which %zu in contact, state hash %016llx\n",
-        t, steps, p.size(), grain_steps / wall, grain_steps / cpu, sys.list.builds() - builds0,
-        sys.list.pair_count(), sys.list.mobile_pairs(p, 0.0).size(),
-        static_cast<unsigned long long>(h.h));
+        t, steps, r.grains, r.wall_rate, r.cpu_rate, r.builds, r.pairs, r.contacts,
+        static_cast<unsigned long long>(r.hash));
   }
   return 0;
 }
