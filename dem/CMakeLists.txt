@@ -39,7 +39,10 @@ anomdiff_module(dem
 # Bit-identical forces on every dispatch target (dem/pair_pass.hpp): no fused multiply-adds
 # where the AVX2 and AVX-512 targets would allow them. (-Wno-psabi: GCC's note that 32- and
 # 64-byte vector arguments are passed differently since GCC 4.6 concerns no interface here.)
-set_source_files_properties(pair_pass.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
+# HWY_SSSE3 is left out: its emulated gathers made the pass slower than the scalar target
+# (docs/dem.md "SIMD width"), so a CPU without SSE4.1 runs the scalar code.
+set_source_files_properties(pair_pass.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi"
+  COMPILE_DEFINITIONS "HWY_DISABLED_TARGETS=HWY_SSSE3")
 
 # The LAMMPS decks of `silo --lammps-deck` are bench/peers' (the whole-run check against LAMMPS
 # runs the same files), embedded as text; editing one reconfigures.

@@ -1,6 +1,6 @@
 // The pair pass of the force loop (dem/pair_loop.hpp): the mobile pairs of the half list,
 // evaluated as many at a time as the CPU's widest vector unit holds (Google Highway's run-time
-// dispatch: SSE2/SSSE3/SSE4 two at a time, AVX2 four, AVX-512 eight). The binary is built for
+// dispatch: SSE4 two at a time, AVX2 four, AVX-512 eight, else one). The binary is built for
 // the portable x86-64 baseline; the dispatch picks the target on the first call.
 //
 // Every target computes, in each lane, exactly the IEEE operations of the scalar kernel of
