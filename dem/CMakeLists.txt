@@ -7,6 +7,7 @@ anomdiff_module(dem
     neighbor_list.cpp
     forces.cpp
     pair_pass.cpp
+    drift_pass.cpp
     integrator.cpp
     system.cpp
     floor.cpp
@@ -41,7 +42,7 @@ anomdiff_module(dem
 # 64-byte vector arguments are passed differently since GCC 4.6 concerns no interface here.)
 # HWY_SSSE3 is left out: its emulated gathers made the pass slower than the scalar target
 # (docs/dem.md "SIMD width"), so a CPU without SSE4.1 runs the scalar code.
-set_source_files_properties(pair_pass.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi"
+set_source_files_properties(pair_pass.cpp drift_pass.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi"
   COMPILE_DEFINITIONS "HWY_DISABLED_TARGETS=HWY_SSSE3")
 
 # The LAMMPS decks of `silo --lammps-deck` are bench/peers' (the whole-run check against LAMMPS

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <limits>
 
+#include "dem/drift_pass.hpp"
+
 namespace anomdiff::dem {
 
 double half_kick_and_drift(Particles& p,
@@ -12,32 +14,28 @@ double half_kick_and_drift(Particles& p,
                            std::span<const double> x0,
                            std::span<const double> y0) {
   const std::size_t n = p.size();
-  const HalfKick kick(p, dt, gravity);
-  double* x = p.x.data();
-  double* y = p.y.data();
-  const double* vx = p.vx.data();
-  const double* vy = p.vy.data();
-  if (x0.size() != n || y0.size() != n) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      kick(i);
-      x[i] += dt * vx[i];
-      y[i] += dt * vy[i];
-    }
-    return std::numeric_limits<double>::infinity();
-  }
-  const double* rx = x0.data();
-  const double* ry = y0.data();
+  const bool measure = x0.size() == n && y0.size() == n;
+  const DriftArrays a{p.x.data(),
+                      p.y.data(),
+                      p.vx.data(),
+                      p.vy.data(),
+                      p.omega.data(),
+                      p.fx.data(),
+                      p.fy.data(),
+                      p.torque.data(),
+                      p.inv_mass.data(),
+                      p.inv_inertia.data(),
+                      measure ? x0.data() : nullptr,
+                      measure ? y0.data() : nullptr};
+  const double h = 0.5 * dt;           // HalfKick's
+  constexpr std::size_t kChunk = 256;  // grains per call of the vector pass
   double max2 = 0.0;  // max is exact in any order: the result does not depend on the threads
 #pragma omp parallel for schedule(static) reduction(max : max2)
-  for (std::size_t i = 0; i < n; ++i) {
-    kick(i);
-    x[i] += dt * vx[i];
-    y[i] += dt * vy[i];
-    const double dx = x[i] - rx[i], dy = y[i] - ry[i];
-    max2 = std::max(max2, dx * dx + dy * dy);
+  for (std::size_t b = 0; b < (n + kChunk - 1) / kChunk; ++b) {
+    const std::size_t begin = b * kChunk;
+    max2 = std::max(max2, drift_grains(a, begin, std::min(n, begin + kChunk), dt, h, gravity));
   }
-  return max2;
+  return measure ? max2 : std::numeric_limits<double>::infinity();
 }
 
 void half_kick(Particles& p, double dt, double gravity) {

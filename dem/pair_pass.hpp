@@ -36,7 +36,8 @@ void evaluate_pairs(const ContactParams& c,
 // The Highway targets compiled into this binary that this CPU can run (bit masks), best first.
 [[nodiscard]] std::vector<std::int64_t> pair_pass_targets();
 // Restricts the dispatch to `target` (one of pair_pass_targets()), 0 to undo: for the tests
-// and the bench that compare the targets.
+// and the bench that compare the targets. (Highway's mock is global: it restricts the drift's
+// dispatch, dem/drift_pass.hpp, too.)
 void force_pair_pass_target(std::int64_t target);
 
 }  // namespace anomdiff::dem

@@ -10,6 +10,7 @@ anomdiff_test_suite(dem
     floor_test.cpp
     whole_run_test.cpp
     pair_kernel_test.cpp
+    drift_pass_test.cpp
     flow_intermittency_test.cpp
     pile_test.cpp
     silo_outputs_resume_test.cpp

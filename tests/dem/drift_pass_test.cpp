@@ -1,0 +1,97 @@
+// The vector drift (dem/drift_pass.hpp) on every dispatch target this CPU runs, against the
+// scalar HalfKick and drift of dem/integrator.hpp, bit for bit, on a range whose ends are not
+// multiples of any lane count (the vector body and the scalar tail both run), leaving the
+// grains outside it untouched; and the largest displacement it returns is the scalar loop's.
+#include "dem/drift_pass.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "dem/integrator.hpp"
+#include "dem/pair_pass.hpp"
+
+namespace anomdiff::dem {
+namespace {
+
+struct Grains {
+  std::vector<double> x, y, vx, vy, omega, fx, fy, torque, inv_mass, inv_inertia, x0, y0;
+
+  explicit Grains(std::size_t n, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-3.0, 3.0), positive(0.5, 4.0);
+    for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &x0, &y0}) {
+      for (std::size_t i = 0; i < n; ++i) v->push_back(u(rng));
+    }
+    for (auto* v : {&inv_mass, &inv_inertia}) {
+      for (std::size_t i = 0; i < n; ++i) v->push_back(positive(rng));
+    }
+  }
+  DriftArrays arrays(bool measure) {
+    return {x.data(),
+            y.data(),
+            vx.data(),
+            vy.data(),
+            omega.data(),
+            fx.data(),
+            fy.data(),
+            torque.data(),
+            inv_mass.data(),
+            inv_inertia.data(),
+            measure ? x0.data() : nullptr,
+            measure ? y0.data() : nullptr};
+  }
+};
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+TEST(DriftPass, EveryDispatchTargetEqualsTheScalarHalfKickAndDriftBitForBit) {
+  constexpr std::size_t n = 203, begin = 3, end = 198;
+  constexpr double dt = 1.25e-4, gravity = 1.0;
+  // The reference: HalfKick and the drift, grain by grain, on grains [begin, end).
+  Grains want(n, 5);
+  double want_max2 = 0.0;
+  {
+    Particles p;
+    for (std::size_t i = 0; i < n; ++i) p.add(0.0, 0.0, 0.5, 1.0, static_cast<long>(i));
+    p.x = want.x, p.y = want.y, p.vx = want.vx, p.vy = want.vy, p.omega = want.omega;
+    p.fx = want.fx, p.fy = want.fy, p.torque = want.torque;
+    p.inv_mass = want.inv_mass, p.inv_inertia = want.inv_inertia;
+    const HalfKick kick(p, dt, gravity);
+    for (std::size_t i = begin; i < end; ++i) {
+      kick(i);
+      p.x[i] += dt * p.vx[i];
+      p.y[i] += dt * p.vy[i];
+      const double dx = p.x[i] - want.x0[i], dy = p.y[i] - want.y0[i];
+      want_max2 = std::max(want_max2, dx * dx + dy * dy);
+    }
+    want.x = p.x, want.y = p.y, want.vx = p.vx, want.vy = p.vy, want.omega = p.omega;
+  }
+  const std::vector<std::int64_t> targets = pair_pass_targets();
+  ASSERT_FALSE(targets.empty());
+  for (const std::int64_t target : targets) {
+    force_pair_pass_target(target);
+    const std::string name = pair_pass_target();
+    for (bool measure : {true, false}) {
+      Grains got(n, 5);
+      const double max2 = drift_grains(got.arrays(measure), begin, end, dt, 0.5 * dt, gravity);
+      EXPECT_TRUE(same_bits(got.x, want.x)) << name;
+      EXPECT_TRUE(same_bits(got.y, want.y)) << name;
+      EXPECT_TRUE(same_bits(got.vx, want.vx)) << name;
+      EXPECT_TRUE(same_bits(got.vy, want.vy)) << name;
+      EXPECT_TRUE(same_bits(got.omega, want.omega)) << name;
+      EXPECT_EQ(max2, measure ? want_max2 : 0.0) << name;
+    }
+  }
+  force_pair_pass_target(0);
+  EXPECT_GT(want_max2, 0.0);  // the displacements were measured at all
+}
+
+}  // namespace
+}  // namespace anomdiff::dem
