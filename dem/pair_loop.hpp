@@ -82,17 +82,17 @@ void for_each_contact_force(const ContactParams& c,
       const std::span<const int> index = list.mobile_pair_index(i);
       const int lower = list.lower_count(i);
       const int count = static_cast<int>(index.size());
-      for (int m = 0; m < lower; ++m) {  // j < i: i is the pair's second grain
+      // One loop over both parts (one loop exit to predict per grain, not two). For j < i, i
+      // is the pair's second grain: -F and torque_second; for j > i, +F and torque_first.
+      // sfx + (-1 * f.fx) is IEEE's definition of sfx - f.fx, so the sums are bit for bit
+      // those of a loop that subtracts.
+      for (int m = 0; m < count; ++m) {
         const PairForce& f = pf[index[m]];
-        sfx -= f.fx;
-        sfy -= f.fy;
-        stq += f.torque_second;
-      }
-      for (int m = lower; m < count; ++m) {  // j > i: i is the first
-        const PairForce& f = pf[index[m]];
-        sfx += f.fx;
-        sfy += f.fy;
-        stq += f.torque_first;
+        const bool second = m < lower;
+        const double sign = second ? -1.0 : 1.0;
+        sfx += sign * f.fx;
+        sfy += sign * f.fy;
+        stq += second ? f.torque_second : f.torque_first;
       }
       const GrainLanes<double> gi = in.grain(static_cast<int>(i));
       for (int j : list.wall_neighbors(i)) {
