@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -58,6 +59,10 @@ class NeighborList {
   [[nodiscard]] int lower_count(std::size_t i) const noexcept { return lower_count_[i]; }
 
   [[nodiscard]] double skin() const noexcept { return skin_; }
+  // The radius every mobile grain had at the build, or NaN when they differ (or none). The
+  // list is valid only while the grains' radii are those of its build (its cutoffs are
+  // R_i + R_j + skin), so this holds as long as the list does.
+  [[nodiscard]] double common_radius() const noexcept { return common_radius_; }
   [[nodiscard]] long builds() const noexcept { return builds_; }
 
   // Unordered pairs (i < j) of mobile grains in the list that are within R_i + R_j + extra.
@@ -90,6 +95,7 @@ class NeighborList {
   void make_half_list();
 
   double skin_;
+  double common_radius_ = std::numeric_limits<double>::quiet_NaN();
   bool valid_ = false;
   long builds_ = 0;
   std::size_t built_size_ = 0;

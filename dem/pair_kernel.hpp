@@ -11,6 +11,8 @@
 // when the factor is 0, so a sum over contacts never sees a pair out of contact.
 #pragma once
 
+#include <limits>
+
 #include "dem/contact.hpp"
 #include "dem/lanes.hpp"
 #include "dem/params.hpp"
@@ -67,6 +69,9 @@ static_assert(sizeof(PairForce) == 4 * sizeof(double));
 // The arrays the pair pass reads (struct of arrays of dem/particles.hpp).
 struct PairInputs {
   const double *x, *y, *vx, *vy, *omega, *radius;
+  // When every grain has this radius (a monodisperse silo: the default), the vector pass
+  // broadcasts it instead of gathering radius[i] for each lane; NaN: radii differ.
+  double common_radius = std::numeric_limits<double>::quiet_NaN();
 
   [[nodiscard]] GrainLanes<double> grain(int i) const noexcept {
     return {x[i], y[i], vx[i], vy[i], omega[i], radius[i]};

@@ -64,8 +64,8 @@ void for_each_contact_force(const ContactParams& c,
   double* tq = p.torque.data();
   const ContactParams cp = c;  // a local copy: the stores to pf cannot alias it
   const Finish done = finish;  // likewise: its pointers stay in registers across the stores
-  const PairInputs in{p.x.data(),  p.y.data(),     p.vx.data(),
-                      p.vy.data(), p.omega.data(), p.radius.data()};
+  const PairInputs in{p.x.data(),     p.y.data(),      p.vx.data(),         p.vy.data(),
+                      p.omega.data(), p.radius.data(), list.common_radius()};
 #pragma omp parallel
   {
     // Chunks of kPairChunk pairs, each evaluated by dem/pair_pass.hpp with the CPU's widest

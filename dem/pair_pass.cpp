@@ -51,10 +51,12 @@ inline Lanes contact_mask(Lanes a, Lanes b) {
   return {hn::IfThenElseZero(hn::Lt(a.v, b.v), splat(1.0))};
 }
 
-// Grains at[l] of g, one per lane.
-inline GrainLanes<Lanes> gather(const PairInputs& g, hn::Vec<Indices> at) {
+// Grains at[l] of g, one per lane (the radius broadcast when every grain has the same: the
+// same value in every lane as the gather would load, with two gathers of twelve fewer).
+inline GrainLanes<Lanes> gather(const PairInputs& g, hn::Vec<Indices> at, bool common) {
   auto field = [&](const double* a) { return Lanes{hn::GatherIndex(Doubles(), a, at)}; };
-  return {field(g.x), field(g.y), field(g.vx), field(g.vy), field(g.omega), field(g.radius)};
+  const Lanes radius = common ? Lanes{splat(g.common_radius)} : field(g.radius);
+  return {field(g.x), field(g.y), field(g.vx), field(g.vy), field(g.omega), radius};
 }
 
 // The list's int indices as int64 lanes.
@@ -71,10 +73,11 @@ __attribute__((flatten)) void evaluate_pairs_lanes(const ContactParams& c,
                                                    PairForce* out) {
   const Doubles d;
   const std::size_t lanes = hn::Lanes(d);
+  const bool common = g.common_radius == g.common_radius;  // not NaN
   std::size_t k = begin;
   for (; k + lanes <= end; k += lanes) {
-    const BasicPairForce<Lanes> f =
-        pair_force(c, gather(g, list_indices(first + k)), gather(g, list_indices(second + k)));
+    const BasicPairForce<Lanes> f = pair_force(c, gather(g, list_indices(first + k), common),
+                                               gather(g, list_indices(second + k), common));
     // PairForce is (fx, fy, torque_first, torque_second): four doubles per pair, interleaved.
     static_assert(offsetof(PairForce, torque_second) == 3 * sizeof(double));
     hn::StoreInterleaved4(f.fx.v, f.fy.v, f.torque_first.v, f.torque_second.v, d, &out[k].fx);

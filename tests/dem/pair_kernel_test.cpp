@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -81,16 +82,22 @@ TEST(HalfList, IndexesEveryFullListEntryOnce) {
 // scalar tail both run), leaving the entries outside the chunk untouched. Pairs at rest
 // (v_s = +0: no tangential force) and pairs exactly at touching distance (out of contact) are
 // in the list besides the random packing's.
-TEST(PairKernel, EveryDispatchTargetEqualsTheScalarKernelBitForBit) {
-  Particles p = random_packing(500, 18.0, 0.3, 9);
+void expect_every_target_equals_the_scalar_kernel(double polydispersity) {
+  Particles p = random_packing(500, 18.0, polydispersity, 9);
   for (int k = 0; k < 16; ++k) {  // eight pairs, apart from the packing (y = 40 + ...)
     const double x = 3.0 * (k / 2), y = 40.0 + (k % 2) * (k < 8 ? 0.95 : 1.0);
     p.add(x, y, 0.5, 1.0, 1000 + k);  // k < 8: overlap 0.05 at rest; k >= 8: r = R_i + R_j
   }
   NeighborList list(0.3);
   list.build(p, WallGrains{});
-  const PairInputs in{p.x.data(),  p.y.data(),     p.vx.data(),
-                      p.vy.data(), p.omega.data(), p.radius.data()};
+  // Monodisperse: the pass broadcasts the common radius instead of gathering it.
+  const PairInputs in{p.x.data(),     p.y.data(),      p.vx.data(),         p.vy.data(),
+                      p.omega.data(), p.radius.data(), list.common_radius()};
+  if (polydispersity == 0.0) {
+    ASSERT_EQ(list.common_radius(), 0.5);
+  } else {
+    ASSERT_TRUE(std::isnan(list.common_radius()));
+  }
   const int* first = list.pair_first().data();
   const int* second = list.pair_second().data();
   const std::size_t pairs = list.pair_count(), begin = 3, end = pairs - 5;
@@ -120,6 +127,14 @@ TEST(PairKernel, EveryDispatchTargetEqualsTheScalarKernelBitForBit) {
   }
   force_pair_pass_target(0);
   EXPECT_EQ(pair_pass_target(), best);  // the mock is undone
+}
+
+TEST(PairKernel, EveryDispatchTargetEqualsTheScalarKernelBitForBit) {
+  expect_every_target_equals_the_scalar_kernel(0.3);
+}
+
+TEST(PairKernel, EveryDispatchTargetEqualsTheScalarKernelForOneRadiusBitForBit) {
+  expect_every_target_equals_the_scalar_kernel(0.0);
 }
 
 TEST(PairKernel, ForcesEqualTheBruteForceSweepForEveryVariant) {
