@@ -63,11 +63,14 @@ void for_each_contact_force(const ContactParams& c,
   double* fy = p.fy.data();
   double* tq = p.torque.data();
   const ContactParams cp = c;  // a local copy: the stores to pf cannot alias it
-  const Finish done = finish;  // likewise: its pointers stay in registers across the stores
   const PairInputs in{p.x.data(),     p.y.data(),      p.vx.data(),         p.vy.data(),
                       p.omega.data(), p.radius.data(), list.common_radius()};
 #pragma omp parallel
   {
+    // Each thread's own copy of the action (a variable outside the region is reached through
+    // OpenMP's shared-data block, its pointers reloaded after every store; the difference is
+    // within the bench's noise, perf's samples are the same).
+    const Finish done = finish;
     // Chunks of kPairChunk pairs, each evaluated by dem/pair_pass.hpp with the CPU's widest
     // vector unit (the last chunk may be shorter).
 #pragma omp for schedule(static)
