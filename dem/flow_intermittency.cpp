@@ -10,6 +10,18 @@
 
 namespace anomdiff::dem {
 
+long FlowBins::count() const noexcept {
+  return std::max(1L, static_cast<long>(std::ceil(t_end / bin - 1e-9)));
+}
+
+long FlowBins::bin_of(double t) const noexcept {
+  return std::max(0L, std::min(count() - 1, static_cast<long>((t - 1e-12) / bin)));
+}
+
+double FlowBins::end(long b) const noexcept {
+  return std::min(t_end, static_cast<double>(b + 1) * bin);
+}
+
 namespace {
 
 [[noreturn]] void bad_line(const std::filesystem::path& file, long line, const std::string& why) {

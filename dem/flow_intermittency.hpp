@@ -38,6 +38,19 @@ struct Intermittency {
   double pause = 0.0;            // the pause threshold used [tau]
 };
 
+// The time bins of flow_rate.csv (dem/run_silo.cpp writes it; a LAMMPS run's exits.txt is binned
+// alike, validation/cases/lammps_run_data.hpp): count() bins of width `bin` from 0 cover
+// [0, t_end], the last one possibly shorter; an exit at time t is counted in bin_of(t), one at
+// a bin's end in that bin.
+struct FlowBins {
+  double t_end = 0.0, bin = 1.0;  // [tau]
+
+  [[nodiscard]] long count() const noexcept;
+  [[nodiscard]] long bin_of(double t) const noexcept;
+  [[nodiscard]] double start(long b) const noexcept { return static_cast<double>(b) * bin; }
+  [[nodiscard]] double end(long b) const noexcept;
+};
+
 // Reads exits.csv (header "t,id", rows "t,id", t non-decreasing). Throws std::invalid_argument
 // "FILE:LINE: ..." on a malformed file.
 [[nodiscard]] std::vector<double> read_exit_times(const std::filesystem::path& exits_csv);

@@ -162,10 +162,10 @@ void NeighborList::build(const Particles& p, const WallGrains& w) {
   x0_ = p.x;
   y0_ = p.y;
   built_size_ = p.size();
-  common_radius_ = p.size() > 0 ? p.radius[0] : std::numeric_limits<double>::quiet_NaN();
-  for (double r : p.radius) {
-    if (r != common_radius_) common_radius_ = std::numeric_limits<double>::quiet_NaN();
-  }
+  const bool one_radius =
+      !p.radius.empty() && std::all_of(p.radius.begin(), p.radius.end(),
+                                       [&](double r) { return r == p.radius.front(); });
+  common_radius_ = one_radius ? p.radius.front() : std::numeric_limits<double>::quiet_NaN();
   valid_ = true;
   ++builds_;
 }

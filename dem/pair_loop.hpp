@@ -67,10 +67,6 @@ void for_each_contact_force(const ContactParams& c,
                       p.omega.data(), p.radius.data(), list.common_radius()};
 #pragma omp parallel
   {
-    // Each thread's own copy of the action (a variable outside the region is reached through
-    // OpenMP's shared-data block, its pointers reloaded after every store; the difference is
-    // within the bench's noise, perf's samples are the same).
-    const Finish done = finish;
     // Chunks of kPairChunk pairs, each evaluated by dem/pair_pass.hpp with the CPU's widest
     // vector unit (the last chunk may be shorter).
 #pragma omp for schedule(static)
@@ -109,7 +105,7 @@ void for_each_contact_force(const ContactParams& c,
       fx[i] = sfx;
       fy[i] = sfy;
       tq[i] = stq;
-      done(i);
+      finish(i);
     }
   }
 }

@@ -20,6 +20,7 @@
 #include "core/stop_signals.hpp"
 #include "dem/checkpoint.hpp"
 #include "dem/config_json.hpp"
+#include "dem/flow_intermittency.hpp"
 #include "dem/memory_estimate.hpp"
 #include "dem/run_start.hpp"
 #include "dem/silo_outputs.hpp"
@@ -39,15 +40,12 @@ void write_flow_csv(const std::filesystem::path& dir,
                     double t_end,
                     double bin) {
   std::string out = "t_start,t_end,discharged,flow_rate\n";
-  const long bins = std::max(1L, static_cast<long>(std::ceil(t_end / bin - 1e-9)));
-  std::vector<long> counts(bins, 0);
-  for (double t : exits) {
-    const long b = std::min(bins - 1, static_cast<long>((t - 1e-12) / bin));
-    ++counts[std::max(0L, b)];
-  }
+  const FlowBins bins{t_end, bin};
+  std::vector<long> counts(bins.count(), 0);
+  for (double t : exits) ++counts[bins.bin_of(t)];
   char line[160];
-  for (long b = 0; b < bins; ++b) {
-    const double t0 = b * bin, t1 = std::min(t_end, (b + 1) * bin);
+  for (long b = 0; b < bins.count(); ++b) {
+    const double t0 = bins.start(b), t1 = bins.end(b);
     std::snprintf(line, sizeof line, "%.10g,%.10g,%ld,%.10g\n", t0, t1, counts[b],
                   t1 > t0 ? counts[b] / (t1 - t0) : 0.0);
     out += line;

@@ -11,7 +11,6 @@
 #include "core/errors.hpp"
 #include "validation/campaign/campaign.hpp"
 #include "validation/cases/dem_verification.hpp"
-#include "validation/cases/lammps_run_data.hpp"
 #include "validation/cases/nlde_claims_cases.hpp"
 #include "validation/cases/nlde_printed_solution_case.hpp"
 #include "validation/cases/nlde_verification.hpp"
@@ -33,7 +32,7 @@ struct FoundRun {
 void scan(const std::filesystem::path& dir,
           int depth,
           std::map<double, std::vector<FoundRun>>& out) {
-  if (std::filesystem::exists(dir / "summary.json") || is_lammps_run(dir)) {
+  if (is_silo_run(dir)) {
     const RunInfo info = read_run_info(dir);
     out[info.orifice].push_back({info.seed, dir});
     return;
@@ -96,7 +95,7 @@ std::map<double, std::vector<std::filesystem::path>> find_silo_runs(
   if (std::filesystem::exists(dir / "campaign_spec.json")) {
     const CampaignSpec spec = campaign_spec_from_json(read_json(dir / "campaign_spec.json"));
     for (const CampaignRun& run : campaign_runs(spec, dir)) {
-      if (std::filesystem::exists(run.dir / "summary.json") || is_lammps_run(run.dir)) {
+      if (is_silo_run(run.dir)) {
         found[run.orifice].push_back({run.seed, run.dir});
       }
     }

@@ -12,7 +12,9 @@
 
 #include "core/number_parsing.hpp"
 #include "dem/config_json.hpp"
+#include "dem/flow_intermittency.hpp"
 #include "dem/silo.hpp"
+#include "stats/number_parsing.hpp"
 #include "stats/trajectory_reader.hpp"
 
 namespace anomdiff::validation {
@@ -43,16 +45,10 @@ bool log_says_done(const std::filesystem::path& log) {
                               what);
 }
 
-std::vector<std::string_view> fields(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t k = 0;
-  while (k < line.size()) {
-    while (k < line.size() && (line[k] == ' ' || line[k] == '\t' || line[k] == '\r')) ++k;
-    const std::size_t start = k;
-    while (k < line.size() && line[k] != ' ' && line[k] != '\t' && line[k] != '\r') ++k;
-    if (k > start) out.push_back(line.substr(start, k - start));
-  }
-  return out;
+// The fields of a line, into `out` (stats' splitter; a CRLF file's '\r' dropped first).
+void fields(std::string_view line, std::vector<std::string_view>& out) {
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  stats::split_whitespace(line, out);
 }
 
 double number(std::string_view token, const std::filesystem::path& file, long line) {
@@ -61,6 +57,16 @@ double number(std::string_view token, const std::filesystem::path& file, long li
     bad(file, line, "expected a number, found '" + std::string(token) + "'");
   }
   return p.value;
+}
+
+// The number a line holds alone (ITEM: TIME's and NUMBER OF ATOMS' value lines).
+double line_number(std::string_view line,
+                   const std::filesystem::path& file,
+                   long number_of_line,
+                   std::vector<std::string_view>& f) {
+  fields(line, f);
+  if (f.size() != 1) bad(file, number_of_line, "expected one number");
+  return number(f[0], file, number_of_line);
 }
 
 // The configuration's grid and windows, as SiloOutputs sets them up at the opening.
@@ -143,6 +149,7 @@ DumpScan scan_dump(const std::filesystem::path& file, const dem::SiloConfig& c, 
   long number_of_line = 0;
   double time = -1.0;
   long atoms = -1;
+  std::vector<std::string_view> f;  // one row's fields, reused
   auto next = [&](const char* what) {
     if (!std::getline(in, line)) bad(file, number_of_line, std::string("ends before ") + what);
     ++number_of_line;
@@ -151,12 +158,13 @@ DumpScan scan_dump(const std::filesystem::path& file, const dem::SiloConfig& c, 
     ++number_of_line;
     if (line.rfind("ITEM: TIME", 0) == 0 && line.rfind("ITEM: TIMESTEP", 0) != 0) {
       next("the time");
-      time = number(fields(line).at(0), file, number_of_line);
+      time = line_number(line, file, number_of_line, f);
     } else if (line.rfind("ITEM: NUMBER OF ATOMS", 0) == 0) {
       next("the number of atoms");
-      atoms = std::lround(number(fields(line).at(0), file, number_of_line));
+      atoms = std::lround(line_number(line, file, number_of_line, f));
     } else if (line.rfind("ITEM: ATOMS", 0) == 0) {
-      const std::vector<std::string_view> names = fields(line);
+      std::vector<std::string_view> names;
+      fields(line, names);
       int cx = -1, cy = -1, cvy = -1;
       for (std::size_t k = 2; k < names.size(); ++k) {
         const int col = static_cast<int>(k) - 2;
@@ -179,7 +187,7 @@ DumpScan scan_dump(const std::filesystem::path& file, const dem::SiloConfig& c, 
       double sum_y = 0.0;
       for (long a = 0; a < atoms; ++a) {
         next("the frame's last atom");
-        const std::vector<std::string_view> f = fields(line);
+        fields(line, f);
         if (static_cast<int>(f.size()) <= needed) bad(file, number_of_line, "a short atom row");
         const double x = number(f[cx], file, number_of_line);
         const double y = number(f[cy], file, number_of_line);
@@ -203,21 +211,22 @@ DumpScan scan_dump(const std::filesystem::path& file, const dem::SiloConfig& c, 
   return scan;
 }
 
-// exits.txt, binned as run_silo's flow_rate.csv bins the exit times.
+// exits.txt, binned as run_silo's flow_rate.csv bins the exit times (dem::FlowBins).
 std::vector<FlowBin> read_exits(const std::filesystem::path& file, double t_end, double bin) {
   std::ifstream in(file);
   if (!in) bad(file, 0, "cannot be opened");
-  const long bins = std::max(1L, static_cast<long>(std::ceil(t_end / bin - 1e-9)));
-  std::vector<FlowBin> out(static_cast<std::size_t>(bins));
-  for (long b = 0; b < bins; ++b) {
-    out[b].t_start = static_cast<double>(b) * bin;
-    out[b].t_end = std::min(t_end, static_cast<double>(b + 1) * bin);
+  const dem::FlowBins bins{t_end, bin};
+  std::vector<FlowBin> out(static_cast<std::size_t>(bins.count()));
+  for (long b = 0; b < bins.count(); ++b) {
+    out[b].t_start = bins.start(b);
+    out[b].t_end = bins.end(b);
   }
   std::string line;
   long number_of_line = 0;
+  std::vector<std::string_view> f;
   while (std::getline(in, line)) {
     ++number_of_line;
-    const std::vector<std::string_view> f = fields(line);
+    fields(line, f);
     if (f.empty()) continue;
     if (f.size() != 2) bad(file, number_of_line, "expected \"t count\"");
     const double t = number(f[0], file, number_of_line);
@@ -225,8 +234,7 @@ std::vector<FlowBin> read_exits(const std::filesystem::path& file, double t_end,
     if (t < 0.0 || n < 0.0 || n != std::floor(n)) {
       bad(file, number_of_line, "expected a time >= 0 and a count >= 0");
     }
-    const long b = std::min(bins - 1, static_cast<long>((t - 1e-12) / bin));
-    out[std::max(0L, b)].discharged += static_cast<long>(n);
+    out[bins.bin_of(t)].discharged += static_cast<long>(n);
   }
   return out;
 }

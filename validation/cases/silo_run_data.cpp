@@ -62,6 +62,10 @@ dem::SiloConfig read_run_config(const std::filesystem::path& config_json) {
   }
 }
 
+bool is_silo_run(const std::filesystem::path& dir) {
+  return std::filesystem::exists(dir / "summary.json") || is_lammps_run(dir);
+}
+
 RunInfo read_run_info(const std::filesystem::path& dir) {
   RunInfo info;
   if (is_lammps_run(dir)) {

@@ -42,6 +42,8 @@ struct RunInfo {
   double duration = 0.0;  // discharge time [tau]
   bool lammps = false;    // made by LAMMPS from an `anomdiff silo --lammps-deck` deck
 };
+// True for a finished run of either engine: summary.json, or is_lammps_run.
+[[nodiscard]] bool is_silo_run(const std::filesystem::path& dir);
 // Throws std::invalid_argument naming the file for a missing or malformed one.
 [[nodiscard]] RunInfo read_run_info(const std::filesystem::path& dir);
 [[nodiscard]] dem::SiloConfig read_run_config(const std::filesystem::path& config_json);
