@@ -10,3 +10,18 @@ anomdiff_module(core
     atomic_file.cpp
     gnuplot_runner.cpp
     number_parsing.cpp)
+
+# HDF5, opened on first use by core/detail/hdf5_library.hpp (why: there): its headers only, and
+# the library's soname and file for dlopen, from the library pkg-config found.
+if(ANOMDIFF_HDF5_FOUND)
+  target_sources(anomdiff_core PRIVATE hdf5_library.cpp)
+  target_include_directories(anomdiff_core SYSTEM PRIVATE ${ANOMDIFF_HDF5_INCLUDE_DIRS})
+  find_library(ANOMDIFF_HDF5_LIBRARY NAMES hdf5 HINTS ${ANOMDIFF_HDF5_LIBRARY_DIRS} NO_DEFAULT_PATH)
+  file(REAL_PATH "${ANOMDIFF_HDF5_LIBRARY}" hdf5_file)
+  get_filename_component(hdf5_name "${hdf5_file}" NAME)
+  if(NOT hdf5_name MATCHES "^(lib.+\\.so\\.[0-9]+)")
+    message(FATAL_ERROR "HDF5: cannot tell the soname of ${hdf5_file}")
+  endif()
+  target_compile_definitions(anomdiff_core PRIVATE ANOMDIFF_HDF5_SONAME="${CMAKE_MATCH_1}"
+    ANOMDIFF_HDF5_PATH="${hdf5_file}")
+endif()

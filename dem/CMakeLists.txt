@@ -30,12 +30,14 @@ anomdiff_module(dem
     h5md_writer.cpp
     lammps_deck.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/lammps_decks.cpp
-  DEPENDS anomdiff::core OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json PkgConfig::ANOMDIFF_HDF5
-    hwy::hwy
-  PACKAGES "OpenMP COMPONENTS CXX" "nlohmann_json 3.10" "pkg-config:ANOMDIFF_HDF5:hdf5" "hwy"
-  PC_REQUIRES nlohmann_json hdf5 libhwy
+  DEPENDS anomdiff::core OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json hwy::hwy
+  PACKAGES "OpenMP COMPONENTS CXX" "nlohmann_json 3.10" "hwy"
+  PC_REQUIRES nlohmann_json libhwy
   PC_CFLAGS -fopenmp
   PC_LIBS -fopenmp)
+# The H5MD writer reaches HDF5 through core's loader (core/detail/hdf5_library.hpp): its headers
+# only, no link.
+target_include_directories(anomdiff_dem SYSTEM PRIVATE ${ANOMDIFF_HDF5_INCLUDE_DIRS})
 
 # Bit-identical forces on every dispatch target (dem/pair_pass.hpp): no fused multiply-adds
 # where the AVX2 and AVX-512 targets would allow them. (-Wno-psabi: GCC's note that 32- and

@@ -1,6 +1,5 @@
 #include "dem/h5md_writer.hpp"
 
-#include <hdf5.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,9 +14,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/detail/hdf5_library.hpp"
+
 namespace anomdiff::dem {
 
 namespace {
+
+using core::detail::hdf5;
 
 struct Row {
   std::int64_t id = 0;
@@ -88,11 +91,12 @@ void check(herr_t status, const std::string& what) {
 }
 
 void string_attribute(hid_t where, const char* name, const std::string& value) {
-  Hid type(H5Tcopy(H5T_C_S1), H5Tclose, "a string type");
-  check(H5Tset_size(type, value.size() + 1), name);
-  Hid space(H5Screate(H5S_SCALAR), H5Sclose, name);
-  Hid attribute(H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
-  check(H5Awrite(attribute, type, value.c_str()), name);
+  Hid type(hdf5().H5Tcopy(hdf5().c_string), hdf5().H5Tclose, "a string type");
+  check(hdf5().H5Tset_size(type, value.size() + 1), name);
+  Hid space(hdf5().H5Screate(H5S_SCALAR), hdf5().H5Sclose, name);
+  Hid attribute(hdf5().H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT),
+                hdf5().H5Aclose, name);
+  check(hdf5().H5Awrite(attribute, type, value.c_str()), name);
 }
 
 void string_array_attribute(hid_t where, const char* name, const std::vector<std::string>& v) {
@@ -100,61 +104,65 @@ void string_array_attribute(hid_t where, const char* name, const std::vector<std
   for (const auto& s : v) size = std::max(size, s.size() + 1);
   std::vector<char> data(size * v.size(), '\0');
   for (std::size_t i = 0; i < v.size(); ++i) std::copy(v[i].begin(), v[i].end(), &data[i * size]);
-  Hid type(H5Tcopy(H5T_C_S1), H5Tclose, "a string type");
-  check(H5Tset_size(type, size), name);
+  Hid type(hdf5().H5Tcopy(hdf5().c_string), hdf5().H5Tclose, "a string type");
+  check(hdf5().H5Tset_size(type, size), name);
   const hsize_t n = v.size();
-  Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose, name);
-  Hid attribute(H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
-  check(H5Awrite(attribute, type, data.data()), name);
+  Hid space(hdf5().H5Screate_simple(1, &n, nullptr), hdf5().H5Sclose, name);
+  Hid attribute(hdf5().H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT),
+                hdf5().H5Aclose, name);
+  check(hdf5().H5Awrite(attribute, type, data.data()), name);
 }
 
 template <class T>
 void numeric_attribute(hid_t where, const char* name, hid_t type, const std::vector<T>& v) {
   const hsize_t n = v.size();
-  Hid space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose, name);
-  Hid attribute(H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
-  check(H5Awrite(attribute, type, v.data()), name);
+  Hid space(n == 1 ? hdf5().H5Screate(H5S_SCALAR) : hdf5().H5Screate_simple(1, &n, nullptr),
+            hdf5().H5Sclose, name);
+  Hid attribute(hdf5().H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT),
+                hdf5().H5Aclose, name);
+  check(hdf5().H5Awrite(attribute, type, v.data()), name);
 }
 
 hid_t group(hid_t where, const char* name) {
-  return H5Gcreate2(where, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  return hdf5().H5Gcreate2(where, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
 }
 
 // A [frames][rest...] dataset, chunked one frame at a time and deflated, with a fill value.
 hid_t frame_dataset(
     hid_t where, const char* name, hid_t type, std::vector<hsize_t> dims, const void* fill) {
-  Hid space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, name);
-  Hid properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, name);
+  Hid space(hdf5().H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+            hdf5().H5Sclose, name);
+  Hid properties(hdf5().H5Pcreate(hdf5().dataset_create_class), hdf5().H5Pclose, name);
   std::vector<hsize_t> chunk = dims;
   chunk[0] = 1;
   if (dims[0] > 0 && dims[1] > 0) {
-    check(H5Pset_chunk(properties, static_cast<int>(chunk.size()), chunk.data()), name);
-    check(H5Pset_deflate(properties, 4), name);
+    check(hdf5().H5Pset_chunk(properties, static_cast<int>(chunk.size()), chunk.data()), name);
+    check(hdf5().H5Pset_deflate(properties, 4), name);
   }
-  check(H5Pset_fill_value(properties, type, fill), name);
-  return H5Dcreate2(where, name, type, space, H5P_DEFAULT, properties, H5P_DEFAULT);
+  check(hdf5().H5Pset_fill_value(properties, type, fill), name);
+  return hdf5().H5Dcreate2(where, name, type, space, H5P_DEFAULT, properties, H5P_DEFAULT);
 }
 
 void write_frame(
     hid_t dataset, hsize_t frame, const std::vector<hsize_t>& dims, hid_t type, const void* data) {
-  Hid file_space(H5Dget_space(dataset), H5Sclose, "a frame");
+  Hid file_space(hdf5().H5Dget_space(dataset), hdf5().H5Sclose, "a frame");
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
   start[0] = frame;
   count[0] = 1;
-  check(
-      H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
-      "a frame");
-  Hid memory(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose,
-             "a frame");
-  check(H5Dwrite(dataset, type, memory, file_space, H5P_DEFAULT, data), "a frame");
+  check(hdf5().H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                                   nullptr),
+        "a frame");
+  Hid memory(hdf5().H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
+             hdf5().H5Sclose, "a frame");
+  check(hdf5().H5Dwrite(dataset, type, memory, file_space, H5P_DEFAULT, data), "a frame");
 }
 
 void write_vector(
     hid_t where, const char* name, hid_t type, const void* data, hsize_t n, const char* unit) {
-  Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose, name);
-  Hid dataset(H5Dcreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
-              name);
-  if (n > 0) check(H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+  Hid space(hdf5().H5Screate_simple(1, &n, nullptr), hdf5().H5Sclose, name);
+  Hid dataset(hdf5().H5Dcreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+              hdf5().H5Dclose, name);
+  if (n > 0) check(hdf5().H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
   if (unit) string_attribute(dataset, "unit", unit);
 }
 
@@ -197,45 +205,46 @@ H5mdWriteSummary write_h5md_trajectories(const std::filesystem::path& csv,
     }
   } cleanup{temporary};
   {
-    Hid file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-             temporary.string());
+    Hid file(hdf5().H5Fcreate(temporary.c_str(), core::detail::Hdf5Library::kTruncate, H5P_DEFAULT,
+                              H5P_DEFAULT),
+             hdf5().H5Fclose, temporary.string());
     {
-      Hid meta(group(file, "h5md"), H5Gclose, "/h5md");
-      numeric_attribute(meta, "version", H5T_NATIVE_INT, std::vector<int>{1, 1});
-      Hid author(group(meta, "author"), H5Gclose, "/h5md/author");
+      Hid meta(group(file, "h5md"), hdf5().H5Gclose, "/h5md");
+      numeric_attribute(meta, "version", hdf5().native_int, std::vector<int>{1, 1});
+      Hid author(group(meta, "author"), hdf5().H5Gclose, "/h5md/author");
       string_attribute(author, "name", "anomdiff silo");
-      Hid creator(group(meta, "creator"), H5Gclose, "/h5md/creator");
+      Hid creator(group(meta, "creator"), hdf5().H5Gclose, "/h5md/creator");
       string_attribute(creator, "name", "anomdiff");
       string_attribute(creator, "version", creator_version);
     }
-    Hid particles(group(file, "particles"), H5Gclose, "/particles");
+    Hid particles(group(file, "particles"), hdf5().H5Gclose, "/particles");
     // "trajectory" and three dimensions (z = 0): MDAnalysis 2.4 opens nothing else without a
     // topology file (its H5MD reader looks for /particles/trajectory and requires dimension 3).
-    Hid all(group(particles, "trajectory"), H5Gclose, "/particles/trajectory");
+    Hid all(group(particles, "trajectory"), hdf5().H5Gclose, "/particles/trajectory");
     // No `unit` attributes: the values are in reduced units, dimensionless in H5MD's sense (and
     // MDAnalysis refuses unit strings it does not know); this says which.
     string_attribute(all, "reduced_units", "length d = 1 (grain diameter), time tau = sqrt(d/g)");
     {
-      Hid box(group(all, "box"), H5Gclose, "box");
-      numeric_attribute(box, "dimension", H5T_NATIVE_INT, std::vector<int>{3});
+      Hid box(group(all, "box"), hdf5().H5Gclose, "box");
+      numeric_attribute(box, "dimension", hdf5().native_int, std::vector<int>{3});
       string_array_attribute(box, "boundary", {"none", "none", "none"});
     }
-    Hid position(group(all, "position"), H5Gclose, "position");
-    Hid id(group(all, "id"), H5Gclose, "id");
+    Hid position(group(all, "position"), hdf5().H5Gclose, "position");
+    Hid id(group(all, "id"), hdf5().H5Gclose, "id");
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const std::int64_t absent = -1;
-    Hid value(frame_dataset(position, "value", H5T_NATIVE_DOUBLE, {frames, slots, 3}, &nan),
-              H5Dclose, "position/value");
-    Hid id_value(frame_dataset(id, "value", H5T_NATIVE_INT64, {frames, slots}, &absent), H5Dclose,
-                 "id/value");
+    Hid value(frame_dataset(position, "value", hdf5().native_double, {frames, slots, 3}, &nan),
+              hdf5().H5Dclose, "position/value");
+    Hid id_value(frame_dataset(id, "value", hdf5().native_int64, {frames, slots}, &absent),
+                 hdf5().H5Dclose, "id/value");
     std::vector<std::int64_t> steps(frames);
     for (hsize_t k = 0; k < frames; ++k) {
       steps[k] = static_cast<std::int64_t>(std::llround(times[k] / sample_dt));
     }
-    write_vector(position, "step", H5T_NATIVE_INT64, steps.data(), frames, nullptr);
-    write_vector(position, "time", H5T_NATIVE_DOUBLE, times.data(), frames, nullptr);
-    check(H5Lcreate_hard(position, "step", id, "step", H5P_DEFAULT, H5P_DEFAULT), "id/step");
-    check(H5Lcreate_hard(position, "time", id, "time", H5P_DEFAULT, H5P_DEFAULT), "id/time");
+    write_vector(position, "step", hdf5().native_int64, steps.data(), frames, nullptr);
+    write_vector(position, "time", hdf5().native_double, times.data(), frames, nullptr);
+    check(hdf5().H5Lcreate_hard(position, "step", id, "step", H5P_DEFAULT, H5P_DEFAULT), "id/step");
+    check(hdf5().H5Lcreate_hard(position, "time", id, "time", H5P_DEFAULT, H5P_DEFAULT), "id/time");
 
     // Pass 2: a frame at a time.
     std::vector<double> xyz(slots * 3, nan);
@@ -243,8 +252,8 @@ H5mdWriteSummary write_h5md_trajectories(const std::filesystem::path& csv,
     hsize_t frame = 0;
     bool any = false;
     auto flush = [&] {
-      write_frame(value, frame, {frames, slots, 3}, H5T_NATIVE_DOUBLE, xyz.data());
-      write_frame(id_value, frame, {frames, slots}, H5T_NATIVE_INT64, frame_ids.data());
+      write_frame(value, frame, {frames, slots, 3}, hdf5().native_double, xyz.data());
+      write_frame(id_value, frame, {frames, slots}, hdf5().native_int64, frame_ids.data());
       std::fill(xyz.begin(), xyz.end(), nan);
       std::fill(frame_ids.begin(), frame_ids.end(), absent);
     };
@@ -261,7 +270,7 @@ H5mdWriteSummary write_h5md_trajectories(const std::filesystem::path& csv,
       frame_ids[s] = row.id;
     });
     if (any) flush();
-    check(H5Fflush(file, H5F_SCOPE_GLOBAL), temporary.string());
+    check(hdf5().H5Fflush(file, H5F_SCOPE_GLOBAL), temporary.string());
   }
   std::filesystem::rename(temporary, h5md);
   cleanup.keep = true;

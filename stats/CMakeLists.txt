@@ -30,9 +30,12 @@ anomdiff_module(stats
     fit_analysis.cpp
     interval_coverage.cpp
   DEPENDS anomdiff::core anomdiff::nlde Eigen3::Eigen Boost::headers GSL::gsl PkgConfig::FFTW3 Threads::Threads
-    ZLIB::ZLIB PkgConfig::ANOMDIFF_HDF5
+    ZLIB::ZLIB
   PACKAGES "Eigen3 3.4 CONFIG" "Boost 1.74" "GSL" "pkg-config:FFTW3:fftw3" "Threads" "ZLIB"
-    "pkg-config:ANOMDIFF_HDF5:hdf5"
-  PC_REQUIRES eigen3 gsl fftw3 zlib hdf5
+  PC_REQUIRES eigen3 gsl fftw3 zlib
   PC_CFLAGS -pthread
   PC_LIBS -pthread)
+
+# The H5MD reader reaches HDF5 through core's loader (core/detail/hdf5_library.hpp): its headers
+# only, no link.
+target_include_directories(anomdiff_stats SYSTEM PRIVATE ${ANOMDIFF_HDF5_INCLUDE_DIRS})

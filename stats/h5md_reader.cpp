@@ -1,12 +1,11 @@
 #include "stats/h5md_reader.hpp"
 
-#include <hdf5.h>
-
 #include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/detail/hdf5_library.hpp"
 #include "stats/input_error.hpp"
 #include "stats/input_source.hpp"
 #include "stats/number_parsing.hpp"
@@ -15,6 +14,8 @@
 namespace anomdiff::stats {
 
 namespace {
+
+using core::detail::hdf5;
 
 constexpr std::string_view kSignature = "\x89HDF\r\n\x1a\n";
 
@@ -41,12 +42,12 @@ class Handle {
 class QuietHdf5 {
  public:
   QuietHdf5() {
-    H5Eget_auto2(H5E_DEFAULT, &function_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    hdf5().H5Eget_auto2(H5E_DEFAULT, &function_, &data_);
+    hdf5().H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   }
   QuietHdf5(const QuietHdf5&) = delete;
   QuietHdf5& operator=(const QuietHdf5&) = delete;
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, function_, data_); }
+  ~QuietHdf5() { hdf5().H5Eset_auto2(H5E_DEFAULT, function_, data_); }
 
  private:
   H5E_auto2_t function_ = nullptr;
@@ -59,7 +60,7 @@ bool exists(hid_t location, const std::string& path) {
   while (from <= path.size()) {
     const std::size_t slash = path.find('/', from);
     const std::string prefix = path.substr(0, slash);
-    if (H5Lexists(location, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (hdf5().H5Lexists(location, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
     if (slash == std::string::npos) break;
     from = slash + 1;
   }
@@ -67,10 +68,10 @@ bool exists(hid_t location, const std::string& path) {
 }
 
 std::vector<hsize_t> extent(hid_t dataset) {
-  Handle space(H5Dget_space(dataset), H5Sclose);
-  const int rank = H5Sget_simple_extent_ndims(space.get());
+  Handle space(hdf5().H5Dget_space(dataset), hdf5().H5Sclose);
+  const int rank = hdf5().H5Sget_simple_extent_ndims(space.get());
   std::vector<hsize_t> dims(rank > 0 ? static_cast<std::size_t>(rank) : 0);
-  if (rank > 0) H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  if (rank > 0) hdf5().H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   return dims;
 }
 
@@ -83,13 +84,14 @@ class H5mdReader {
   TrackSet read(ReadSummary& summary) {
     summary = ReadSummary{};
     const QuietHdf5 quiet;
-    Handle file(H5Fopen(source_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    Handle file(hdf5().H5Fopen(source_.c_str(), core::detail::Hdf5Library::kReadOnly, H5P_DEFAULT),
+                hdf5().H5Fclose);
     if (!file.valid()) layout_error("not a readable HDF5 file");
     if (!exists(file.get(), "h5md")) layout_error("an HDF5 file without the /h5md group: not H5MD");
     const std::string group = particles_group(file.get());
     const std::string base = "particles/" + group;
-    Handle position(H5Dopen2(file.get(), (base + "/position/value").c_str(), H5P_DEFAULT),
-                    H5Dclose);
+    Handle position(hdf5().H5Dopen2(file.get(), (base + "/position/value").c_str(), H5P_DEFAULT),
+                    hdf5().H5Dclose);
     if (!position.valid()) layout_error(base + "/position/value cannot be opened");
     const std::vector<hsize_t> dims = extent(position.get());
     if (dims.size() != 3 || (dims[2] != 2 && dims[2] != 3)) {
@@ -99,7 +101,8 @@ class H5mdReader {
     const std::vector<double> times = frame_times(file.get(), base + "/position", frames);
     std::optional<Handle> ids;
     if (exists(file.get(), base + "/id/value")) {
-      ids.emplace(H5Dopen2(file.get(), (base + "/id/value").c_str(), H5P_DEFAULT), H5Dclose);
+      ids.emplace(hdf5().H5Dopen2(file.get(), (base + "/id/value").c_str(), H5P_DEFAULT),
+                  hdf5().H5Dclose);
       const std::vector<hsize_t> id_dims =
           ids->valid() ? extent(ids->get()) : std::vector<hsize_t>{};
       if (id_dims.size() != 2 || id_dims[0] != frames || id_dims[1] != slots) {
@@ -113,8 +116,8 @@ class H5mdReader {
     std::vector<double> xyz(static_cast<std::size_t>(slots * dim));
     std::vector<long long> id(static_cast<std::size_t>(slots));
     for (hsize_t k = 0; k < frames; ++k) {
-      read_frame(position.get(), k, {slots, dim}, H5T_NATIVE_DOUBLE, xyz.data());
-      if (ids) read_frame(ids->get(), k, {slots}, H5T_NATIVE_LLONG, id.data());
+      read_frame(position.get(), k, {slots, dim}, hdf5().native_double, xyz.data());
+      if (ids) read_frame(ids->get(), k, {slots}, hdf5().native_llong, id.data());
       const long frame_number = static_cast<long>(k) + 1;
       for (hsize_t s = 0; s < slots; ++s) {
         const double x = xyz[s * dim], y = xyz[s * dim + 1];
@@ -149,14 +152,14 @@ class H5mdReader {
 
   std::string particles_group(hid_t file) const {
     if (!exists(file, "particles")) layout_error("no /particles group");
-    Handle particles(H5Gopen2(file, "particles", H5P_DEFAULT), H5Gclose);
+    Handle particles(hdf5().H5Gopen2(file, "particles", H5P_DEFAULT), hdf5().H5Gclose);
     H5G_info_t info{};
-    H5Gget_info(particles.get(), &info);
+    hdf5().H5Gget_info(particles.get(), &info);
     std::vector<std::string> with_position;
     for (hsize_t i = 0; i < info.nlinks; ++i) {
       char name[256] = {};
-      H5Lget_name_by_idx(particles.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name,
-                         H5P_DEFAULT);
+      hdf5().H5Lget_name_by_idx(particles.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name,
+                                sizeof name, H5P_DEFAULT);
       if (exists(particles.get(), std::string(name) + "/position/value")) {
         with_position.emplace_back(name);
       }
@@ -178,23 +181,24 @@ class H5mdReader {
     for (const char* name : {"time", "step"}) {
       const std::string path = element + "/" + name;
       if (!exists(file, path)) continue;
-      Handle data(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose);
+      Handle data(hdf5().H5Dopen2(file, path.c_str(), H5P_DEFAULT), hdf5().H5Dclose);
       const std::vector<hsize_t> dims = data.valid() ? extent(data.get()) : std::vector<hsize_t>{};
       std::vector<double> values(static_cast<std::size_t>(frames));
       const double scale = std::string(name) == "step" ? options_.dt : 1.0;
       if (dims.size() == 1 && dims[0] == frames) {
-        if (H5Dread(data.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) <
-            0) {
+        if (hdf5().H5Dread(data.get(), hdf5().native_double, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                           values.data()) < 0) {
           layout_error(path + " cannot be read");
         }
       } else if (dims.empty()) {  // fixed interval: the scalar is the step, "offset" the start
         double step = 0.0, offset = 0.0;
-        if (H5Dread(data.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &step) < 0) {
+        if (hdf5().H5Dread(data.get(), hdf5().native_double, H5S_ALL, H5S_ALL, H5P_DEFAULT, &step) <
+            0) {
           layout_error(path + " cannot be read");
         }
-        if (H5Aexists(data.get(), "offset") > 0) {
-          Handle attribute(H5Aopen(data.get(), "offset", H5P_DEFAULT), H5Aclose);
-          H5Aread(attribute.get(), H5T_NATIVE_DOUBLE, &offset);
+        if (hdf5().H5Aexists(data.get(), "offset") > 0) {
+          Handle attribute(hdf5().H5Aopen(data.get(), "offset", H5P_DEFAULT), hdf5().H5Aclose);
+          hdf5().H5Aread(attribute.get(), hdf5().native_double, &offset);
         }
         for (hsize_t k = 0; k < frames; ++k) values[k] = offset + step * static_cast<double>(k);
       } else {
@@ -215,15 +219,15 @@ class H5mdReader {
 
   void read_frame(
       hid_t dataset, hsize_t frame, std::vector<hsize_t> shape, hid_t type, void* out) const {
-    Handle file_space(H5Dget_space(dataset), H5Sclose);
+    Handle file_space(hdf5().H5Dget_space(dataset), hdf5().H5Sclose);
     std::vector<hsize_t> start(shape.size() + 1, 0), count(shape.size() + 1, 1);
     start[0] = frame;
     for (std::size_t i = 0; i < shape.size(); ++i) count[i + 1] = shape[i];
-    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
-                        nullptr);
-    Handle memory(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
-                  H5Sclose);
-    if (H5Dread(dataset, type, memory.get(), file_space.get(), H5P_DEFAULT, out) < 0) {
+    hdf5().H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                               count.data(), nullptr);
+    Handle memory(hdf5().H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
+                  hdf5().H5Sclose);
+    if (hdf5().H5Dread(dataset, type, memory.get(), file_space.get(), H5P_DEFAULT, out) < 0) {
       throw TrajectoryInputError(frame_source(static_cast<long>(frame) + 1), 0,
                                  "cannot be read (a damaged or truncated HDF5 file?)");
     }

@@ -101,3 +101,8 @@ set_tests_properties(cli.progress_and_quiet PROPERTIES LABELS unit TIMEOUT 180)
 add_test(NAME cli.provenance_validation_json
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/provenance_test.sh $<TARGET_FILE:anomdiff>)
 set_tests_properties(cli.provenance_validation_json PROPERTIES LABELS unit TIMEOUT 180)
+
+# HDF5 opened on first use, not linked (core/detail/hdf5_library.hpp): H5MD still written and read.
+add_test(NAME cli.hdf5_on_demand
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hdf5_on_demand_test.sh $<TARGET_FILE:anomdiff>)
+set_tests_properties(cli.hdf5_on_demand PROPERTIES LABELS unit TIMEOUT 120)

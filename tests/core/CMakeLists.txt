@@ -5,3 +5,8 @@ anomdiff_test_suite(core
     number_parsing_test.cpp
     thread_count_test.cpp
   DEPENDS anomdiff::core)
+if(ANOMDIFF_HDF5_FOUND)
+  # The HDF5 loader's test uses the library's own macros too, so it links HDF5 itself.
+  target_sources(anomdiff_core_tests PRIVATE hdf5_library_test.cpp)
+  target_link_libraries(anomdiff_core_tests PRIVATE PkgConfig::ANOMDIFF_HDF5)
+endif()

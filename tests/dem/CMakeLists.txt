@@ -17,7 +17,8 @@ anomdiff_test_suite(dem
     velocity_field_plot_test.cpp
     memory_estimate_test.cpp
     h5md_writer_test.cpp
-  DEPENDS anomdiff::dem anomdiff::validation OpenMP::OpenMP_CXX)
+  DEPENDS anomdiff::dem anomdiff::validation OpenMP::OpenMP_CXX
+    PkgConfig::ANOMDIFF_HDF5)  # h5md_writer_test reads the written file with HDF5 itself
 
 # Checkpoint/restart through the CLI, with kill -9 of a real process (bash + coreutils).
 add_test(NAME dem.restart_after_kill9

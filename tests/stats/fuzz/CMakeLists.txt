@@ -22,5 +22,5 @@ endforeach()
 
 # The H5MD reader, structure-aware: the input decides what a well-formed HDF5 file holds.
 add_executable(fuzz_h5md h5md_fuzzer.cpp)
-target_link_libraries(fuzz_h5md PRIVATE anomdiff::stats)
+target_link_libraries(fuzz_h5md PRIVATE anomdiff::stats PkgConfig::ANOMDIFF_HDF5)
 target_link_options(fuzz_h5md PRIVATE -fsanitize=fuzzer)

@@ -1,0 +1,142 @@
+#include "core/detail/hdf5_library.hpp"
+
+#include <dlfcn.h>
+
+#include <stdexcept>
+#include <string>
+
+// Set by core/CMakeLists.txt from the library pkg-config found at configure time.
+#ifndef ANOMDIFF_HDF5_SONAME
+#error "ANOMDIFF_HDF5_SONAME (the HDF5 library's soname) is not defined"
+#endif
+#ifndef ANOMDIFF_HDF5_PATH
+#error "ANOMDIFF_HDF5_PATH (the HDF5 library's file) is not defined"
+#endif
+
+namespace anomdiff::core::detail {
+
+namespace {
+
+std::string last_dl_error() {
+  const char* e = dlerror();
+  return e != nullptr ? e : "unknown reason";
+}
+
+// The soname first (the loader's search path, as a linked library would be found), then the
+// file configure saw (a library outside that path).
+void* open_library() {
+  if (void* h = dlopen(ANOMDIFF_HDF5_SONAME, RTLD_NOW | RTLD_LOCAL)) return h;
+  const std::string by_name = last_dl_error();
+  if (void* h = dlopen(ANOMDIFF_HDF5_PATH, RTLD_NOW | RTLD_LOCAL)) return h;
+  throw std::runtime_error("cannot load the HDF5 library (needed for H5MD files): " + by_name +
+                           "; " + last_dl_error());
+}
+
+class Loader {
+ public:
+  explicit Loader(void* handle) : handle_(handle) {}
+
+  template <class Pointer>
+  void function(Pointer& slot, const char* name) {
+    slot = reinterpret_cast<Pointer>(symbol(name));
+  }
+  // A variable is looked up among the process's global symbols first: a program linked with
+  // HDF5 that uses one of its macros (our tests do) holds a copy-relocated instance of the
+  // variable, which the library itself then uses, while the handle's lookup would give the
+  // library's own, never initialised, instance.
+  hid_t identifier(const char* name) {
+    if (const void* global = dlsym(RTLD_DEFAULT, name)) return *static_cast<const hid_t*>(global);
+    return *static_cast<const hid_t*>(symbol(name));
+  }
+
+ private:
+  void* symbol(const char* name) {
+    dlerror();
+    void* s = dlsym(handle_, name);
+    if (s == nullptr) {
+      throw std::runtime_error(std::string("the HDF5 library ") + ANOMDIFF_HDF5_SONAME + " lacks " +
+                               name + ": " + last_dl_error());
+    }
+    return s;
+  }
+
+  void* handle_;
+};
+
+Hdf5Library load() {
+  // Never closed: HDF5 keeps its state until the process ends (its own atexit handler).
+  Loader in(open_library());
+  Hdf5Library h;
+#define ANOMDIFF_HDF5_FUNCTION(name) in.function(h.name, #name)
+  ANOMDIFF_HDF5_FUNCTION(H5Aclose);
+  ANOMDIFF_HDF5_FUNCTION(H5Acreate2);
+  ANOMDIFF_HDF5_FUNCTION(H5Aexists);
+  ANOMDIFF_HDF5_FUNCTION(H5Aopen);
+  ANOMDIFF_HDF5_FUNCTION(H5Aread);
+  ANOMDIFF_HDF5_FUNCTION(H5Awrite);
+  ANOMDIFF_HDF5_FUNCTION(H5Dclose);
+  ANOMDIFF_HDF5_FUNCTION(H5Dcreate2);
+  ANOMDIFF_HDF5_FUNCTION(H5Dget_space);
+  ANOMDIFF_HDF5_FUNCTION(H5Dopen2);
+  ANOMDIFF_HDF5_FUNCTION(H5Dread);
+  ANOMDIFF_HDF5_FUNCTION(H5Dwrite);
+  ANOMDIFF_HDF5_FUNCTION(H5Eget_auto2);
+  ANOMDIFF_HDF5_FUNCTION(H5Eset_auto2);
+  ANOMDIFF_HDF5_FUNCTION(H5Fclose);
+  ANOMDIFF_HDF5_FUNCTION(H5Fcreate);
+  ANOMDIFF_HDF5_FUNCTION(H5Fflush);
+  ANOMDIFF_HDF5_FUNCTION(H5Fopen);
+  ANOMDIFF_HDF5_FUNCTION(H5Gclose);
+  ANOMDIFF_HDF5_FUNCTION(H5Gcreate2);
+  ANOMDIFF_HDF5_FUNCTION(H5Gget_info);
+  ANOMDIFF_HDF5_FUNCTION(H5Gopen2);
+  ANOMDIFF_HDF5_FUNCTION(H5Lcreate_hard);
+  ANOMDIFF_HDF5_FUNCTION(H5Lexists);
+  ANOMDIFF_HDF5_FUNCTION(H5Lget_name_by_idx);
+  ANOMDIFF_HDF5_FUNCTION(H5Pclose);
+  ANOMDIFF_HDF5_FUNCTION(H5Pcreate);
+  ANOMDIFF_HDF5_FUNCTION(H5Pset_chunk);
+  ANOMDIFF_HDF5_FUNCTION(H5Pset_deflate);
+  ANOMDIFF_HDF5_FUNCTION(H5Pset_fill_value);
+  ANOMDIFF_HDF5_FUNCTION(H5Sclose);
+  ANOMDIFF_HDF5_FUNCTION(H5Screate);
+  ANOMDIFF_HDF5_FUNCTION(H5Screate_simple);
+  ANOMDIFF_HDF5_FUNCTION(H5Sget_simple_extent_dims);
+  ANOMDIFF_HDF5_FUNCTION(H5Sget_simple_extent_ndims);
+  ANOMDIFF_HDF5_FUNCTION(H5Sselect_hyperslab);
+  ANOMDIFF_HDF5_FUNCTION(H5Tclose);
+  ANOMDIFF_HDF5_FUNCTION(H5Tcopy);
+  ANOMDIFF_HDF5_FUNCTION(H5Tset_size);
+#undef ANOMDIFF_HDF5_FUNCTION
+  // The identifiers are set by H5open (the macros call it before every use for that reason).
+  decltype(&::H5open) open = nullptr;
+  in.function(open, "H5open");
+  if (open() < 0) throw std::runtime_error("H5open failed");
+  // What the macros' H5check does, as an error instead of an abort: the structures and
+  // constants of hdf5.h must be those of the library loaded.
+  decltype(&::H5get_libversion) version = nullptr;
+  in.function(version, "H5get_libversion");
+  unsigned major = 0, minor = 0, release = 0;
+  version(&major, &minor, &release);
+  if (major != H5_VERS_MAJOR || minor != H5_VERS_MINOR) {
+    throw std::runtime_error("the HDF5 library loaded is " + std::to_string(major) + "." +
+                             std::to_string(minor) + "." + std::to_string(release) +
+                             ", built against the headers of " H5_VERS_INFO);
+  }
+  h.native_double = in.identifier("H5T_NATIVE_DOUBLE_g");
+  h.native_int = in.identifier("H5T_NATIVE_INT_g");
+  h.native_int64 = in.identifier("H5T_NATIVE_INT64_g");
+  h.native_llong = in.identifier("H5T_NATIVE_LLONG_g");
+  h.c_string = in.identifier("H5T_C_S1_g");
+  h.dataset_create_class = in.identifier("H5P_CLS_DATASET_CREATE_ID_g");
+  return h;
+}
+
+}  // namespace
+
+const Hdf5Library& hdf5() {
+  static const Hdf5Library library = load();
+  return library;
+}
+
+}  // namespace anomdiff::core::detail
