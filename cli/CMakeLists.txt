@@ -31,6 +31,7 @@ add_executable(anomdiff
   qgaussian_command.cpp
   nlde_command.cpp
   fit_command.cpp
+  huge_page_heap.cpp
   silo_command.cpp
   validate_command.cpp
   sensitivity_command.cpp

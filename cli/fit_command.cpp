@@ -19,6 +19,7 @@
 #include "cli/atomic_output.hpp"
 #include "cli/commands.hpp"
 #include "cli/fit_report.hpp"
+#include "cli/huge_page_heap.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/provenance.hpp"
 #include "core/errors.hpp"
@@ -212,6 +213,11 @@ void run_fit(const FitArgs& args) {
       std::fprintf(stderr, "fit: %s\n", stage.c_str());
     };
   }
+  // The samples go into fresh memory: about 16 bytes a sample, under a text file's size
+  // (17-digit coordinates take ~37 bytes a sample), plus the analysis's arrays.
+  std::error_code size_error;
+  const std::uintmax_t size = std::filesystem::file_size(args.file, size_error);
+  if (!size_error) prepare_huge_page_heap(static_cast<std::size_t>(size) + (std::size_t{32} << 20));
   stats::FitAnalysis a = stats::analyse_trajectories(args.file, settings);
   name_flags(a);
   for (const std::string& w : a.read.warnings) std::cerr << "anomdiff: warning: " << w << '\n';

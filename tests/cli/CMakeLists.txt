@@ -88,6 +88,9 @@ endif()
 
 # The flag names of module fields in messages (cli/field_flags.hpp).
 anomdiff_test_suite(cli SOURCES field_flags_test.cpp DEPENDS anomdiff_cli_reports)
+# fit's huge-page heap (cli/huge_page_heap.hpp), a part of the executable.
+target_sources(anomdiff_cli_tests PRIVATE huge_page_heap_test.cpp
+  ${PROJECT_SOURCE_DIR}/cli/huge_page_heap.cpp)
 
 # Progress on stderr for the long commands, on a terminal (script(1)) or always, and --quiet
 # (issue 15).
