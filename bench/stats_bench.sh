@@ -11,8 +11,8 @@
 #      process for ours, of the work after the imports for the peer;
 #   5. scale: a SCALE_PARTICLES x SCALE_FRAMES LAMMPS dump (default 10^5 x 10^3 = 10^8
 #      samples, ~3.7 GB in /tmp, checked against the free space and deleted after), read and
-#      fitted by `anomdiff fit` under /usr/bin/time -v: wall time, peak resident memory and
-#      bytes per sample.
+#      fitted by `anomdiff fit` under /usr/bin/time -v: wall time, peak resident memory,
+#      bytes per sample and the read passes (2: one coordinate at a time, files >= 1 GiB).
 # Prints each time, peak memory, the agreement and the ratios.
 #   bench/stats_bench.sh [BUILD_DIR]      (default build/release; needs targets stats_bench and
 #                                          anomdiff)
@@ -93,12 +93,13 @@ if run_case scale; then
     start=$(date +%s.%N)
     "$bench" fit-generate "$work/scale.lammpstrj" "$SCALE_PARTICLES" "$SCALE_FRAMES" 13 lammps 9
     echo "  generated $(du -h "$work/scale.lammpstrj" | cut -f1) in $("$py" -c "print(f'{$(date +%s.%N) - $start:.1f}')") s"
-    /usr/bin/time -v "$anomdiff" fit "$work/scale.lammpstrj" --bootstrap 0 >"$work/scale.out" 2>"$work/scale.time"
+    /usr/bin/time -v "$anomdiff" fit "$work/scale.lammpstrj" --bootstrap 0 --json "$work/scale.json" \
+      >"$work/scale.out" 2>"$work/scale.time"
     sed -n '1,6p' "$work/scale.out" | sed 's/^/  /'
     wall=$(sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$work/scale.time")
     rss=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$work/scale.time")
     cpu=$(sed -n 's/.*Percent of CPU this job got: //p' "$work/scale.time")
-    echo "  anomdiff fit --bootstrap 0: wall $wall (CPU $cpu), peak memory $((rss / 1024)) MiB = $("$py" -c "print(f'{$rss * 1024 / $samples:.2f}')") bytes per sample (goal: < 60 s, <= 16)"
+    echo "  anomdiff fit --bootstrap 0: wall $wall (CPU $cpu), peak memory $((rss / 1024)) MiB = $("$py" -c "print(f'{$rss * 1024 / $samples:.2f}')") bytes per sample (goal: < 60 s, <= 16), read passes: $("$py" -c "import json; print(json.load(open('$work/scale.json'))['inputs']['read_passes'])")"
     rm -f "$work/scale.lammpstrj"
   fi
 fi

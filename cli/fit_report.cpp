@@ -87,6 +87,7 @@ nlohmann::json fit_json(const FitArgs& args, const stats::FitAnalysis& a) {
                  {"frames", a.frames},
                  {"t0", a.t0},
                  {"frame_dt", a.frame_dt},
+                 {"read_passes", a.read_passes},
                  {"warnings", a.read.warnings}};
   j["settings"] = {
       {"format", args.format},

@@ -13,9 +13,10 @@ Velocity mean_velocity(const TrackSet& tracks) {
   double steps = 0.0;
   for (const Track& t : tracks.tracks) {
     if (t.size() < 2) continue;
-    // The one-frame displacements of a track telescope to its end-to-end displacement.
-    sx += t.x.back() - t.x.front();
-    sy += t.y.back() - t.y.front();
+    // The one-frame displacements of a track telescope to its end-to-end displacement. A
+    // coordinate not read (ReadOptions::one_axis) has no drift: 0.
+    if (!t.x.empty()) sx += t.x.back() - t.x.front();
+    if (!t.y.empty()) sy += t.y.back() - t.y.front();
     steps += static_cast<double>(t.size() - 1);
   }
   if (steps == 0.0) {
@@ -26,11 +27,12 @@ Velocity mean_velocity(const TrackSet& tracks) {
 
 void remove_global_drift(TrackSet& tracks, Velocity v) {
   for (Track& t : tracks.tracks) {
-    for (std::size_t k = 0; k < t.x.size(); ++k) {
+    const bool x = !t.x.empty(), y = !t.y.empty();  // both, or the one read
+    for (std::size_t k = 0; k < static_cast<std::size_t>(t.size()); ++k) {
       const double elapsed =
           tracks.frame_dt * static_cast<double>(t.first_frame + static_cast<long>(k));
-      t.x[k] -= v.vx * elapsed;
-      t.y[k] -= v.vy * elapsed;
+      if (x) t.x[k] -= v.vx * elapsed;
+      if (y) t.y[k] -= v.vy * elapsed;
     }
   }
 }
@@ -38,6 +40,12 @@ void remove_global_drift(TrackSet& tracks, Velocity v) {
 long remove_local_flow(TrackSet& tracks, double cell_size) {
   if (!(cell_size > 0.0) || !std::isfinite(cell_size)) {
     throw InvalidParameter("remove_local_flow", "cell size", cell_size, "must be finite and > 0");
+  }
+  for (const Track& t : tracks.tracks) {
+    if (t.x.size() != t.y.size()) {
+      throw InvalidParameter("remove_local_flow", "coordinates of track", static_cast<double>(t.id),
+                             "the cells need both x and y (not a read of one axis)");
+    }
   }
   using Cell = std::pair<long, long>;
   auto cell_of = [cell_size](double x, double y) {

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <system_error>
 #include <utility>
 
 #include "core/errors.hpp"
+#include "stats/input_error.hpp"
 #include "stats/log_lags.hpp"
 #include "stats/number_parsing.hpp"
 
@@ -237,8 +239,10 @@ AxisAnalysis analyse_axis(Axis axis,
 
 }  // namespace
 
-FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& s) {
-  validate(s);
+namespace {
+
+// What a fit says of its tracks before any axis: the set's shape and the reference frame.
+FitAnalysis describe(const TrackSet& tracks, const FitOptions& s) {
   if (s.progress) {
     s.progress(std::to_string(tracks.tracks.size()) + " tracks, " +
                std::to_string(tracks.sample_count()) + " samples, " +
@@ -254,18 +258,14 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& s) {
   const MsdOptions msd = msd_options(tracks, s);
   a.reference_frame = msd.reference_frame;
   a.t_ref = tracks.time_of_frame(msd.reference_frame);
+  return a;
+}
 
-  // The fig. 4 axis needs the displacement with the flow in it: computed before removal (the
-  // mean displacements alone, without the squares and their FFT).
-  const std::vector<double> flow = flow_distance(mean_displacement(tracks, Axis::kX, msd),
-                                                 mean_displacement(tracks, Axis::kY, msd));
-  if (s.local_flow_cell > 0.0) {
-    a.flow_cells = remove_local_flow(tracks, s.local_flow_cell);
-  } else if (s.remove_drift) {
-    a.drift = mean_velocity(tracks);
-    remove_global_drift(tracks, a.drift);
-  }
-
+// The fitted lags and the PDF's displacement lag, from the tracks' extents alone.
+ExponentOptions exponent_options(const TrackSet& tracks,
+                                 const MsdOptions& msd,
+                                 const FitOptions& s,
+                                 FitAnalysis& a) {
   ExponentOptions eo;
   eo.level = s.level;
   eo.lags = s.lags.empty() ? automatic_lags(tracks, msd, eo.automatic_count) : s.lags;
@@ -278,6 +278,26 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& s) {
           ? s.displacement_lag
           : std::max(1L,
                      std::lround(std::sqrt(static_cast<double>(eo.lags.front() * eo.lags.back()))));
+  return eo;
+}
+
+}  // namespace
+
+FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& s) {
+  validate(s);
+  FitAnalysis a = describe(tracks, s);
+  const MsdOptions msd = msd_options(tracks, s);
+  // The fig. 4 axis needs the displacement with the flow in it: computed before removal (the
+  // mean displacements alone, without the squares and their FFT).
+  const std::vector<double> flow = flow_distance(mean_displacement(tracks, Axis::kX, msd),
+                                                 mean_displacement(tracks, Axis::kY, msd));
+  if (s.local_flow_cell > 0.0) {
+    a.flow_cells = remove_local_flow(tracks, s.local_flow_cell);
+  } else if (s.remove_drift) {
+    a.drift = mean_velocity(tracks);
+    remove_global_drift(tracks, a.drift);
+  }
+  const ExponentOptions eo = exponent_options(tracks, msd, s, a);
   std::vector<double> displacement_storage;  // of one axis at a time, reused by the next
   for (Axis axis : kAxes) {
     a.axes.push_back(analyse_axis(axis, tracks, msd, eo, a, s, displacement_storage));
@@ -301,7 +321,76 @@ FitAnalysis read_and_analyse(const FitOptions& settings, const Input& read_with)
 
 }  // namespace
 
+namespace {
+
+bool one_axis_at_a_time(const std::filesystem::path& file, const FitOptions& s) {
+  if (s.local_flow_cell > 0.0 || std::isfinite(s.read.max_jump)) return false;
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) return false;  // a pipe reads once
+  const std::uintmax_t size = std::filesystem::file_size(file, error);
+  return !error && size >= s.one_axis_from_bytes;
+}
+
+// The second read must find the tracks the first one did (the file unchanged in between).
+void check_same_tracks(const FitAnalysis& a, const TrackSet& tracks, const ReadSummary& summary) {
+  const bool same =
+      static_cast<long>(tracks.tracks.size()) == a.tracks && tracks.n_frames == a.frames &&
+      tracks.t0 == a.t0 && tracks.frame_dt == a.frame_dt && tracks.sample_count() == a.samples &&
+      summary.samples_read == a.read.samples_read && summary.samples_kept == a.read.samples_kept &&
+      summary.particles == a.read.particles;
+  if (!same) {
+    throw TrajectoryInputError(a.source, summary.lines,
+                               "the file changed between its two reads (one per axis): read " +
+                                   std::to_string(a.samples) + " samples, then " +
+                                   std::to_string(tracks.sample_count()));
+  }
+}
+
+// analyse_tracks, one coordinate in memory at a time: each axis reads the file anew keeping
+// its coordinate only. Every step of analyse_tracks is per axis (the drift's components, the
+// mean displacements, the fit), or depends on the tracks' extents alone (the lags), so the
+// results are those of one read of both.
+FitAnalysis analyse_one_axis_at_a_time(const std::filesystem::path& file, const FitOptions& s) {
+  validate(s);
+  FitAnalysis a;
+  std::vector<MsdCurve> mean_displacements;
+  for (Axis axis : kAxes) {
+    ReadOptions read = s.read;
+    if (read.threads == 0) read.threads = s.threads;
+    read.one_axis = axis;
+    ReadSummary summary;
+    TrackSet tracks = read_trajectories(file, read, &summary);
+    if (axis == Axis::kX) {
+      a = describe(tracks, s);
+      a.read = summary;
+      a.read_passes = 2;
+    } else {
+      check_same_tracks(a, tracks, summary);
+    }
+    if (s.progress && axis == Axis::kX) {
+      s.progress("reading one coordinate at a time (a file of at least " +
+                 std::to_string(s.one_axis_from_bytes) + " bytes): y read next");
+    }
+    const MsdOptions msd = msd_options(tracks, s);
+    mean_displacements.push_back(mean_displacement(tracks, axis, msd));
+    if (s.remove_drift) {
+      const Velocity v = mean_velocity(tracks);  // the other component is 0: not read
+      (axis == Axis::kX ? a.drift.vx : a.drift.vy) = axis == Axis::kX ? v.vx : v.vy;
+      remove_global_drift(tracks, v);
+    }
+    const ExponentOptions eo = exponent_options(tracks, msd, s, a);
+    std::vector<double> displacement_storage;
+    a.axes.push_back(analyse_axis(axis, tracks, msd, eo, a, s, displacement_storage));
+  }
+  const std::vector<double> flow = flow_distance(mean_displacements[0], mean_displacements[1]);
+  for (AxisAnalysis& r : a.axes) r.mean_flow_displacement = flow;
+  return a;
+}
+
+}  // namespace
+
 FitAnalysis analyse_trajectories(const std::filesystem::path& file, const FitOptions& settings) {
+  if (one_axis_at_a_time(file, settings)) return analyse_one_axis_at_a_time(file, settings);
   return read_and_analyse(settings, [&](const ReadOptions& read, ReadSummary* summary) {
     return read_trajectories(file, read, summary);
   });

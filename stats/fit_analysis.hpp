@@ -42,6 +42,11 @@ struct FitOptions {
   std::uint64_t seed = 1;
   double level = 0.95;  // of the gamma interval and of the link's verdict
   int threads = 0;
+  // A file at least this large is read once per axis, keeping one coordinate at a time
+  // (ReadOptions::one_axis): half the memory (8 bytes a sample instead of 16) for reading it
+  // twice, with results identical to one read of both. Only for a regular file, without
+  // local_flow_cell and read.max_jump (they need both coordinates at once). 0: always.
+  std::uintmax_t one_axis_from_bytes = std::uintmax_t{1} << 30;
   // Told each stage as it starts ("axis x: MSD and gamma", ...): the command's progress lines.
   std::function<void(const std::string&)> progress;
 };
@@ -93,6 +98,7 @@ struct FitAnalysis {
   long displacement_lag = 0;
   Velocity drift;  // removed (zero when drift removal is off)
   long flow_cells = 0;
+  int read_passes = 1;  // 2: read once per axis (FitOptions::one_axis_from_bytes)
   std::vector<AxisAnalysis> axes;
 };
 

@@ -62,8 +62,8 @@ SampleCollector::Particle& SampleCollector::particle(long id) {
 }
 
 void SampleCollector::keep(Particle& p, double t, double x, double y) {
-  const std::size_t k = p.x.size();
-  if (k == p.x.capacity()) {
+  const std::size_t k = p.samples();
+  if (k == p.capacity()) {
     // Sized once from the reader's hint; without one, doubled while the data are small, then
     // grown by a quarter so that large inputs waste at most that on spare capacity.
     constexpr std::size_t kSmall = std::size_t{1} << 24;
@@ -77,8 +77,8 @@ void SampleCollector::keep(Particle& p, double t, double x, double y) {
     } else {
       capacity = k + std::max<std::size_t>(16, k / 4);
     }
-    p.x.reserve(capacity);
-    p.y.reserve(capacity);
+    if (keeps(Axis::kX)) p.x.reserve(capacity);
+    if (keeps(Axis::kY)) p.y.reserve(capacity);
   }
   if (k == 0) {
     p.runs.push_back(Run{0, t, 0.0, 0.0});
@@ -92,8 +92,8 @@ void SampleCollector::keep(Particle& p, double t, double x, double y) {
     }
   }
   p.last_kept_t = t;
-  p.x.push_back(x);
-  p.y.push_back(y);
+  if (keeps(Axis::kX)) p.x.push_back(x);
+  if (keeps(Axis::kY)) p.y.push_back(y);
 }
 
 void SampleCollector::add(long id, double t, double x, double y, long line) {
@@ -163,7 +163,7 @@ std::vector<std::pair<long, std::uint32_t>> SampleCollector::particles_in_id_ord
   std::vector<std::pair<long, std::uint32_t>> order;  // (id, slot) of particles with samples
   order.reserve(particles_.size());
   for (std::size_t s = 0; s < particles_.size(); ++s) {
-    if (!particles_[s].x.empty()) order.emplace_back(particles_[s].id, s);
+    if (particles_[s].samples() > 0) order.emplace_back(particles_[s].id, s);
   }
   std::sort(order.begin(), order.end());
   return order;
@@ -174,8 +174,8 @@ void SampleCollector::track_starts(const Particle& p,
                                    ReadSummary& summary,
                                    std::vector<std::size_t>& starts) const {
   const double max_jump_sq = options_.max_jump * options_.max_jump;
-  const bool check_jumps = std::isfinite(options_.max_jump);
-  const std::size_t n = p.x.size();
+  const bool check_jumps = std::isfinite(options_.max_jump);  // both coordinates kept then
+  const std::size_t n = p.samples();
   // Where tracks start: at sample 0 and at every gap or jump, in the order of the samples.
   starts.assign(1, 0);
   auto split_at = [&](std::size_t i, double step) {
@@ -206,7 +206,7 @@ void SampleCollector::append_tracks(Particle& p,
                                     const FrameGrid& grid,
                                     ReadSummary& summary,
                                     TrackSet& set) {
-  const std::size_t n = p.x.size();
+  const std::size_t n = p.samples();
   std::size_t run = 0;
   for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
     const std::size_t begin = starts[k], end = starts[k + 1];
@@ -223,15 +223,20 @@ void SampleCollector::append_tracks(Particle& p,
     if (begin == 0 && end == n) {
       // The usual case: the whole particle, without a copy (unless a hint left it with more
       // than an eighth of spare capacity: then returned, at the cost of one track's copy).
-      if (p.x.capacity() > n + n / 8) {
+      if (p.capacity() > n + n / 8) {
         p.x.shrink_to_fit();
         p.y.shrink_to_fit();
       }
       track.x = std::move(p.x);
       track.y = std::move(p.y);
     } else {
-      track.x.assign(p.x.begin() + static_cast<long>(begin), p.x.begin() + static_cast<long>(end));
-      track.y.assign(p.y.begin() + static_cast<long>(begin), p.y.begin() + static_cast<long>(end));
+      for (Axis a : kAxes) {  // the kept coordinates (ReadOptions::one_axis: one of them)
+        const std::vector<double>& from = a == Axis::kX ? p.x : p.y;
+        if (!from.empty()) {
+          track.component(a).assign(from.begin() + static_cast<long>(begin),
+                                    from.begin() + static_cast<long>(end));
+        }
+      }
     }
     set.tracks.push_back(std::move(track));
   }

@@ -1,12 +1,12 @@
 // Gathers the samples a reader parses, checks them, and turns them into a TrackSet.
 // Internal to the readers (trajectory_reader.cpp, csv_reader.cpp, lammps_reader.cpp).
 //
-// Memory: the kept samples cost 16 bytes each (x and y as doubles, appended to the particle's
-// own arrays, which finish() moves into its Track without a copy when the particle is one
-// uninterrupted track), plus a few words per particle and per distinct time. Times are not
-// stored per sample: a particle's times are kept as runs of equal steps (one run for a regularly
-// sampled particle), from which finish() recovers every sample's frame. Lookups: the id is an
-// index into a table when ids are small non-negative integers (the usual 1..N), a hash lookup
+// Memory: the kept samples cost 16 bytes each (8 with ReadOptions::one_axis) (x and y as doubles,
+// appended to the particle's own arrays, which finish() moves into its Track without a copy when
+// the particle is one uninterrupted track), plus a few words per particle and per distinct time.
+// Times are not stored per sample: a particle's times are kept as runs of equal steps (one run for
+// a regularly sampled particle), from which finish() recovers every sample's frame. Lookups: the id
+// is an index into a table when ids are small non-negative integers (the usual 1..N), a hash lookup
 // otherwise; the set of distinct times is looked up only when the time changes from one sample
 // to the next (once per frame in frame-major files).
 #pragma once
@@ -57,9 +57,17 @@ class SampleCollector {
     long last_line = 0;
     bool seen = false;
     double last_kept_t = 0.0;
-    std::vector<double> x, y;  // kept samples, in time order
+    std::vector<double> x, y;  // kept samples, in time order (one stays empty: one_axis)
     std::vector<Run> runs;
+    [[nodiscard]] std::size_t samples() const noexcept { return x.empty() ? y.size() : x.size(); }
+    [[nodiscard]] std::size_t capacity() const noexcept {
+      return x.empty() ? y.capacity() : x.capacity();
+    }
   };
+  // Whether the coordinate is kept (both, unless ReadOptions::one_axis names the other).
+  [[nodiscard]] bool keeps(Axis a) const noexcept {
+    return !options_.one_axis || *options_.one_axis == a;
+  }
 
   Particle& particle(long id);
   void keep(Particle& p, double t, double x, double y);

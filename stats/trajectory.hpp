@@ -23,7 +23,11 @@ struct Track {
   std::vector<double> x;
   std::vector<double> y;
 
-  [[nodiscard]] long size() const noexcept { return static_cast<long>(x.size()); }
+  // Samples: x's and y's count, or the one that is not empty (a read of one coordinate,
+  // ReadOptions::one_axis).
+  [[nodiscard]] long size() const noexcept {
+    return static_cast<long>(x.empty() ? y.size() : x.size());
+  }
   [[nodiscard]] long last_frame() const noexcept { return first_frame + size() - 1; }
   [[nodiscard]] const std::vector<double>& component(Axis a) const noexcept {
     return a == Axis::kX ? x : y;
@@ -43,7 +47,7 @@ struct TrackSet {
   }
   [[nodiscard]] std::size_t sample_count() const noexcept {
     std::size_t n = 0;
-    for (const Track& t : tracks) n += t.x.size();
+    for (const Track& t : tracks) n += static_cast<std::size_t>(t.size());
     return n;
   }
 };

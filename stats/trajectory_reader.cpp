@@ -86,6 +86,11 @@ void validate(const ReadOptions& options) {
       !(options.window->x1 > options.window->x0 && options.window->y1 > options.window->y0)) {
     throw std::invalid_argument("read_trajectories: the window is empty");
   }
+  if (options.one_axis && std::isfinite(options.max_jump)) {
+    throw InvalidParameter("read_trajectories", "ReadOptions.max_jump", options.max_jump,
+                           "must be infinite when only one coordinate is kept (ReadOptions."
+                           "one_axis): a jump's length needs both");
+  }
 }
 
 TrajectoryFormat detect_format(std::string_view first_line) {

@@ -59,9 +59,14 @@ struct ReadOptions {
   double length_scale = 1.0;
   bool strict = false;  // a truncated last frame is an error rather than a warning
   int threads = 0;      // for parsing rows (0: all cores); the result does not depend on it
+  // Keep only this coordinate (the other's arrays stay empty): half the memory, for a caller
+  // that analyses one axis at a time (stats/fit_analysis.hpp reads a large file once per axis).
+  // The tracks are those of a read of both: every split but the jumps' needs one coordinate
+  // alone, so it cannot be combined with a finite max_jump.
+  std::optional<Axis> one_axis;
 };
 // Throws InvalidParameter for dt <= 0 or non-finite, length_scale <= 0 or non-finite, max_jump
-// <= 0 or NaN, an empty window.
+// <= 0 or NaN, an empty window, one_axis with a finite max_jump.
 void validate(const ReadOptions& options);
 
 struct ReadSummary {

@@ -15,6 +15,7 @@ anomdiff_test_suite(stats
     q_gamma_link_test.cpp
     track_bootstrap_test.cpp
     interval_coverage_test.cpp
+    one_axis_read_test.cpp
   DEPENDS anomdiff::stats Boost::headers ZLIB::ZLIB
     PkgConfig::ANOMDIFF_HDF5)  # h5md_reader_test writes its files with HDF5 itself
 
