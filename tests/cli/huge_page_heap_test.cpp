@@ -14,7 +14,8 @@ namespace anomdiff::cli {
 namespace {
 
 // The THPeligible field of the /proc/self/smaps mapping holding `address` (-1: none found).
-int thp_eligible(const void* address) {
+// (Unused in the ASan build, where there is no advised heap to look at.)
+[[maybe_unused]] int thp_eligible(const void* address) {
   const auto a = reinterpret_cast<std::uintptr_t>(address);
   std::ifstream smaps("/proc/self/smaps");
   std::string line;
@@ -31,7 +32,7 @@ int thp_eligible(const void* address) {
   return -1;
 }
 
-bool kernel_has_thp() {
+[[maybe_unused]] bool kernel_has_thp() {
   std::ifstream f("/sys/kernel/mm/transparent_hugepage/enabled");
   std::string modes;
   std::getline(f, modes);
