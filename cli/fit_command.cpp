@@ -215,12 +215,12 @@ void run_fit(const FitArgs& args) {
   }
   // The samples go into fresh memory: about 16 bytes a sample, under a text file's size
   // (17-digit coordinates take ~37 bytes a sample), plus the analysis's arrays. Not for a file
-  // read once per axis (stats::FitOptions::one_axis_from_bytes), whose point is its memory: the
-  // second read's arrays did not all land in the first one's freed huge pages (10^8 samples:
-  // peak 1049 MiB with, 809 MiB without).
+  // read once per axis (stats::reads_once_per_axis), whose point is its memory: the second
+  // read's arrays did not all land in the first one's freed huge pages (10^8 samples: peak
+  // 1049 MiB with, 809 MiB without).
   std::error_code size_error;
   const std::uintmax_t size = std::filesystem::file_size(args.file, size_error);
-  if (!size_error && size < settings.one_axis_from_bytes) {
+  if (!size_error && !stats::reads_once_per_axis(args.file, settings)) {
     prepare_huge_page_heap(static_cast<std::size_t>(size) + (std::size_t{32} << 20));
   }
   stats::FitAnalysis a = stats::analyse_trajectories(args.file, settings);

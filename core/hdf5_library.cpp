@@ -67,47 +67,9 @@ Hdf5Library load() {
   // Never closed: HDF5 keeps its state until the process ends (its own atexit handler).
   Loader in(open_library());
   Hdf5Library h;
-#define ANOMDIFF_HDF5_FUNCTION(name) in.function(h.name, #name)
-  ANOMDIFF_HDF5_FUNCTION(H5Aclose);
-  ANOMDIFF_HDF5_FUNCTION(H5Acreate2);
-  ANOMDIFF_HDF5_FUNCTION(H5Aexists);
-  ANOMDIFF_HDF5_FUNCTION(H5Aopen);
-  ANOMDIFF_HDF5_FUNCTION(H5Aread);
-  ANOMDIFF_HDF5_FUNCTION(H5Awrite);
-  ANOMDIFF_HDF5_FUNCTION(H5Dclose);
-  ANOMDIFF_HDF5_FUNCTION(H5Dcreate2);
-  ANOMDIFF_HDF5_FUNCTION(H5Dget_space);
-  ANOMDIFF_HDF5_FUNCTION(H5Dopen2);
-  ANOMDIFF_HDF5_FUNCTION(H5Dread);
-  ANOMDIFF_HDF5_FUNCTION(H5Dwrite);
-  ANOMDIFF_HDF5_FUNCTION(H5Eget_auto2);
-  ANOMDIFF_HDF5_FUNCTION(H5Eset_auto2);
-  ANOMDIFF_HDF5_FUNCTION(H5Fclose);
-  ANOMDIFF_HDF5_FUNCTION(H5Fcreate);
-  ANOMDIFF_HDF5_FUNCTION(H5Fflush);
-  ANOMDIFF_HDF5_FUNCTION(H5Fopen);
-  ANOMDIFF_HDF5_FUNCTION(H5Gclose);
-  ANOMDIFF_HDF5_FUNCTION(H5Gcreate2);
-  ANOMDIFF_HDF5_FUNCTION(H5Gget_info);
-  ANOMDIFF_HDF5_FUNCTION(H5Gopen2);
-  ANOMDIFF_HDF5_FUNCTION(H5Lcreate_hard);
-  ANOMDIFF_HDF5_FUNCTION(H5Lexists);
-  ANOMDIFF_HDF5_FUNCTION(H5Lget_name_by_idx);
-  ANOMDIFF_HDF5_FUNCTION(H5Pclose);
-  ANOMDIFF_HDF5_FUNCTION(H5Pcreate);
-  ANOMDIFF_HDF5_FUNCTION(H5Pset_chunk);
-  ANOMDIFF_HDF5_FUNCTION(H5Pset_deflate);
-  ANOMDIFF_HDF5_FUNCTION(H5Pset_fill_value);
-  ANOMDIFF_HDF5_FUNCTION(H5Sclose);
-  ANOMDIFF_HDF5_FUNCTION(H5Screate);
-  ANOMDIFF_HDF5_FUNCTION(H5Screate_simple);
-  ANOMDIFF_HDF5_FUNCTION(H5Sget_simple_extent_dims);
-  ANOMDIFF_HDF5_FUNCTION(H5Sget_simple_extent_ndims);
-  ANOMDIFF_HDF5_FUNCTION(H5Sselect_hyperslab);
-  ANOMDIFF_HDF5_FUNCTION(H5Tclose);
-  ANOMDIFF_HDF5_FUNCTION(H5Tcopy);
-  ANOMDIFF_HDF5_FUNCTION(H5Tset_size);
-#undef ANOMDIFF_HDF5_FUNCTION
+#define ANOMDIFF_HDF5_LOAD(name) in.function(h.name, #name);
+  ANOMDIFF_HDF5_FUNCTIONS(ANOMDIFF_HDF5_LOAD)
+#undef ANOMDIFF_HDF5_LOAD
   // The identifiers are set by H5open (the macros call it before every use for that reason).
   decltype(&::H5open) open = nullptr;
   in.function(open, "H5open");

@@ -242,7 +242,7 @@ AxisAnalysis analyse_axis(Axis axis,
 namespace {
 
 // What a fit says of its tracks before any axis: the set's shape and the reference frame.
-FitAnalysis describe(const TrackSet& tracks, const FitOptions& s) {
+FitAnalysis describe(const TrackSet& tracks, const MsdOptions& msd, const FitOptions& s) {
   if (s.progress) {
     s.progress(std::to_string(tracks.tracks.size()) + " tracks, " +
                std::to_string(tracks.sample_count()) + " samples, " +
@@ -255,7 +255,6 @@ FitAnalysis describe(const TrackSet& tracks, const FitOptions& s) {
   a.t0 = tracks.t0;
   a.frame_dt = tracks.frame_dt;
   a.samples = tracks.sample_count();
-  const MsdOptions msd = msd_options(tracks, s);
   a.reference_frame = msd.reference_frame;
   a.t_ref = tracks.time_of_frame(msd.reference_frame);
   return a;
@@ -285,8 +284,8 @@ ExponentOptions exponent_options(const TrackSet& tracks,
 
 FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& s) {
   validate(s);
-  FitAnalysis a = describe(tracks, s);
   const MsdOptions msd = msd_options(tracks, s);
+  FitAnalysis a = describe(tracks, msd, s);
   // The fig. 4 axis needs the displacement with the flow in it: computed before removal (the
   // mean displacements alone, without the squares and their FFT).
   const std::vector<double> flow = flow_distance(mean_displacement(tracks, Axis::kX, msd),
@@ -321,15 +320,15 @@ FitAnalysis read_and_analyse(const FitOptions& settings, const Input& read_with)
 
 }  // namespace
 
-namespace {
-
-bool one_axis_at_a_time(const std::filesystem::path& file, const FitOptions& s) {
+bool reads_once_per_axis(const std::filesystem::path& file, const FitOptions& s) {
   if (s.local_flow_cell > 0.0 || std::isfinite(s.read.max_jump)) return false;
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) return false;  // a pipe reads once
   const std::uintmax_t size = std::filesystem::file_size(file, error);
   return !error && size >= s.one_axis_from_bytes;
 }
+
+namespace {
 
 // The second read must find the tracks the first one did (the file unchanged in between).
 void check_same_tracks(const FitAnalysis& a, const TrackSet& tracks, const ReadSummary& summary) {
@@ -360,8 +359,9 @@ FitAnalysis analyse_one_axis_at_a_time(const std::filesystem::path& file, const 
     read.one_axis = axis;
     ReadSummary summary;
     TrackSet tracks = read_trajectories(file, read, &summary);
+    const MsdOptions msd = msd_options(tracks, s);
     if (axis == Axis::kX) {
-      a = describe(tracks, s);
+      a = describe(tracks, msd, s);
       a.read = summary;
       a.read_passes = 2;
     } else {
@@ -371,11 +371,14 @@ FitAnalysis analyse_one_axis_at_a_time(const std::filesystem::path& file, const 
       s.progress("reading one coordinate at a time (a file of at least " +
                  std::to_string(s.one_axis_from_bytes) + " bytes): y read next");
     }
-    const MsdOptions msd = msd_options(tracks, s);
     mean_displacements.push_back(mean_displacement(tracks, axis, msd));
     if (s.remove_drift) {
       const Velocity v = mean_velocity(tracks);  // the other component is 0: not read
-      (axis == Axis::kX ? a.drift.vx : a.drift.vy) = axis == Axis::kX ? v.vx : v.vy;
+      if (axis == Axis::kX) {
+        a.drift.vx = v.vx;
+      } else {
+        a.drift.vy = v.vy;
+      }
       remove_global_drift(tracks, v);
     }
     const ExponentOptions eo = exponent_options(tracks, msd, s, a);
@@ -390,7 +393,7 @@ FitAnalysis analyse_one_axis_at_a_time(const std::filesystem::path& file, const 
 }  // namespace
 
 FitAnalysis analyse_trajectories(const std::filesystem::path& file, const FitOptions& settings) {
-  if (one_axis_at_a_time(file, settings)) return analyse_one_axis_at_a_time(file, settings);
+  if (reads_once_per_axis(file, settings)) return analyse_one_axis_at_a_time(file, settings);
   return read_and_analyse(settings, [&](const ReadOptions& read, ReadSummary* summary) {
     return read_trajectories(file, read, summary);
   });

@@ -104,6 +104,10 @@ struct FitAnalysis {
 
 [[nodiscard]] FitAnalysis analyse_trajectories(const std::filesystem::path& file,
                                                const FitOptions& settings);
+// Whether analyse_trajectories reads `file` once per axis (FitOptions::one_axis_from_bytes: a
+// regular file that large, without local_flow_cell and read.max_jump).
+[[nodiscard]] bool reads_once_per_axis(const std::filesystem::path& file,
+                                       const FitOptions& settings);
 // The same on a stream (`source` names it in messages): the Python module's tracks, written
 // as the CSV the command would read.
 [[nodiscard]] FitAnalysis analyse_trajectories(std::istream& in,

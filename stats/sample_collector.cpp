@@ -230,13 +230,14 @@ void SampleCollector::append_tracks(Particle& p,
       track.x = std::move(p.x);
       track.y = std::move(p.y);
     } else {
-      for (Axis a : kAxes) {  // the kept coordinates (ReadOptions::one_axis: one of them)
-        const std::vector<double>& from = a == Axis::kX ? p.x : p.y;
+      // The kept coordinates (ReadOptions::one_axis: one of them).
+      auto slice = [&](const std::vector<double>& from, std::vector<double>& to) {
         if (!from.empty()) {
-          track.component(a).assign(from.begin() + static_cast<long>(begin),
-                                    from.begin() + static_cast<long>(end));
+          to.assign(from.begin() + static_cast<long>(begin), from.begin() + static_cast<long>(end));
         }
-      }
+      };
+      slice(p.x, track.x);
+      slice(p.y, track.y);
     }
     set.tracks.push_back(std::move(track));
   }

@@ -1,9 +1,9 @@
 // Gathers the samples a reader parses, checks them, and turns them into a TrackSet.
 // Internal to the readers (trajectory_reader.cpp, csv_reader.cpp, lammps_reader.cpp).
 //
-// Memory: the kept samples cost 16 bytes each (8 with ReadOptions::one_axis) (x and y as doubles,
+// Memory: the kept samples cost 16 bytes each (x and y as doubles; 8 with ReadOptions::one_axis),
 // appended to the particle's own arrays, which finish() moves into its Track without a copy when
-// the particle is one uninterrupted track), plus a few words per particle and per distinct time.
+// the particle is one uninterrupted track, plus a few words per particle and per distinct time.
 // Times are not stored per sample: a particle's times are kept as runs of equal steps (one run for
 // a regularly sampled particle), from which finish() recovers every sample's frame. Lookups: the id
 // is an index into a table when ids are small non-negative integers (the usual 1..N), a hash lookup

@@ -15,49 +15,55 @@
 
 #include <hdf5.h>
 
+// The functions used, under their HDF5 names (the versioned ones where hdf5.h maps a name to
+// one): one list, for the table's members and for what hdf5() loads into them.
+#define ANOMDIFF_HDF5_FUNCTIONS(X) \
+  X(H5Aclose)                      \
+  X(H5Acreate2)                    \
+  X(H5Aexists)                     \
+  X(H5Aopen)                       \
+  X(H5Aread)                       \
+  X(H5Awrite)                      \
+  X(H5Dclose)                      \
+  X(H5Dcreate2)                    \
+  X(H5Dget_space)                  \
+  X(H5Dopen2)                      \
+  X(H5Dread)                       \
+  X(H5Dwrite)                      \
+  X(H5Eget_auto2)                  \
+  X(H5Eset_auto2)                  \
+  X(H5Fclose)                      \
+  X(H5Fcreate)                     \
+  X(H5Fflush)                      \
+  X(H5Fopen)                       \
+  X(H5Gclose)                      \
+  X(H5Gcreate2)                    \
+  X(H5Gget_info)                   \
+  X(H5Gopen2)                      \
+  X(H5Lcreate_hard)                \
+  X(H5Lexists)                     \
+  X(H5Lget_name_by_idx)            \
+  X(H5Pclose)                      \
+  X(H5Pcreate)                     \
+  X(H5Pset_chunk)                  \
+  X(H5Pset_deflate)                \
+  X(H5Pset_fill_value)             \
+  X(H5Sclose)                      \
+  X(H5Screate)                     \
+  X(H5Screate_simple)              \
+  X(H5Sget_simple_extent_dims)     \
+  X(H5Sget_simple_extent_ndims)    \
+  X(H5Sselect_hyperslab)           \
+  X(H5Tclose)                      \
+  X(H5Tcopy)                       \
+  X(H5Tset_size)
+
 namespace anomdiff::core::detail {
 
 struct Hdf5Library {
-  // Functions, under their HDF5 names (the versioned ones where hdf5.h maps a name to one).
-  decltype(&::H5Aclose) H5Aclose;
-  decltype(&::H5Acreate2) H5Acreate2;
-  decltype(&::H5Aexists) H5Aexists;
-  decltype(&::H5Aopen) H5Aopen;
-  decltype(&::H5Aread) H5Aread;
-  decltype(&::H5Awrite) H5Awrite;
-  decltype(&::H5Dclose) H5Dclose;
-  decltype(&::H5Dcreate2) H5Dcreate2;
-  decltype(&::H5Dget_space) H5Dget_space;
-  decltype(&::H5Dopen2) H5Dopen2;
-  decltype(&::H5Dread) H5Dread;
-  decltype(&::H5Dwrite) H5Dwrite;
-  decltype(&::H5Eget_auto2) H5Eget_auto2;
-  decltype(&::H5Eset_auto2) H5Eset_auto2;
-  decltype(&::H5Fclose) H5Fclose;
-  decltype(&::H5Fcreate) H5Fcreate;
-  decltype(&::H5Fflush) H5Fflush;
-  decltype(&::H5Fopen) H5Fopen;
-  decltype(&::H5Gclose) H5Gclose;
-  decltype(&::H5Gcreate2) H5Gcreate2;
-  decltype(&::H5Gget_info) H5Gget_info;
-  decltype(&::H5Gopen2) H5Gopen2;
-  decltype(&::H5Lcreate_hard) H5Lcreate_hard;
-  decltype(&::H5Lexists) H5Lexists;
-  decltype(&::H5Lget_name_by_idx) H5Lget_name_by_idx;
-  decltype(&::H5Pclose) H5Pclose;
-  decltype(&::H5Pcreate) H5Pcreate;
-  decltype(&::H5Pset_chunk) H5Pset_chunk;
-  decltype(&::H5Pset_deflate) H5Pset_deflate;
-  decltype(&::H5Pset_fill_value) H5Pset_fill_value;
-  decltype(&::H5Sclose) H5Sclose;
-  decltype(&::H5Screate) H5Screate;
-  decltype(&::H5Screate_simple) H5Screate_simple;
-  decltype(&::H5Sget_simple_extent_dims) H5Sget_simple_extent_dims;
-  decltype(&::H5Sget_simple_extent_ndims) H5Sget_simple_extent_ndims;
-  decltype(&::H5Sselect_hyperslab) H5Sselect_hyperslab;
-  decltype(&::H5Tclose) H5Tclose;
-  decltype(&::H5Tcopy) H5Tcopy;
-  decltype(&::H5Tset_size) H5Tset_size;
+#define ANOMDIFF_HDF5_MEMBER(name) decltype(&::name) name;
+  ANOMDIFF_HDF5_FUNCTIONS(ANOMDIFF_HDF5_MEMBER)
+#undef ANOMDIFF_HDF5_MEMBER
 
   // The library's predefined identifiers, read after H5open (what the macros of the same names
   // in capitals evaluate to).
