@@ -12,7 +12,9 @@
 #   5. scale: a SCALE_PARTICLES x SCALE_FRAMES LAMMPS dump (default 10^5 x 10^3 = 10^8
 #      samples, ~3.7 GB in /tmp, checked against the free space and deleted after), read and
 #      fitted by `anomdiff fit` under /usr/bin/time -v: wall time, peak resident memory,
-#      bytes per sample and the read passes (2: one coordinate at a time, files >= 1 GiB).
+#      bytes per sample and the read passes (2: one coordinate at a time, files >= 1 GiB);
+#      then `anomdiff msd` (the aging MSD in one streaming pass) on the same dump: wall time,
+#      peak memory, and its largest difference from the fit's MSD.
 # Prints each time, peak memory, the agreement and the ratios.
 #   bench/stats_bench.sh [BUILD_DIR]      (default build/release; needs targets stats_bench and
 #                                          anomdiff)
@@ -100,6 +102,22 @@ if run_case scale; then
     rss=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$work/scale.time")
     cpu=$(sed -n 's/.*Percent of CPU this job got: //p' "$work/scale.time")
     echo "  anomdiff fit --bootstrap 0: wall $wall (CPU $cpu), peak memory $((rss / 1024)) MiB = $("$py" -c "print(f'{$rss * 1024 / $samples:.2f}')") bytes per sample (goal: < 60 s, <= 16), read passes: $("$py" -c "import json; print(json.load(open('$work/scale.json'))['inputs']['read_passes'])")"
+    # The aging MSD alone, in one streaming pass that keeps no sample (anomdiff msd), and its
+    # agreement with the MSD of the fit above (the same definition; the sums' order differs).
+    /usr/bin/time -v "$anomdiff" msd "$work/scale.lammpstrj" --out "$work/msd.csv" --json "$work/msd.json" \
+      2>"$work/msd.time"
+    wall=$(sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$work/msd.time")
+    rss=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$work/msd.time")
+    cpu=$(sed -n 's/.*Percent of CPU this job got: //p' "$work/msd.time")
+    agreement=$("$py" - "$work/scale.json" "$work/msd.json" <<'PY'
+import json, sys
+fit, msd = (json.load(open(p)) for p in sys.argv[1:])
+worst = max(abs(a - b) / b for axis in ("x", "y")
+            for a, b in zip(msd["msd"][axis], fit["axes"][axis]["msd"]["msd"]))
+print(f"{len(msd['msd']['lag'])} lags, largest relative difference from fit's {worst:.1e}")
+PY
+)
+    echo "  anomdiff msd (aging, one streaming pass): wall $wall (CPU $cpu), peak memory $((rss / 1024)) MiB = $("$py" -c "print(f'{$rss * 1024 / $samples:.3f}')") bytes per sample; $agreement"
     rm -f "$work/scale.lammpstrj"
   fi
 fi

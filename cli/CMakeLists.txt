@@ -31,6 +31,8 @@ add_executable(anomdiff
   qgaussian_command.cpp
   nlde_command.cpp
   fit_command.cpp
+  msd_command.cpp
+  trajectory_options.cpp
   huge_page_heap.cpp
   silo_command.cpp
   validate_command.cpp

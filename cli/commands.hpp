@@ -11,6 +11,7 @@ namespace anomdiff::cli {
 void add_qgaussian_command(CLI::App& app);
 void add_nlde_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
+void add_msd_command(CLI::App& app);
 void add_silo_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 void add_campaign_command(CLI::App& app);

@@ -22,6 +22,7 @@
 #include "cli/huge_page_heap.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/provenance.hpp"
+#include "cli/trajectory_options.hpp"
 #include "core/errors.hpp"
 #include "core/gnuplot_runner.hpp"
 #include "nlde/qgaussian.hpp"
@@ -244,35 +245,7 @@ void add_fit_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("fit",
                                      "MSD exponent gamma, q of the displacement PDF, and the test "
                                      "of gamma = 2/(3-q), from trajectories");
-  cmd->add_option("FILE", args->file,
-                  "trajectory file, '-' for standard input; .gz read as gzip "
-                  "(docs/trajectory_formats.md)")
-      ->required();
-  cmd->add_option("--format", args->format, "auto, csv, trackpy, lammps, xyz or h5md")
-      ->capture_default_str();
-  cmd->add_option("--dt", args->dt,
-                  "time per frame (trackpy) or per step (dumps without ITEM: TIME)")
-      ->capture_default_str();
-  cmd->add_option("--fps", args->fps,
-                  "frames per second of a frame-numbered file (trackpy): dt = 1/fps")
-      ->check(finite_positive())
-      ->excludes("--dt");
-  cmd->add_option("--mpp", args->mpp,
-                  "length per position unit, e.g. microns per pixel (trackpy's emsd mpp); "
-                  "--window and --max-jump are in the scaled unit")
-      ->capture_default_str()
-      ->check(finite_positive());
-  cmd->add_option("--window", args->window,
-                  "keep samples in x0:x1,y0:y1 (tracks split where they leave)")
-      ->check(CLI::Validator(
-          [](std::string& text) {
-            // An empty value would read as "no window": a typo must not widen the selection.
-            return text.empty() ? std::string("is empty (expected x0:x1,y0:y1)") : std::string();
-          },
-          "x0:x1,y0:y1"));
-  cmd->add_option("--t-ref", args->t_ref,
-                  "reference time of the aging MSD (default: the first frame)")
-      ->check(finite_number());
+  add_trajectory_options(*cmd, *args);
   cmd->add_option("--msd", args->msd, "MSD kind: aging or time-averaged")->capture_default_str();
   cmd->add_option("--lags", args->lags,
                   "fit lags in frames: A:B (12 log-spaced) or 1,2,4,8 (default: automatic)");
@@ -287,9 +260,6 @@ void add_fit_command(CLI::App& app) {
                   "sandwich and the observed information)")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the bootstrap")->capture_default_str();
-  cmd->add_option("--max-jump", args->max_jump, "split tracks at one-frame jumps longer than this");
-  cmd->add_flag("--strict", args->strict, "a truncated last frame is an error, not a warning");
-  cmd->add_flag("--no-drift", args->no_drift, "do not subtract the mean velocity");
   cmd->add_option(
          "--local-flow", args->local_flow,
          "subtract the local mean flow on square cells of this side instead of the global drift")
@@ -298,9 +268,6 @@ void add_fit_command(CLI::App& app) {
                   "confidence level of the gamma interval and the link verdict")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr (shown on a terminal)");
-  cmd->add_option("--threads", args->threads, "threads (0: all cores)")
-      ->capture_default_str()
-      ->check(integer_in(0, kMaxThreads));
   cmd->callback([args] { run_fit(*args); });
 }
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   anomdiff::cli::add_qgaussian_command(app);
   anomdiff::cli::add_nlde_command(app);
   anomdiff::cli::add_fit_command(app);
+  anomdiff::cli::add_msd_command(app);
   anomdiff::cli::add_silo_command(app);
   anomdiff::cli::add_validate_command(app);
   anomdiff::cli::add_sensitivity_command(app);

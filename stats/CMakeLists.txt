@@ -18,6 +18,7 @@ anomdiff_module(stats
     trajectory_reader.cpp
     fft_autocorrelation.cpp
     msd.cpp
+    streaming_msd.cpp
     synthetic_tracks.cpp
     drift.cpp
     anomalous_exponent.cpp

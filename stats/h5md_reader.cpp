@@ -10,6 +10,7 @@
 #include "stats/input_source.hpp"
 #include "stats/number_parsing.hpp"
 #include "stats/sample_collector.hpp"
+#include "stats/trajectory_stream.hpp"
 
 namespace anomdiff::stats {
 
@@ -77,8 +78,11 @@ std::vector<hsize_t> extent(hid_t dataset) {
 
 class H5mdReader {
  public:
-  H5mdReader(const std::filesystem::path& path, const ReadOptions& options)
-      : source_(path.string()), options_(options) {}
+  // With a stream, the samples go there (SampleCollector::stream_to) and read() returns no tracks.
+  H5mdReader(const std::filesystem::path& path,
+             const ReadOptions& options,
+             detail::SampleStream* stream = nullptr)
+      : source_(path.string()), options_(options), stream_(stream) {}
 
   // `summary` is cleared first: it describes this read only.
   TrackSet read(ReadSummary& summary) {
@@ -113,6 +117,7 @@ class H5mdReader {
     summary.format = TrajectoryFormat::kH5md;
     detail::SampleCollector collector(source_, options_);
     collector.expect_samples_per_particle(static_cast<std::size_t>(frames));
+    collector.stream_to(stream_);
     std::vector<double> xyz(static_cast<std::size_t>(slots * dim));
     std::vector<long long> id(static_cast<std::size_t>(slots));
     for (hsize_t k = 0; k < frames; ++k) {
@@ -140,6 +145,10 @@ class H5mdReader {
       }
     }
     summary.lines = static_cast<long>(frames);
+    if (stream_ != nullptr) {
+      collector.finish_stream(summary, static_cast<long>(frames));
+      return {};
+    }
     return collector.finish(summary, static_cast<long>(frames));
   }
 
@@ -235,6 +244,7 @@ class H5mdReader {
 
   std::string source_;
   const ReadOptions& options_;
+  detail::SampleStream* stream_;
 };
 
 }  // namespace
@@ -250,5 +260,15 @@ TrackSet read_h5md(const std::filesystem::path& path,
   ReadSummary unused;
   return H5mdReader(path, options).read(summary != nullptr ? *summary : unused);
 }
+
+namespace detail {
+void stream_h5md(const std::filesystem::path& path,
+                 const ReadOptions& options,
+                 SampleStream& stream,
+                 ReadSummary& summary) {
+  validate(options);
+  static_cast<void>(H5mdReader(path, options, &stream).read(summary));
+}
+}  // namespace detail
 
 }  // namespace anomdiff::stats

@@ -106,6 +106,7 @@ void SampleCollector::add(long id, double t, double x, double y, long line) {
     first_line_of_time_.try_emplace(t, line);
     last_time_ = t;
     any_time_ = true;
+    if (stream_ != nullptr) stream_->time(t, line);
   }
   Particle& p = particle(id);
   if (p.seen) {
@@ -127,7 +128,24 @@ void SampleCollector::add(long id, double t, double x, double y, long line) {
   p.last_line = line;
   if (options_.window && !options_.window->contains(x, y)) return;
   ++samples_kept_;
+  if (stream_ != nullptr) {
+    stream_->take(static_cast<std::uint32_t>(&p - particles_.data()), x, y, line);
+    return;
+  }
   keep(p, t, x, y);
+}
+
+void SampleCollector::finish_stream(ReadSummary& summary, long last_line) const {
+  summary.samples_read = samples_read_;
+  summary.samples_kept = samples_kept_;
+  if (samples_read_ == 0) {
+    throw TrajectoryInputError(source_, last_line, "no data rows (empty file or header only)");
+  }
+  if (samples_kept_ == 0) {
+    throw TrajectoryInputError(
+        source_, last_line,
+        "empty window: none of the " + std::to_string(samples_read_) + " samples lies inside it");
+  }
 }
 
 SampleCollector::FrameGrid SampleCollector::frame_grid() const {

@@ -23,6 +23,19 @@
 
 namespace anomdiff::stats::detail {
 
+// Where a streaming analysis (stats/streaming_msd.hpp) takes the samples instead of the
+// collector keeping them: every change of the time from one sample to the next (outside the
+// window or not: the frame grid is that of every time in the file), then each kept sample at
+// that time, with the particle's slot (0, 1, ... in order of first appearance).
+class SampleStream {
+ public:
+  virtual void time(double t, long line) = 0;
+  virtual void take(std::uint32_t slot, double x, double y, long line) = 0;
+
+ protected:
+  ~SampleStream() = default;
+};
+
 class SampleCollector {
  public:
   SampleCollector(std::string source, const ReadOptions& options);
@@ -34,6 +47,13 @@ class SampleCollector {
   // A hint from the reader: about this many samples per particle are expected (e.g. the frames
   // of a dump, estimated from the file size). Arrays are then sized once instead of grown.
   void expect_samples_per_particle(std::size_t n) noexcept { expected_per_particle_ = n; }
+
+  // From now on the samples go to `stream` (after the same checks, scaling and window), and
+  // nothing is kept: call finish_stream() at the end instead of finish().
+  void stream_to(SampleStream* stream) noexcept { stream_ = stream; }
+  // The whole-file checks of finish() that do not need the samples (no rows, an empty window);
+  // fills the summary's sample counts.
+  void finish_stream(ReadSummary& summary, long last_line) const;
 
   // Builds the tracks: puts the times on a uniform grid (throws if they are not on one), splits
   // each particle at gaps and at jumps > max_jump, and refuses data that cannot give an MSD
@@ -100,6 +120,7 @@ class SampleCollector {
   double last_time_ = 0.0;
   bool any_time_ = false;
   std::size_t expected_per_particle_ = 0;
+  SampleStream* stream_ = nullptr;
   long samples_read_ = 0;
   long samples_kept_ = 0;
 };

@@ -9,6 +9,7 @@
 #include "stats/h5md_reader.hpp"
 #include "stats/input_source.hpp"
 #include "stats/number_parsing.hpp"
+#include "stats/trajectory_stream.hpp"
 
 namespace anomdiff::stats {
 
@@ -123,19 +124,20 @@ void truncated_record(ParseContext& ctx, long line, const std::string& what) {
 
 namespace {
 
+// With a stream, the samples go there and no tracks are returned (SampleCollector::stream_to).
 TrackSet read_lines(std::istream& in,
                     const std::string& source,
                     const ReadOptions& options,
-                    ReadSummary* summary);
+                    ReadSummary* summary,
+                    detail::SampleStream* stream);
 
-}  // namespace
-
-TrackSet read_trajectories(std::istream& in,
-                           const std::string& source,
-                           const ReadOptions& options,
-                           ReadSummary* summary) {
+TrackSet read_text(std::istream& in,
+                   const std::string& source,
+                   const ReadOptions& options,
+                   ReadSummary* summary,
+                   detail::SampleStream* stream) {
   try {
-    return read_lines(in, source, options, summary);
+    return read_lines(in, source, options, summary, stream);
   } catch (const LineTooLong& e) {
     throw TrajectoryInputError(source, e.line(),
                                "line longer than " + std::to_string(e.limit()) +
@@ -143,12 +145,22 @@ TrackSet read_trajectories(std::istream& in,
   }
 }
 
+}  // namespace
+
+TrackSet read_trajectories(std::istream& in,
+                           const std::string& source,
+                           const ReadOptions& options,
+                           ReadSummary* summary) {
+  return read_text(in, source, options, summary, nullptr);
+}
+
 namespace {
 
 TrackSet read_lines(std::istream& in,
                     const std::string& source,
                     const ReadOptions& options,
-                    ReadSummary* summary) {
+                    ReadSummary* summary,
+                    detail::SampleStream* stream) {
   validate(options);
   ReadSummary local;
   ReadSummary& s = summary != nullptr ? *summary : local;
@@ -180,6 +192,7 @@ TrackSet read_lines(std::istream& in,
   }
   s.format = format;
   detail::SampleCollector collector(source, options);
+  collector.stream_to(stream);
   detail::WorkerPool pool(core::resolve_thread_count(options.threads));
   detail::ParseContext ctx{lines, source, options, collector, s, pool};
   if (format == TrajectoryFormat::kLammps) {
@@ -190,6 +203,10 @@ TrackSet read_lines(std::istream& in,
     detail::parse_csv(ctx, format, first);
   }
   s.lines = lines.line_number();
+  if (stream != nullptr) {
+    collector.finish_stream(s, lines.line_number());
+    return {};
+  }
   return collector.finish(s, lines.line_number());
 }
 
@@ -205,5 +222,30 @@ TrackSet read_trajectories(const std::filesystem::path& path,
   InputSource input(path);  // "-": standard input; gzip decompressed on the fly
   return read_trajectories(input.stream(), input.name(), options, summary);
 }
+
+namespace detail {
+
+void stream_trajectories(const std::filesystem::path& path,
+                         const ReadOptions& options,
+                         SampleStream& stream,
+                         ReadSummary& summary) {
+  if (options.format == TrajectoryFormat::kH5md ||
+      (options.format == TrajectoryFormat::kAuto && is_hdf5_file(path))) {
+    stream_h5md(path, options, stream, summary);
+    return;
+  }
+  InputSource input(path);
+  static_cast<void>(read_text(input.stream(), input.name(), options, &summary, &stream));
+}
+
+void stream_trajectories(std::istream& in,
+                         const std::string& source,
+                         const ReadOptions& options,
+                         SampleStream& stream,
+                         ReadSummary& summary) {
+  static_cast<void>(read_text(in, source, options, &summary, &stream));
+}
+
+}  // namespace detail
 
 }  // namespace anomdiff::stats

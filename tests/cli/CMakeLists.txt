@@ -80,7 +80,7 @@ endforeach()
 if(ANOMDIFF_HELP2MAN)
   add_test(NAME cli.man_page
     COMMAND bash -c "set -e; m=$1; grep -q '^.TH ANOMDIFF \"1\"' $m; \
-for s in nlde fit silo validate campaign sensitivity qgaussian; do grep -q \"$s\" $m; done; \
+for s in nlde fit msd silo validate campaign sensitivity qgaussian; do grep -q \"$s\" $m; done; \
 grep -q '^.SH \"EXIT STATUS\"' $m; grep -q 'numerical failure' $m" _
       ${PROJECT_BINARY_DIR}/cli/anomdiff.1)
   set_tests_properties(cli.man_page PROPERTIES LABELS unit)
@@ -109,3 +109,8 @@ set_tests_properties(cli.provenance_validation_json PROPERTIES LABELS unit TIMEO
 add_test(NAME cli.hdf5_on_demand
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hdf5_on_demand_test.sh $<TARGET_FILE:anomdiff>)
 set_tests_properties(cli.hdf5_on_demand PROPERTIES LABELS unit TIMEOUT 120)
+
+# `anomdiff msd`: the aging MSD in one streaming pass (stats/streaming_msd.hpp), end to end.
+add_test(NAME cli.msd_streamed
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/msd_streamed_test.sh $<TARGET_FILE:anomdiff>)
+set_tests_properties(cli.msd_streamed PROPERTIES LABELS unit TIMEOUT 120)
