@@ -91,6 +91,8 @@ bool LineReader::next_batch(std::size_t max_lines, std::vector<std::string_view>
     if (newline == std::string_view::npos) break;
     std::size_t end = newline;
     if (end > begin_ && buffered[end - 1] == '\r') --end;
+    // A line over the bound ends the batch: next() refuses it, after the lines before it.
+    if (end - begin_ > max_line_) break;
     out.push_back(buffered.substr(begin_, end - begin_));
     begin_ = newline + 1;
     ++line_number_;

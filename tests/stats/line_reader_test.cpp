@@ -118,5 +118,23 @@ TEST(LineReader, RefusesALineLongerThanItsBound) {
   }
 }
 
+// A line over the bound inside a buffered batch is refused as such too (it was handed out and
+// refused later as a bad field): the batch ends before it, and the next call throws naming it.
+TEST(LineReader, NextBatchStopsBeforeALineLongerThanItsBound) {
+  const std::string text = "a\nb\n" + std::string(101, 'c') + "\nd\n";
+  std::istringstream in(text);
+  LineReader r(in, std::size_t{1} << 20, 100);  // the whole input in one chunk
+  std::vector<std::string_view> batch;
+  ASSERT_TRUE(r.next_batch(10, batch));
+  EXPECT_EQ(batch, (std::vector<std::string_view>{"a", "b"}));
+  batch.clear();
+  try {
+    (void)r.next_batch(10, batch);
+    ADD_FAILURE() << "no LineTooLong";
+  } catch (const LineTooLong& e) {
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
 }  // namespace
 }  // namespace anomdiff::stats
