@@ -1,8 +1,9 @@
 // `anomdiff msd FILE`: the MSD of both axes as a table (CSV with '#' comment lines) and JSON.
 // The aging kind is computed in one streaming pass that keeps no sample
 // (stats/streaming_msd.hpp): a dump of any length in a few words per particle and per frame,
-// its rows in time order. The time-averaged kind needs each track whole: the tracks are read
-// (16 bytes a sample) and analysed as `fit` does.
+// its rows in time order (a file whose rows are not is read whole instead, with a warning). The
+// time-averaged kind needs each track whole: the tracks are read (16 bytes a sample) and
+// analysed as `fit` does.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
@@ -21,6 +22,7 @@
 #include "cli/provenance.hpp"
 #include "cli/trajectory_options.hpp"
 #include "stats/drift.hpp"
+#include "stats/input_source.hpp"
 #include "stats/msd.hpp"
 #include "stats/streaming_msd.hpp"
 #include "stats/trajectory_reader.hpp"
@@ -41,33 +43,53 @@ struct MsdTable {
   bool streamed = false;
 };
 
-MsdTable aging(const MsdArgs& args, const stats::FitOptions& s) {
-  stats::StreamingMsdOptions o;
-  o.t_ref = s.t_ref;
-  o.max_lag = args.max_lag;
-  o.remove_drift = s.remove_drift;
-  return {stats::stream_aging_msd(args.read.file, s.read, o), true};
-}
-
-MsdTable time_averaged(const MsdArgs& args, const stats::FitOptions& s) {
+// The tracks read whole (16 bytes a sample), the drift removed as `fit` removes it, and the MSD
+// of the settings' kind; for the aging kind from --t-ref's frame.
+MsdTable from_tracks(const MsdArgs& args, const stats::FitOptions& s) {
   MsdTable t;
   stats::TrackSet tracks = stats::read_trajectories(args.read.file, s.read, &t.r.read);
+  stats::MsdOptions m;
+  m.kind = s.kind;
+  m.max_lag = args.max_lag;
+  m.threads = s.threads;
+  if (s.t_ref) m.reference_frame = stats::reference_frame_of(tracks, *s.t_ref, "msd", "--t-ref");
   if (s.remove_drift) {
     t.r.drift = stats::mean_velocity(tracks);
     stats::remove_global_drift(tracks, t.r.drift);
   }
-  stats::MsdOptions m;
-  m.kind = stats::MsdKind::kTimeAveraged;
-  m.max_lag = args.max_lag;
-  m.threads = s.threads;
   for (stats::Axis a : stats::kAxes) {
     t.r.axes[static_cast<std::size_t>(a)] = stats::compute_msd(tracks, a, m);
   }
   t.r.t0 = tracks.t0;
   t.r.frame_dt = tracks.frame_dt;
   t.r.n_frames = tracks.n_frames;
+  t.r.reference_frame = m.reference_frame;
+  t.r.t_ref = tracks.time_of_frame(m.reference_frame);
   t.r.tracks = static_cast<long>(tracks.tracks.size());
   return t;
+}
+
+// The aging MSD in one streaming pass; a file whose rows are not in time order is read whole
+// instead (with a warning), a stream cannot be read twice and is refused.
+MsdTable aging(const MsdArgs& args, const stats::FitOptions& s) {
+  stats::StreamingMsdOptions o;
+  o.t_ref = s.t_ref;
+  o.max_lag = args.max_lag;
+  o.remove_drift = s.remove_drift;
+  try {
+    return {stats::stream_aging_msd(args.read.file, s.read, o), true};
+  } catch (const stats::RowsNotInTimeOrder& e) {
+    if (stats::is_standard_input(args.read.file)) {
+      throw std::invalid_argument(std::string(e.what()) +
+                                  "; from a file (not a stream) the tracks would be read instead");
+    }
+    MsdTable t = from_tracks(args, s);
+    t.r.read.warnings.insert(t.r.read.warnings.begin(),
+                             std::string(e.what()) +
+                                 ": not frame-major, so the tracks were read whole instead of "
+                                 "streamed (16 bytes a sample)");
+    return t;
+  }
 }
 
 void write_table(std::ostream& out, const MsdArgs& args, const MsdTable& t) {
@@ -125,7 +147,7 @@ nlohmann::json table_json(const MsdArgs& args, const MsdTable& t) {
   j["settings"] = {{"kind", stats::msd_kind_name(x.kind)},
                    {"max_lag", args.max_lag},
                    {"drift_removed", !args.read.no_drift}};
-  if (t.streamed) {
+  if (x.kind == stats::MsdKind::kAging) {
     j["settings"]["t_ref"] = r.t_ref;
     j["settings"]["reference_frame"] = r.reference_frame;
   }
@@ -153,7 +175,7 @@ void run_msd(const MsdArgs& args) {
         "--t-ref is the aging MSD's reference; the time-averaged MSD "
         "averages over every start");
   }
-  const MsdTable t = s.kind == stats::MsdKind::kAging ? aging(args, s) : time_averaged(args, s);
+  const MsdTable t = s.kind == stats::MsdKind::kAging ? aging(args, s) : from_tracks(args, s);
   for (const std::string& w : t.r.read.warnings) std::cerr << "anomdiff: warning: " << w << '\n';
   if (args.out_path.empty()) {
     write_table(std::cout, args, t);

@@ -137,18 +137,8 @@ MsdOptions msd_options(const TrackSet& tracks, const FitOptions& s) {
   MsdOptions msd;
   msd.kind = s.kind;
   msd.threads = s.threads;
-  if (s.t_ref) {
-    const double k = (*s.t_ref - tracks.t0) / tracks.frame_dt;
-    constexpr double kGridTolerance = 1e-6;  // as for the file's own times
-    if (std::abs(k - std::round(k)) > kGridTolerance || k < 0.0 ||
-        k > static_cast<double>(tracks.n_frames - 1)) {
-      throw InvalidParameter("fit", "FitOptions.t_ref", *s.t_ref,
-                             "must be a frame time in [" + format_double(tracks.t0) + ", " +
-                                 format_double(tracks.time_of_frame(tracks.n_frames - 1)) +
-                                 "] (dt = " + format_double(tracks.frame_dt) + ")");
-    }
-    msd.reference_frame = std::lround(k);
-  }
+  if (s.t_ref)
+    msd.reference_frame = reference_frame_of(tracks, *s.t_ref, "fit", "FitOptions.t_ref");
   return msd;
 }
 

@@ -188,6 +188,22 @@ void validate(const MsdOptions& options) {
   }
 }
 
+long reference_frame_of(const TrackSet& tracks,
+                        double t_ref,
+                        const std::string& where,
+                        const std::string& name) {
+  const double k = (t_ref - tracks.t0) / tracks.frame_dt;
+  constexpr double kGridTolerance = 1e-6;  // as for the file's own times
+  if (!(std::abs(k - std::round(k)) <= kGridTolerance) || k < 0.0 ||
+      k > static_cast<double>(tracks.n_frames - 1)) {
+    throw InvalidParameter(where, name, t_ref,
+                           "must be a frame time in [" + format_double(tracks.t0) + ", " +
+                               format_double(tracks.time_of_frame(tracks.n_frames - 1)) +
+                               "] (dt = " + format_double(tracks.frame_dt) + ")");
+  }
+  return std::lround(k);
+}
+
 MsdCurve compute_msd(const TrackSet& tracks, Axis axis, const MsdOptions& options) {
   validate(options);
   return options.kind == MsdKind::kAging ? aging(tracks, axis, options, true)

@@ -25,6 +25,7 @@
 
 #include <Eigen/Dense>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "stats/trajectory.hpp"
@@ -55,6 +56,14 @@ struct MsdCurve {
   std::vector<double> pairs;              // displacements averaged at each lag (tracks for aging)
   std::vector<double> mean_displacement;  // <x(t + tau) - x(t)> over the same pairs, signed
 };
+
+// The frame k of a reference time on the tracks' grid: t_ref = t0 + k frame_dt within 1e-6 of a
+// frame (the readers' grid tolerance), 0 <= k < n_frames. Throws InvalidParameter(where, name)
+// naming the range otherwise.
+[[nodiscard]] long reference_frame_of(const TrackSet& tracks,
+                                      double t_ref,
+                                      const std::string& where,
+                                      const std::string& name);
 
 // Throws InvalidParameter when no lag can be formed (e.g. t_ref after every track's end).
 [[nodiscard]] MsdCurve compute_msd(const TrackSet& tracks, Axis axis, const MsdOptions& options);

@@ -34,10 +34,18 @@
 #include <string>
 
 #include "stats/drift.hpp"
+#include "stats/input_error.hpp"
 #include "stats/msd.hpp"
 #include "stats/trajectory_reader.hpp"
 
 namespace anomdiff::stats {
+
+// The refusal of a row whose time is before the previous row's: the file is not frame-major.
+// A caller that can read the file again may read its tracks instead (`anomdiff msd` does).
+class RowsNotInTimeOrder : public TrajectoryInputError {
+ public:
+  using TrajectoryInputError::TrajectoryInputError;
+};
 
 struct StreamingMsdOptions {
   std::optional<double> t_ref;  // a frame time; default: the first frame
@@ -59,10 +67,10 @@ struct StreamedAgingMsd {
   ReadSummary read;    // the read's counts, particles and splits included
 };
 
-// Throws TrajectoryInputError (file and line) for bad input, rows not in time order and times
-// off the grid; InvalidParameter for a t_ref that is not a frame time of the file and when no
-// lag can be formed. ReadOptions::one_axis is refused (std::invalid_argument): both axes cost
-// the same memory here.
+// Throws TrajectoryInputError (file and line) for bad input and times off the grid,
+// RowsNotInTimeOrder for rows not in time order; InvalidParameter for a t_ref that is not a frame
+// time of the file and when no lag can be formed. ReadOptions::one_axis is refused
+// (std::invalid_argument): both axes cost the same memory here.
 [[nodiscard]] StreamedAgingMsd stream_aging_msd(const std::filesystem::path& path,
                                                 const ReadOptions& read,
                                                 const StreamingMsdOptions& options);

@@ -2,8 +2,9 @@
 # `anomdiff msd` end to end on a small silo's outputs: the aging MSD streamed from the LAMMPS
 # dump, the H5MD file and the CSV gives one table; it is fit's aging MSD of the same file (within
 # the rounding bound that tests/stats/streaming_msd_test.cpp derives: 1e-12 relative is far
-# above it for 127 tracks); rows out of time order and a time-averaged --t-ref are usage errors
-# (exit 2, one line naming the file and line or the option).
+# above it for 127 tracks); a particle-major file is read whole instead, with a warning; rows out
+# of time order on standard input and a time-averaged --t-ref are usage errors (exit 2, one line
+# naming the line or the option).
 #   msd_streamed_test.sh ANOMDIFF
 set -euo pipefail
 anomdiff=$1
@@ -36,14 +37,30 @@ for axis in ("x", "y"):
     assert worst < 1e-12, f"{axis}: relative difference {worst}"
 print("streamed aging MSD = fit's over", len(want["msd"]), "lags")
 PY
-# The same tracks particle-major (sorted by id): refused at the first row that goes back in time.
+# The same tracks particle-major (sorted by id): not streamed but read whole, with a warning
+# naming the first row that goes back in time, and the same table (the same tracks; the sums in
+# the read's order, so to rounding: 1e-12 relative as above).
 { head -1 run/trajectories.csv; tail -n +2 run/trajectories.csv | sort -t, -k1,1n -s; } >by_id.csv
+"$anomdiff" msd by_id.csv --out by_id.out --json by_id.json 2>err.txt
+if [[ $(wc -l <err.txt) -ne 1 ]] || ! grep -q "warning: by_id.csv:[0-9]*: .*time order.*read whole" err.txt; then
+  echo "FAIL: rows out of time order gave:"; cat err.txt; exit 1
+fi
+/usr/bin/python3 - <<'PY'
+import json
+a, b = json.load(open("csv.json")), json.load(open("by_id.json"))
+assert a["inputs"]["streamed"] is True and b["inputs"]["streamed"] is False
+assert a["msd"]["lag"] == b["msd"]["lag"] and a["msd"]["count"] == b["msd"]["count"]
+for axis in ("x", "y"):
+    worst = max(abs(u - v) / v for u, v in zip(a["msd"][axis], b["msd"][axis]))
+    assert worst < 1e-12, f"{axis}: relative difference {worst}"
+PY
+# From standard input it cannot be read twice: refused, exit 2, one line naming the row.
 set +e
-"$anomdiff" msd by_id.csv >/dev/null 2>err.txt
+"$anomdiff" msd - <by_id.csv >/dev/null 2>err.txt
 rc=$?
 set -e
-if [[ $rc -ne 2 || $(wc -l <err.txt) -ne 1 ]] || ! grep -q "by_id.csv:[0-9]*: .*time order" err.txt; then
-  echo "FAIL: rows out of time order gave rc $rc and:"; cat err.txt; exit 1
+if [[ $rc -ne 2 || $(wc -l <err.txt) -ne 1 ]] || ! grep -q "<stdin>:[0-9]*: .*time order" err.txt; then
+  echo "FAIL: rows out of time order on stdin gave rc $rc and:"; cat err.txt; exit 1
 fi
 # The time-averaged kind reads the tracks (any order) and takes no reference time.
 "$anomdiff" msd by_id.csv --kind time-averaged --max-lag 50 --out ta.csv

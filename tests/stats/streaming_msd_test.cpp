@@ -234,7 +234,7 @@ TEST(StreamingMsd, RefusesRowsNotInTimeOrderNamingTheLine) {
   try {
     static_cast<void>(stream_aging_msd(in, "tracks.csv", {}, {}));
     FAIL() << "no error";
-  } catch (const TrajectoryInputError& e) {
+  } catch (const RowsNotInTimeOrder& e) {  // its own type: a caller may read the tracks instead
     EXPECT_EQ(e.line(), 4);
     EXPECT_NE(std::string(e.what()).find("time order"), std::string::npos) << e.what();
   }
