@@ -21,3 +21,6 @@ target_link_libraries(nlde_bench PRIVATE anomdiff_build_flags anomdiff::nlde)
 # anomdiff-only quick timing of the silo discharge steps, with a state hash (bit-identity).
 add_executable(dem_step_bench dem_step_bench.cpp)
 target_link_libraries(dem_step_bench PRIVATE anomdiff_build_flags anomdiff::dem)
+# A diagnostic, not a comparison: the cache-line round trip between two CPUs (docs/dem.md).
+add_executable(core_to_core_latency core_to_core_latency.cpp)
+target_link_libraries(core_to_core_latency PRIVATE anomdiff_build_flags Threads::Threads)

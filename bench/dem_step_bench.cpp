@@ -4,9 +4,15 @@
 // with a hash of the final state so that a change of the force loop can be checked to leave the
 // trajectory bit-identical. Grains below y = -2 d are removed (dem_silo_bench: no reinsertion).
 //   dem_step_bench SILO_DATA [STEPS] [THREADS...]
+// ORDER=height renumbers the mobile grains by height (y, then x) once, after reading: what a
+// spatial sort of the storage would give each thread (its own horizontal slab of the silo and
+// of the arrays), for measuring how much of the two-thread time is cache lines moving between
+// the cores (bench/core_to_core_latency.cpp measures one such move). It changes the order of
+// the force sums, hence the state hash.
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -14,6 +20,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dem/pair_pass.hpp"
@@ -84,6 +91,23 @@ bool read_data(const char* path, anomdiff::dem::System& s) {
   return s.particles.size() > 0;
 }
 
+// The mobile grains in the order of their height (y, then x), with their velocities and ids.
+void order_by_height(anomdiff::dem::Particles& p) {
+  std::vector<std::size_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return p.y[a] != p.y[b] ? p.y[a] < p.y[b] : p.x[a] < p.x[b];
+  });
+  anomdiff::dem::Particles sorted;
+  for (std::size_t i : order) {
+    sorted.add(p.x[i], p.y[i], p.radius[i], 1.0, p.id[i]);
+    sorted.vx.back() = p.vx[i];
+    sorted.vy.back() = p.vy[i];
+    sorted.omega.back() = p.omega[i];
+  }
+  p = std::move(sorted);
+}
+
 struct Timing {
   double wall_rate = 0.0, cpu_rate = 0.0;  // particle-steps per second
   std::size_t grains = 0, pairs = 0, contacts = 0;
@@ -99,6 +123,9 @@ bool time_steps(const char* silo_data, long steps, int threads, Timing& out) {
   if (const char* skin = std::getenv("SKIN"))
     sys.list = anomdiff::dem::NeighborList(std::atof(skin));
   if (!read_data(silo_data, sys)) return false;
+  if (const char* order = std::getenv("ORDER"); order && std::string(order) == "height") {
+    order_by_height(sys.particles);
+  }
   sys.refresh_forces();
   auto& p = sys.particles;
   double grain_steps = 0.0;
