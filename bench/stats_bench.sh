@@ -104,7 +104,7 @@ if run_case scale; then
     echo "  anomdiff fit --bootstrap 0: wall $wall (CPU $cpu), peak memory $((rss / 1024)) MiB = $("$py" -c "print(f'{$rss * 1024 / $samples:.2f}')") bytes per sample (goal: < 60 s, <= 16), read passes: $("$py" -c "import json; print(json.load(open('$work/scale.json'))['inputs']['read_passes'])")"
     # The aging MSD alone, in one streaming pass that keeps no sample (anomdiff msd), and its
     # agreement with the MSD of the fit above (the same definition; the sums' order differs).
-    /usr/bin/time -v "$anomdiff" msd "$work/scale.lammpstrj" --out "$work/msd.csv" --json "$work/msd.json" \
+    /usr/bin/time -v "$anomdiff" msd "$work/scale.lammpstrj" --csv "$work/msd.csv" --json "$work/msd.json" \
       2>"$work/msd.time"
     wall=$(sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$work/msd.time")
     rss=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$work/msd.time")

@@ -4,6 +4,8 @@
 // its rows in time order (a file whose rows are not is read whole instead, with a warning). The
 // time-averaged kind needs each track whole: the tracks are read (16 bytes a sample) and
 // analysed as `fit` does.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
@@ -34,7 +36,7 @@ namespace {
 struct MsdArgs {
   FitArgs read;  // the file, how it is read, --t-ref, --no-drift, --threads; msd is --kind
   long max_lag = 0;
-  std::string out_path;
+  std::string csv_path;
 };
 
 // Both axes' curves and what they were computed from, whichever the kind.
@@ -175,13 +177,19 @@ void run_msd(const MsdArgs& args) {
         "--t-ref is the aging MSD's reference; the time-averaged MSD "
         "averages over every start");
   }
+  // A line on a terminal before a read that may take a while (a few seconds a GB); nothing on
+  // a pipe or a log, or with --quiet.
+  if (!args.read.quiet && ::isatty(STDERR_FILENO)) {
+    std::fprintf(stderr, "msd: %s %s\n", s.kind == stats::MsdKind::kAging ? "streaming" : "reading",
+                 args.read.file.c_str());
+  }
   const MsdTable t = s.kind == stats::MsdKind::kAging ? aging(args, s) : from_tracks(args, s);
   for (const std::string& w : t.r.read.warnings) std::cerr << "anomdiff: warning: " << w << '\n';
-  if (args.out_path.empty()) {
+  if (args.csv_path.empty()) {
     write_table(std::cout, args, t);
     std::cout.flush();
   } else {
-    AtomicOutput out(args.out_path);
+    AtomicOutput out(args.csv_path);
     write_table(out.stream(), args, t);
     out.commit();
   }
@@ -206,8 +214,9 @@ void add_msd_command(CLI::App& app) {
   cmd->add_option("--max-lag", args->max_lag, "largest lag in frames (0: every lag)")
       ->capture_default_str()
       ->check(integer_in(0, std::numeric_limits<long>::max()));
-  cmd->add_option("--out", args->out_path, "write the table to this file (default: stdout)");
+  cmd->add_option("--csv", args->csv_path, "write the table to this file (default: stdout)");
   cmd->add_option("--json", args->read.json_path, "also write the table and settings as JSON");
+  cmd->add_flag("--quiet", args->read.quiet, "no progress line on stderr (shown on a terminal)");
   cmd->callback([args] { run_msd(*args); });
 }
 

@@ -14,8 +14,10 @@ cd "$work"
 "$anomdiff" silo --orifice 5 --grains 150 --width 12 --time 2 --seed 7 --max-prep-time 8 \
   --out run --no-png --h5md --quiet
 for f in lammpstrj h5md csv; do
-  "$anomdiff" msd "run/trajectories.$f" --out "$f.csv" --json "$f.json"
+  "$anomdiff" msd "run/trajectories.$f" --csv "$f.csv" --json "$f.json"
 done
+# Written again over the table of the first run (a file, replaced whole).
+"$anomdiff" msd run/trajectories.csv --csv csv.csv
 # The first line names the file and its format; the rest must agree to the digit.
 for f in lammpstrj h5md; do
   if ! diff <(tail -n +2 "$f.csv") <(tail -n +2 csv.csv); then
@@ -41,7 +43,7 @@ PY
 # naming the first row that goes back in time, and the same table (the same tracks; the sums in
 # the read's order, so to rounding: 1e-12 relative as above).
 { head -1 run/trajectories.csv; tail -n +2 run/trajectories.csv | sort -t, -k1,1n -s; } >by_id.csv
-"$anomdiff" msd by_id.csv --out by_id.out --json by_id.json 2>err.txt
+"$anomdiff" msd by_id.csv --csv by_id.out --json by_id.json 2>err.txt
 if [[ $(wc -l <err.txt) -ne 1 ]] || ! grep -q "warning: by_id.csv:[0-9]*: .*time order.*read whole" err.txt; then
   echo "FAIL: rows out of time order gave:"; cat err.txt; exit 1
 fi
@@ -63,7 +65,7 @@ if [[ $rc -ne 2 || $(wc -l <err.txt) -ne 1 ]] || ! grep -q "<stdin>:[0-9]*: .*ti
   echo "FAIL: rows out of time order on stdin gave rc $rc and:"; cat err.txt; exit 1
 fi
 # The time-averaged kind reads the tracks (any order) and takes no reference time.
-"$anomdiff" msd by_id.csv --kind time-averaged --max-lag 50 --out ta.csv
+"$anomdiff" msd by_id.csv --kind time-averaged --max-lag 50 --csv ta.csv
 [[ $(grep -vc '^#' ta.csv) -eq 51 ]] || { echo "FAIL: time-averaged table:"; cat ta.csv; exit 1; }
 set +e
 "$anomdiff" msd by_id.csv --kind time-averaged --t-ref 0 >/dev/null 2>err.txt

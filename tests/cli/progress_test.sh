@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Progress on stderr for the commands that can run long (issue 15), and --quiet turning it off:
-#  - fit and nlde report progress only to a terminal (their output is often piped into
+#  - fit, msd and nlde report progress only to a terminal (their output is often piped into
 #    scripts): run under script(1) for a pseudo-terminal; piped, their stderr stays empty;
 #  - campaign, silo and validate report progress whenever stderr is not silenced (their runs
 #    last minutes to hours and their logs are kept): piped here;
@@ -33,6 +33,13 @@ out=$(on_tty "$bin" fit "$data/brownian.csv" --bootstrap 20 --quiet)
 hasnt "$out" "^fit: " "fit --quiet on a terminal"
 empty_stderr "fit piped" "$bin" fit "$data/brownian.csv" --bootstrap 20
 echo "fit: progress on a terminal, none piped or with --quiet"
+
+out=$(on_tty "$bin" msd "$data/brownian.csv" --csv t.csv)
+has "$out" "^msd: streaming" "msd on a terminal"
+out=$(on_tty "$bin" msd "$data/brownian.csv" --csv t.csv --quiet)
+hasnt "$out" "^msd: " "msd --quiet on a terminal"
+empty_stderr "msd piped" "$bin" msd "$data/brownian.csv" --csv t.csv
+echo "msd: progress on a terminal, none piped or with --quiet"
 
 out=$(on_tty "$bin" nlde --nu 0.5 --t 10)
 has "$out" "^nlde: " "nlde on a terminal"
