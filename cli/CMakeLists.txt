@@ -14,9 +14,9 @@ if(ANOMDIFF_SANITIZE)
 endif()
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/version.hpp @ONLY)
 
-# The settings and JSON reports of fit and nlde, shared with the Python module (python/).
-add_library(anomdiff_cli_reports STATIC fit_report.cpp nlde_report.cpp provenance.cpp
-  field_flags.cpp)
+# The settings and JSON reports of fit, msd and nlde, shared with the Python module (python/).
+add_library(anomdiff_cli_reports STATIC fit_report.cpp msd_report.cpp nlde_report.cpp
+  provenance.cpp field_flags.cpp)
 set_target_properties(anomdiff_cli_reports PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(anomdiff_cli_reports
   PUBLIC anomdiff::nlde anomdiff::stats nlohmann_json::nlohmann_json

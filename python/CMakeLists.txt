@@ -9,6 +9,7 @@ file(MAKE_DIRECTORY ${_package_dir})
 pybind11_add_module(anomdiff_python MODULE
   bindings/module.cpp
   bindings/fit_binding.cpp
+  bindings/msd_binding.cpp
   bindings/nlde_binding.cpp
   bindings/qgaussian_binding.cpp)
 set_target_properties(anomdiff_python PROPERTIES

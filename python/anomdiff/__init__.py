@@ -1,8 +1,9 @@
-"""anomdiff from Python: the trajectory fit, the NLDE solver and the q-Gaussian family.
+"""anomdiff from Python: the trajectory fit and MSD, the NLDE solver and the q-Gaussian family.
 
     import anomdiff
     result = anomdiff.fit(df, dt=0.1)      # trackpy's DataFrame: frame, particle, x, y
     result["axes"]["x"]["gamma"], result["axes"]["x"]["q"], result["axes"]["x"]["consistent"]
+    anomdiff.msd("run.lammpstrj")["msd"]["y"]  # aging MSD, one streaming pass over the file
     anomdiff.nlde.solve(0.5, 1.0, 1.0, 10.0)["error_l1"]
     anomdiff.qgaussian.pdf([0.0, 1.0], q=1.5)
 
@@ -18,7 +19,7 @@ from . import _anomdiff
 from . import nlde, qgaussian
 
 __version__ = _anomdiff.__version__
-__all__ = ["fit", "nlde", "qgaussian", "__version__"]
+__all__ = ["fit", "msd", "nlde", "qgaussian", "__version__"]
 
 _TRACKPY = ("frame", "particle", "x", "y")
 _OURS = ("id", "t", "x", "y")
@@ -93,7 +94,39 @@ def fit(tracks, *, dt=None, fps=None, mpp=None, msd="aging", t_ref=None, lag=Non
     return result
 
 
-def _provenance(kind, call, **arguments):
+def msd(path, *, kind="aging", dt=None, fps=None, mpp=None, window=None, t_ref=None,
+        max_lag=0, max_jump=None, strict=False, drift=True, threads=0, format="auto"):
+    """`anomdiff msd PATH --json` on a trajectory file: a dict with "inputs", "settings",
+    "drift" and "msd" -> "lag", "tau", "x", "y", "count", "mean_dx", "mean_dy" (docs/cli.md).
+
+    kind="aging" (from t_ref, default the first frame) reads the file in one streaming pass that
+    keeps no sample, for files of any length whose rows are in time order (dumps, XYZ, H5MD, a
+    CSV sorted by t; others are read whole, with a warning in result["inputs"]["warnings"]);
+    kind="time-averaged" reads the tracks whole. The other arguments are the command's options
+    of the same name (--window "x0:x1,y0:y1" or (x0, x1, y0, y1)); drift=False is --no-drift.
+    """
+    if dt is not None and fps is not None:
+        raise ValueError("--fps excludes --dt")
+    if isinstance(window, (list, tuple)):
+        x0, x1, y0, y1 = (repr(float(v)) for v in window)
+        window = f"{x0}:{x1},{y0}:{y1}"
+    text = _anomdiff.msd_file(
+        str(path), kind=kind, format=format,
+        dt=1.0 if dt is None else float(dt),
+        fps=None if fps is None else float(fps),
+        mpp=1.0 if mpp is None else float(mpp),
+        window="" if window is None else str(window),
+        t_ref=None if t_ref is None else float(t_ref),
+        max_lag=int(max_lag),
+        max_jump=float("inf") if max_jump is None else float(max_jump),
+        strict=bool(strict), drift=bool(drift), threads=int(threads),
+    )
+    result = _json.loads(text)
+    result["provenance"] = _provenance("fit", "anomdiff.msd", path=str(path), kind=kind)
+    return result
+
+
+def _provenance(units, call, **arguments):
     """The command's "provenance" block, with the call in place of a command line."""
     words = [call] + [f"{k}={v!r}" for k, v in arguments.items()]
-    return _json.loads(_anomdiff.provenance(kind, words))
+    return _json.loads(_anomdiff.provenance(units, words))

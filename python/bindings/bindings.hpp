@@ -6,6 +6,7 @@
 namespace anomdiff::python {
 
 void add_fit(pybind11::module_& m);        // fit_binding.cpp
+void add_msd(pybind11::module_& m);        // msd_binding.cpp
 void add_nlde(pybind11::module_& m);       // nlde_binding.cpp
 void add_qgaussian(pybind11::module_& m);  // qgaussian_binding.cpp
 

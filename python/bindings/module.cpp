@@ -46,6 +46,7 @@ PYBIND11_MODULE(_anomdiff, m) {
     return cli::provenance(units).dump();
   });
   anomdiff::python::add_fit(m);
+  anomdiff::python::add_msd(m);
   anomdiff::python::add_nlde(m);
   anomdiff::python::add_qgaussian(m);
 }
