@@ -1,7 +1,9 @@
 #include "cli/msd_report.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include "stats/drift.hpp"
 #include "stats/input_source.hpp"
@@ -38,8 +40,8 @@ MsdTable from_tracks(const MsdArgs& args, const stats::FitOptions& s) {
   return t;
 }
 
-// The aging MSD in one streaming pass; a file whose rows are not in time order is read whole
-// instead (with a warning), a stream cannot be read twice and is refused.
+// The aging MSD in one streaming pass; a regular file whose rows are not in time order is read
+// whole instead (with a warning), a stream cannot be read twice and is refused.
 MsdTable aging(const MsdArgs& args, const stats::FitOptions& s) {
   stats::StreamingMsdOptions o;
   o.t_ref = s.t_ref;
@@ -48,15 +50,17 @@ MsdTable aging(const MsdArgs& args, const stats::FitOptions& s) {
   try {
     return {stats::stream_aging_msd(args.read.file, s.read, o), true};
   } catch (const stats::RowsNotInTimeOrder& e) {
-    if (stats::is_standard_input(args.read.file)) {
+    // Standard input, a FIFO or a device cannot be read a second time.
+    std::error_code ec;
+    if (stats::is_standard_input(args.read.file) ||
+        !std::filesystem::is_regular_file(args.read.file, ec)) {
       throw std::invalid_argument(std::string(e.what()) +
-                                  "; from a file (not a stream) the tracks would be read instead");
+                                  "; from a regular file the tracks would be read instead");
     }
     MsdTable t = from_tracks(args, s);
-    t.r.read.warnings.insert(t.r.read.warnings.begin(),
-                             std::string(e.what()) +
-                                 ": not frame-major, so the tracks were read whole instead of "
-                                 "streamed (16 bytes a sample)");
+    t.r.read.warnings.insert(
+        t.r.read.warnings.begin(),
+        std::string(e.what()) + ": the tracks were read whole instead (16 bytes a sample)");
     return t;
   }
 }

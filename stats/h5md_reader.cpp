@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "core/detail/hdf5_library.hpp"
@@ -250,7 +251,11 @@ class H5mdReader {
 }  // namespace
 
 bool is_hdf5_file(const std::filesystem::path& path) {
-  return !is_standard_input(path) && first_bytes(path, kSignature.size()) == kSignature;
+  // Only a regular file is looked into: the bytes taken from a FIFO would be lost to the reader
+  // that opens it next (which then waited for a writer that had gone), and HDF5 needs to seek.
+  std::error_code ec;
+  return !is_standard_input(path) && std::filesystem::is_regular_file(path, ec) &&
+         first_bytes(path, kSignature.size()) == kSignature;
 }
 
 TrackSet read_h5md(const std::filesystem::path& path,

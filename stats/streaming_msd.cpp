@@ -54,10 +54,10 @@ class AgingAccumulator final : public detail::SampleStream {
       return;
     }
     if (t < t_) {
-      throw RowsNotInTimeOrder(source_, line,
-                               "t = " + format_double(t) + " after t = " + format_double(t_) +
-                                   ": the streamed aging MSD needs the rows in time order "
-                                   "(frame-major, as dumps are); `anomdiff fit` reads any order");
+      throw RowsNotInTimeOrder(
+          source_, line,
+          "t = " + format_double(t) + " after t = " + format_double(t_) +
+              ": the streamed aging MSD needs the rows in time order (frame-major, as dumps are)");
     }
     min_step_ = std::min(min_step_, t - t_);
     if (spacing_ == 0.0) {
