@@ -2,7 +2,8 @@
 # Builds the libFuzzer targets with clang in build/fuzz (its own CMake configuration: ASan +
 # UBSan + libFuzzer instrumentation) and runs each for a fixed budget from its seed corpus:
 #   trajectory readers (auto, csv, trackpy, lammps,  tests/stats/fuzz/corpus/<format>/
-#   xyz, gzip: the gzip decoder, then auto)
+#   xyz, gzip: the gzip decoder, then auto; stream:  (stream: auto's)
+#   auto into the streamed aging MSD)
 #   checkpoint / prepared-pile reader (checkpoint)   seeds written by make_checkpoint_seed
 #   NLDE --profile reader (nlde_profile)             tests/fuzz/corpus/nlde_profile/
 #   H5MD reader (h5md: structure-aware, the input     seeds written below
@@ -24,7 +25,7 @@ flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fn
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DANOMDIFF_FUZZ=ON -DANOMDIFF_WERROR=OFF >/dev/null
-formats=(auto csv trackpy lammps xyz gzip)
+formats=(auto csv trackpy lammps xyz gzip stream)
 cmake --build "$build" -j 2 --target "${formats[@]/#/fuzz_trajectory_}" fuzz_checkpoint \
   fuzz_nlde_profile fuzz_h5md make_checkpoint_seed
 mkdir -p "$build/artifacts" "$build/seed-checkpoint" "$build/seed-long" "$build/seed-h5md"
@@ -74,6 +75,9 @@ for t in "${formats[@]}"; do
   if [[ $t == auto ]]; then
     run_target "$t" "$build/tests/stats/fuzz/fuzz_trajectory_$t" "$root/tests/stats/fuzz/corpus/$t" \
       "$long_max_len" "$build/seed-long"
+  elif [[ $t == stream ]]; then
+    run_target "$t" "$build/tests/stats/fuzz/fuzz_trajectory_$t" "$root/tests/stats/fuzz/corpus/auto" \
+      4096
   else
     run_target "$t" "$build/tests/stats/fuzz/fuzz_trajectory_$t" "$root/tests/stats/fuzz/corpus/$t" \
       4096
