@@ -33,10 +33,10 @@ void write_table(std::ostream& out, const MsdArgs& args, const MsdTable& t) {
   const stats::StreamedAgingMsd& r = t.r;
   const stats::MsdCurve& x = r.axes[0];
   const stats::MsdCurve& y = r.axes[1];
-  char line[512];
-  std::snprintf(line, sizeof line, "# anomdiff msd: %s (%s): %s MSD", args.read.file.c_str(),
-                stats::format_name(r.read.format), stats::msd_kind_name(x.kind));
-  out << line;
+  // The file's name goes in whole (a fixed buffer would cut a long path); numbers by printf.
+  out << "# anomdiff msd: " << args.read.file << " (" << stats::format_name(r.read.format)
+      << "): " << stats::msd_kind_name(x.kind) << " MSD";
+  char line[256];
   if (x.kind == stats::MsdKind::kAging) {
     std::snprintf(line, sizeof line, " from t_ref = %.17g (frame %ld), %s", r.t_ref,
                   r.reference_frame, t.streamed ? "one streaming pass" : "from the tracks read");

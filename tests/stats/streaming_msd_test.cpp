@@ -196,7 +196,6 @@ TEST(StreamingMsd, SplitsAtJumpsAndWindowExitsAsTheReadDoes) {
   ro.window = Window{0.0, 50.0, -100.0, 200.0};  // tracks near x = 50 leave it and come back
   const std::string text = dump(shape);
   expect_streamed_is_read(text, ro, {});
-  ReadSummary summary;
   std::istringstream in(text);
   const StreamedAgingMsd s = stream_aging_msd(in, "dump", ro, {});
   EXPECT_GT(s.read.splits_at_jumps, 0);
