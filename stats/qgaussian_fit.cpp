@@ -330,6 +330,13 @@ NewtonResult newton(const Problem& p, Eigen::Vector3d theta, int max_iterations 
     Eigen::Vector3d step =
         -eig.eigenvectors() * (eig.eigenvectors().transpose() * g).cwiseQuotient(lambda);
     const double decrement = -g.dot(step);  // Newton decrement squared, >= 0
+    // Converged: the expected gain of a full Newton step is below 1e-10 in log-likelihood
+    // units (far below the 0.5 that separates likelihood intervals). Tested before the step, so
+    // that a converged point costs no line search over steps lost in rounding.
+    if (decrement < 1e-10) {
+      r.converged = true;
+      break;
+    }
     // Trust limits: the quadratic model is not trusted beyond these.
     const double s = std::exp(theta(2));
     const double limit =
@@ -351,9 +358,8 @@ NewtonResult newton(const Problem& p, Eigen::Vector3d theta, int max_iterations 
         break;
       }
     }
-    // Converged: the expected gain of a full Newton step is below 1e-10 in log-likelihood
-    // units (far below the 0.5 that separates likelihood intervals), or no step improves.
-    if (decrement < 1e-10 || !accepted) {
+    // No step improves: the optimum within rounding.
+    if (!accepted) {
       r.converged = true;
       break;
     }
