@@ -1,13 +1,18 @@
 #include "stats/fit_analysis.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <span>
 #include <system_error>
+#include <thread>
 #include <utility>
 
 #include "core/errors.hpp"
+#include "core/thread_count.hpp"
 #include "stats/input_error.hpp"
 #include "stats/log_lags.hpp"
 #include "stats/number_parsing.hpp"
@@ -270,6 +275,67 @@ ExponentOptions exponent_options(const TrackSet& tracks,
   return eo;
 }
 
+std::vector<AxisAnalysis> analyse_axes_in_turn(const TrackSet& tracks,
+                                               const MsdOptions& msd,
+                                               const ExponentOptions& eo,
+                                               const FitAnalysis& a,
+                                               const FitOptions& s) {
+  std::vector<AxisAnalysis> axes;
+  std::vector<double> displacement_storage;  // of one axis at a time, reused by the next
+  for (Axis axis : kAxes)
+    axes.push_back(analyse_axis(axis, tracks, msd, eo, a, s, displacement_storage));
+  return axes;
+}
+
+// The axes side by side: with two threads or more and displacement pools small enough to hold
+// both at once (each at most a sample per sample read: 8 bytes a sample). Aging pools hold one
+// displacement per track.
+bool side_by_side(const TrackSet& tracks, MsdKind kind, const FitOptions& s) {
+  constexpr std::size_t kMaxPool = std::size_t{1} << 23;  // 64 MiB of displacements an axis
+  return core::resolve_thread_count(s.threads) >= 2 &&
+         (kind == MsdKind::kAging || tracks.sample_count() <= kMaxPool);
+}
+
+// x on the calling thread and y on another, each with its share of the threads: every result
+// is independent of the thread count (each step reduces in a fixed order), so the axes are
+// those of analyse_axes_in_turn. Progress lines are told one at a time; an error is the first
+// axis's that failed, in axis order, as in turn.
+std::vector<AxisAnalysis> analyse_axes_side_by_side(const TrackSet& tracks,
+                                                    const MsdOptions& msd,
+                                                    const ExponentOptions& eo,
+                                                    const FitAnalysis& a,
+                                                    const FitOptions& s) {
+  const int threads = core::resolve_thread_count(s.threads);
+  std::mutex progress_mutex;
+  std::array<FitOptions, 2> settings{s, s};
+  std::array<MsdOptions, 2> msds{msd, msd};
+  for (std::size_t i = 0; i < 2; ++i) {
+    settings[i].threads = msds[i].threads = i == 0 ? (threads + 1) / 2 : threads / 2;
+    if (s.progress) {
+      settings[i].progress = [&s, &progress_mutex](const std::string& stage) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        s.progress(stage);
+      };
+    }
+  }
+  std::vector<AxisAnalysis> axes(2);
+  std::array<std::exception_ptr, 2> errors;
+  auto run = [&](std::size_t i) {
+    try {
+      std::vector<double> displacement_storage;
+      axes[i] = analyse_axis(kAxes[i], tracks, msds[i], eo, a, settings[i], displacement_storage);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  };
+  std::thread y(run, 1);
+  run(0);
+  y.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  return axes;
+}
+
 }  // namespace
 
 FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& s) {
@@ -287,11 +353,9 @@ FitAnalysis analyse_tracks(TrackSet tracks, const FitOptions& s) {
     remove_global_drift(tracks, a.drift);
   }
   const ExponentOptions eo = exponent_options(tracks, msd, s, a);
-  std::vector<double> displacement_storage;  // of one axis at a time, reused by the next
-  for (Axis axis : kAxes) {
-    a.axes.push_back(analyse_axis(axis, tracks, msd, eo, a, s, displacement_storage));
-    a.axes.back().mean_flow_displacement = flow;
-  }
+  a.axes = side_by_side(tracks, msd.kind, s) ? analyse_axes_side_by_side(tracks, msd, eo, a, s)
+                                             : analyse_axes_in_turn(tracks, msd, eo, a, s);
+  for (AxisAnalysis& r : a.axes) r.mean_flow_displacement = flow;
   return a;
 }
 

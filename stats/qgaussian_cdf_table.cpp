@@ -14,12 +14,16 @@ constexpr std::size_t kAnchorEvery = 64;
 // A gap is integrated only if h |d log f/dx| <= kSmoothGap at both ends and h <= kSmoothGap rho
 // (rho: the distance to the density's nearest singularity); else the tail is taken exactly.
 constexpr double kSmoothGap = 0.25;
+// Below this, 2-point Gauss-Legendre meets the same bound (see the header): most gaps of a large
+// sample, at half the density evaluations.
+constexpr double kTinyGap = 2.5e-3;
 
 // 4-point Gauss-Legendre on [-1, 1] (Abramowitz & Stegun 25.4.30).
 constexpr std::array<double, 4> kNodes = {-0.8611363115940526, -0.3399810435848563,
                                           0.3399810435848563, 0.8611363115940526};
 constexpr std::array<double, 4> kWeights = {0.3478548451374538, 0.6521451548625461,
                                             0.6521451548625461, 0.3478548451374538};
+constexpr double kTwoPointNode = 0.5773502691896258;  // 1/sqrt(3)
 
 class Density {
  public:
@@ -36,13 +40,20 @@ class Density {
     return a >= 1.0 ? 0.0 : std::exp(std::log1p(-a) / eps_ - log_norm_);
   }
 
-  // The mass between a and b.
+  // The mass between a and b, by 4-point Gauss-Legendre.
   [[nodiscard]] double integral(double a, double b) const {
     const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
     double sum = 0.0;
     for (std::size_t k = 0; k < kNodes.size(); ++k)
       sum += kWeights[k] * (*this)(mid + half * kNodes[k]);
     return half * sum;
+  }
+
+  // The same by 2-point Gauss-Legendre (nodes +-1/sqrt(3), weights 1), for tiny gaps.
+  [[nodiscard]] double integral_tiny(double a, double b) const {
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    const double offset = half * kTwoPointNode;
+    return half * ((*this)(mid - offset) + (*this)(mid + offset));
   }
 
   // The length over which the density is smooth at x: the inverse of |d log f/dx| =
@@ -108,8 +119,14 @@ CdfTable tabulate_cdf(const nlde::QGaussian& g, std::span<const double> sorted, 
         const std::size_t prev = lower ? i - 1 : i + 1;
         const double lo = std::min(sorted[prev], sorted[i]), hi = std::max(sorted[prev], sorted[i]);
         const double length = std::min(density.smooth_length(lo), density.smooth_length(hi));
-        tail[i] =
-            hi - lo <= kSmoothGap * length ? tail[prev] + density.integral(lo, hi) : exact_tail(i);
+        const double gap = hi - lo;
+        if (gap <= kTinyGap * length) {
+          tail[i] = tail[prev] + density.integral_tiny(lo, hi);
+        } else if (gap <= kSmoothGap * length) {
+          tail[i] = tail[prev] + density.integral(lo, hi);
+        } else {
+          tail[i] = exact_tail(i);
+        }
       }
       other[i] = 1.0 - tail[i];
     }

@@ -16,6 +16,7 @@ anomdiff_test_suite(stats
     track_bootstrap_test.cpp
     interval_coverage_test.cpp
     one_axis_read_test.cpp
+    side_by_side_axes_test.cpp
     streaming_msd_test.cpp
   DEPENDS anomdiff::stats Boost::headers ZLIB::ZLIB
     PkgConfig::ANOMDIFF_HDF5)  # h5md_reader_test writes its files with HDF5 itself

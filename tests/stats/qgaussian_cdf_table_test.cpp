@@ -14,14 +14,15 @@ namespace {
 
 // The table against the exact tail probabilities at every point, on both sides, for compact
 // (q < 1), Gaussian, and heavy-tailed members; the sample's extremes probe the far tails and the
-// sparse gaps there. The header's estimate is ~1e-14 per gap, so ~1e-12 after a block's 64
-// gaps; 1e-11 leaves a factor 10.
+// sparse gaps there; the dense bulk takes the 2-point rule (gaps ~1e-4 of the scale at 20000
+// points, ~2e-5 at 100000), the tails the 4-point one. The header's estimate is ~1e-14 per gap,
+// so ~1e-12 after a block's 64 gaps; 1e-11 leaves a factor 10.
 TEST(CdfTable, MatchesTheExactTailProbabilitiesEverywhere) {
   WorkerPool pool(2);
-  for (double q : {-1.0, 0.4, 0.999, 1.0, 1.001, 1.5, 2.2, 2.8}) {
+  for (double q : {-1.0, 0.4, 0.999, 1.0, 1.001, 1.3, 1.5, 2.2, 2.8}) {
     const nlde::QGaussian g(q, 0.3, 1.7);
     std::mt19937_64 rng(11);
-    std::vector<double> x = nlde::sample(g, rng, 20000);
+    std::vector<double> x = nlde::sample(g, rng, q == 1.3 ? 100000 : 20000);
     x.push_back(0.3);  // a point at the location
     std::sort(x.begin(), x.end());
     const CdfTable t = tabulate_cdf(g, x, pool);
