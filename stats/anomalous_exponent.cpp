@@ -202,25 +202,40 @@ LocalSlope local_slope(const MsdCurve& curve, int points_per_decade) {
 
 namespace {
 
-// Least squares of the broken line with its break at c; returns the RSS and the slopes.
-CrossoverFit broken_line(std::span<const double> l, std::span<const double> z, double c) {
-  Eigen::MatrixXd A(static_cast<Eigen::Index>(l.size()), 3);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(l.size()));
-  for (std::size_t i = 0; i < l.size(); ++i) {
-    const auto r = static_cast<Eigen::Index>(i);
-    A(r, 0) = 1.0;
-    A(r, 1) = std::min(l[i] - c, 0.0);
-    A(r, 2) = std::max(l[i] - c, 0.0);
-    b(r) = z[i];
+// Least squares of broken lines through (l, z) with their break at c, one c after another: the
+// design matrix and its decomposition are kept between calls (a fit of ~500 lags is ~3 us of
+// arithmetic; allocating them took several times that, 441 times a fit).
+class BrokenLine {
+ public:
+  BrokenLine(std::span<const double> l, std::span<const double> z)
+      : l_(l), A_(static_cast<Eigen::Index>(l.size()), 3), qr_(A_.rows(), 3) {
+    b_ = Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size()));
+    A_.col(0).setOnes();
   }
-  const Eigen::Vector3d p = A.colPivHouseholderQr().solve(b);
-  CrossoverFit f;
-  f.gamma_short = p(1);
-  f.gamma_long = p(2);
-  f.tau_crossover = std::exp(c);
-  f.rss = (A * p - b).squaredNorm();
-  return f;
-}
+
+  // The fit with its break at c: the RSS and the slopes.
+  CrossoverFit at(double c) {
+    for (std::size_t i = 0; i < l_.size(); ++i) {
+      const auto r = static_cast<Eigen::Index>(i);
+      A_(r, 1) = std::min(l_[i] - c, 0.0);
+      A_(r, 2) = std::max(l_[i] - c, 0.0);
+    }
+    qr_.compute(A_);
+    const Eigen::Vector3d p = qr_.solve(b_);
+    CrossoverFit f;
+    f.gamma_short = p(1);
+    f.gamma_long = p(2);
+    f.tau_crossover = std::exp(c);
+    f.rss = (A_ * p - b_).squaredNorm();
+    return f;
+  }
+
+ private:
+  std::span<const double> l_;
+  Eigen::MatrixXd A_;
+  Eigen::VectorXd b_;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;
+};
 
 }  // namespace
 
@@ -242,12 +257,13 @@ CrossoverFit fit_two_regimes(std::span<const double> tau, std::span<const double
   }
   // The break must leave at least two points on each side.
   const double lo = l[1], hi = l[l.size() - 2];
+  BrokenLine broken_line(l, z);
   constexpr int kGrid = 200;
   double best_c = lo;
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= kGrid; ++i) {
     const double c = lo + (hi - lo) * i / kGrid;
-    const double rss = broken_line(l, z, c).rss;
+    const double rss = broken_line.at(c).rss;
     if (rss < best) {
       best = rss;
       best_c = c;
@@ -259,13 +275,13 @@ CrossoverFit fit_two_regimes(std::span<const double> tau, std::span<const double
   const double g = (std::sqrt(5.0) - 1.0) / 2.0;
   for (int it = 0; it < 60; ++it) {
     const double c1 = b - g * (b - a), c2 = a + g * (b - a);
-    if (broken_line(l, z, c1).rss < broken_line(l, z, c2).rss) {
+    if (broken_line.at(c1).rss < broken_line.at(c2).rss) {
       b = c2;
     } else {
       a = c1;
     }
   }
-  return broken_line(l, z, 0.5 * (a + b));
+  return broken_line.at(0.5 * (a + b));
 }
 
 }  // namespace anomdiff::stats

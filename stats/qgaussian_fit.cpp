@@ -16,6 +16,7 @@
 #include "core/errors.hpp"
 #include "core/portable_random.hpp"
 #include "nlde/qgaussian.hpp"
+#include "stats/likelihood_series_kernel.hpp"
 #include "stats/qgaussian_cdf_table.hpp"
 #include "stats/worker_pool.hpp"
 
@@ -38,35 +39,11 @@ const char* fit_status_name(FitStatus s) noexcept {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Below |(1-q) w| = 1e-2 the closed forms of L_q and dL_q/d(1-q) lose digits to cancellation;
-// the series -w sum_{k>=1} a^(k-1)/k (a = (1-q) w) has terms below 1e-20 after k = 10 there.
-constexpr double kSeriesBelow = 1e-2;
-constexpr int kSeriesTerms = 11;
-
-// The series' coefficients, lowest power first: 1/k (k >= 1), (k-1)/k (k >= 2) and
-// (k-1)(k-2)/k (k >= 3), kSeriesTerms of each.
-template <int kSkip>
-constexpr std::array<double, kSeriesTerms> series_coefficients() {
-  std::array<double, kSeriesTerms> c{};
-  for (int i = 0; i < kSeriesTerms; ++i) {
-    const double k = i + 1 + kSkip;
-    c[static_cast<std::size_t>(i)] = (kSkip == 0   ? 1.0
-                                      : kSkip == 1 ? k - 1.0
-                                                   : (k - 1.0) * (k - 2.0)) /
-                                     k;
-  }
-  return c;
-}
-constexpr std::array<double, kSeriesTerms> kSeriesL = series_coefficients<0>();
-constexpr std::array<double, kSeriesTerms> kSeriesD = series_coefficients<1>();
-constexpr std::array<double, kSeriesTerms> kSeriesH = series_coefficients<2>();
-
-double horner(const std::array<double, kSeriesTerms>& c, double a) {
-  double sum = c.back();
-  for (std::size_t i = c.size() - 1; i-- > 0;) sum = sum * a + c[i];
-  return sum;
-}
-
+using detail::horner;
+using detail::kSeriesBelow;
+using detail::kSeriesD;
+using detail::kSeriesH;
+using detail::kSeriesL;
 struct Sums {
   double L = 0.0, dL_deps = 0.0, u_dL_dw = 0.0, w_dL_dw = 0.0;
   // The Hessian's sums, with r = 1/(1 - a): sum of d2L/deps2, of r, and of w r^2, u w r^2 and
@@ -123,20 +100,16 @@ PointTerms closed_terms(double eps, double a) {
 }
 
 // Points are taken kChunk at a time. Near q = 1 (the Gaussian, where most fits land) every point
-// of a chunk usually takes the series; the chunk's series terms are then computed in a loop
-// without branches or calls, which the compiler runs two points to an instruction. Each lane
-// does the one-point code's operations in its order, and the sums take the terms in the points'
-// order, so the digits are those of one point at a time. A chunk with any other point goes one
-// point at a time.
-constexpr std::size_t kChunk = 64;
-struct Chunk {
-  std::array<double, kChunk> u, w, a;
-  std::array<PointTerms, kChunk> terms;
-};
+// of a chunk usually takes the series; the chunk's terms, each point's products for the sums
+// included, are then computed several points to an instruction (stats/likelihood_series_kernel.hpp,
+// the one-point code's digits on every target), and only the sums themselves are taken one point
+// at a time, in the points' order: the digits are those of one point at a time. A chunk with any
+// other point goes one point at a time.
+using detail::kChunk;
+using Chunk = detail::SeriesChunk;
 
-// Fills c.u, c.w, c.a for the n points at x; true (and c.terms filled) when all take the series.
-template <bool kWithHessian>
-bool chunk_series(const double* x, std::size_t n, double eps, double mu, double inv_s, Chunk& c) {
+// Fills c.u, c.w, c.a for the n points at x; true when all take the series.
+bool chunk_points(const double* x, std::size_t n, double eps, double mu, double inv_s, Chunk& c) {
   bool all_series = true;
   for (std::size_t i = 0; i < n; ++i) {
     const double u = (x[i] - mu) * inv_s;
@@ -145,9 +118,25 @@ bool chunk_series(const double* x, std::size_t n, double eps, double mu, double 
     c.a[i] = eps * c.w[i];
     all_series &= std::abs(c.a[i]) < kSeriesBelow;
   }
-  if (!all_series) return false;
-  for (std::size_t i = 0; i < n; ++i) c.terms[i] = series_terms<kWithHessian>(c.w[i], c.a[i]);
-  return true;
+  return all_series;
+}
+
+// The chunk's terms added to s in the points' order, as add_point adds them.
+template <bool kWithHessian>
+void add_chunk(Sums& s, std::size_t n, const Chunk& c) {
+  for (std::size_t i = 0; i < n; ++i) {
+    s.L += c.L[i];
+    s.dL_deps += c.dL_deps[i];
+    s.u_dL_dw += c.u_dL_dw[i];
+    s.w_dL_dw += c.w_dL_dw[i];
+    if constexpr (kWithHessian) {
+      s.d2L_deps2 += c.d2L_deps2[i];
+      s.r -= c.dL_dw[i];
+      s.w_r2 += c.w_r2[i];
+      s.uw_r2 += c.uw_r2[i];
+      s.ww_r2 += c.ww_r2[i];
+    }
+  }
 }
 
 // The Hessian sums are taken only when asked for; they do not change the first-order ones, so the
@@ -158,9 +147,9 @@ Sums block_sums(std::span<const double> x, double eps, double mu, double inv_s) 
   Chunk c;
   for (std::size_t begin = 0; begin < x.size(); begin += kChunk) {
     const std::size_t n = std::min(kChunk, x.size() - begin);
-    if (chunk_series<kWithHessian>(x.data() + begin, n, eps, mu, inv_s, c)) {
-      for (std::size_t i = 0; i < n; ++i)
-        add_point<kWithHessian>(s, c.u[i], c.w[i], c.a[i], c.terms[i]);
+    if (chunk_points(x.data() + begin, n, eps, mu, inv_s, c)) {
+      detail::series_chunk_terms(n, kWithHessian, c);
+      add_chunk<kWithHessian>(s, n, c);
       continue;
     }
     for (std::size_t i = 0; i < n; ++i) {
@@ -405,6 +394,15 @@ double feasible_log_scale(std::span<const double> x, double q, double mu, double
   return std::max(log_s, std::log(std::max(needed, 1e-300)));
 }
 
+// Newton on `data` from theta, its scale first made feasible there.
+NewtonResult refine(std::span<const double> data,
+                    const QFitOptions& options,
+                    detail::WorkerPool* pool,
+                    Eigen::Vector3d theta) {
+  theta(2) = feasible_log_scale(data, theta(0), theta(1), theta(2));
+  return newton(Problem{data, options, pool}, theta);
+}
+
 NewtonResult fit_from_starts(std::span<const double> x,
                              const QFitOptions& options,
                              detail::WorkerPool* pool) {
@@ -417,29 +415,39 @@ NewtonResult fit_from_starts(std::span<const double> x,
   const double mu0 = median_of(scratch);
   const double iqr = quantile_of(scratch, 0.75) - quantile_of(scratch, 0.25);
   scratch = {};
-  const Problem ps{sub, options, pool};
+  // The starts are ranked, and Newton run from the best two, on every kc-th value of the
+  // subsample, at most kRankingPoints of them: far from q = 1 a pass costs ~13 ns a point (the
+  // closed forms), and the ranking and the basin need no more (the starts' log-likelihoods
+  // differ by O(n), their optima by O(1/sqrt(n))). Newton then goes on from the best on the
+  // subsample, and from there on the whole sample: each tier starts within the next one's
+  // statistical error of its optimum, a step or two of Newton.
+  constexpr std::size_t kRankingPoints = 10000;
+  const std::size_t kc =
+      std::max<std::size_t>(1, (sub.size() + kRankingPoints - 1) / kRankingPoints);
+  const std::vector<double> coarse = kc > 1 ? every_kth(sub, kc) : std::vector<double>{};
+  const std::span<const double> ranked = kc > 1 ? std::span<const double>(coarse) : sub;
+  const Problem pr{ranked, options, pool};
   // Rank the starts by their likelihood and run Newton from the best two (a third never won
-  // in the tests' q range, and each run costs ~7 passes over the subsample per iteration).
+  // in the tests' q range, and each run costs ~7 passes over the sample per iteration).
   std::vector<std::pair<double, Eigen::Vector3d>> starts;
   for (double q0 : {0.5, 1.0, 1.5, 2.0, 2.5}) {
     if (q0 < options.q_min || q0 > options.q_max) continue;
     const double unit_q3 = nlde::quantile(nlde::QGaussian(q0), 0.75);
     double log_s = std::log(std::max(iqr, 1e-300) / (2.0 * unit_q3));
-    log_s = feasible_log_scale(sub, q0, mu0, log_s);
+    log_s = feasible_log_scale(ranked, q0, mu0, log_s);
     const Eigen::Vector3d theta(q0, mu0, log_s);
-    starts.emplace_back(nll(ps, theta), theta);
+    starts.emplace_back(nll(pr, theta), theta);
   }
   std::sort(starts.begin(), starts.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   NewtonResult best;
   for (std::size_t i = 0; i < std::min<std::size_t>(2, starts.size()); ++i) {
-    const NewtonResult r = newton(ps, starts[i].second);
+    const NewtonResult r = newton(pr, starts[i].second);
     if (r.f < best.f) best = r;
   }
+  if (kc > 1) best = refine(sub, options, pool, best.theta);
   if (k == 1) return best;
-  Eigen::Vector3d theta = best.theta;
-  theta(2) = feasible_log_scale(x, theta(0), theta(1), theta(2));
-  return newton(Problem{x, options, pool}, theta);
+  return refine(x, options, pool, best.theta);
 }
 
 void check_sample(std::span<const double> x) {

@@ -11,6 +11,7 @@ anomdiff_test_suite(stats
     log_lags_test.cpp
     anomalous_exponent_test.cpp
     qgaussian_cdf_table_test.cpp
+    likelihood_series_kernel_test.cpp
     qgaussian_fit_test.cpp
     q_gamma_link_test.cpp
     track_bootstrap_test.cpp
