@@ -63,6 +63,10 @@ if(ANOMDIFF_BUILD_STATS)
   find_package(ZLIB REQUIRED)  # gzip-compressed trajectories (stats/input_source.hpp)
 endif()
 if(ANOMDIFF_BUILD_STATS OR ANOMDIFF_BUILD_DEM)
+  # Google Highway: run-time SIMD dispatch of dem's pair pass and of stats' q likelihood
+  find_package(hwy REQUIRED)
+endif()
+if(ANOMDIFF_BUILD_STATS OR ANOMDIFF_BUILD_DEM)
   # HDF5 for H5MD trajectories (stats/h5md_reader.hpp, dem/h5md_writer.hpp), through
   # pkg-config: FindHDF5 needs a C compiler, and this project is C++ only.
   find_package(PkgConfig REQUIRED)
@@ -71,7 +75,6 @@ endif()
 if(ANOMDIFF_BUILD_DEM)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
-  find_package(hwy REQUIRED)  # Google Highway: the pair pass's run-time SIMD dispatch
 endif()
 if(ANOMDIFF_BUILD_CLI)
   find_package(CLI11 REQUIRED)
