@@ -60,6 +60,7 @@ class WorkerPool {
     }
     wake_.notify_all();
     drain(task);
+    spin_until([this] { return active_.load() == 0; });
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [this] { return active_ == 0; });
     task_ = nullptr;
@@ -67,6 +68,19 @@ class WorkerPool {
   }
 
  private:
+  // Waits a little for `ready` before a caller blocks: a woken thread on a virtual machine's
+  // idle vCPU starts tens of microseconds late, a sizeable part of a task of a millisecond
+  // (a parse batch, a likelihood pass), and the loops call run() back to back.
+  template <class Ready>
+  static void spin_until(const Ready& ready) {
+    constexpr int kSpins = 4096;  // ~100 us of pause instructions
+    for (int i = 0; i < kSpins && !ready(); ++i) {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    }
+  }
+
   void drain(const std::function<void(std::size_t)>& task) {
     for (std::size_t i = next_.fetch_add(1); i < count_; i = next_.fetch_add(1)) {
       try {
@@ -82,6 +96,7 @@ class WorkerPool {
     std::size_t seen = 0;
     for (;;) {
       const std::function<void(std::size_t)>* task = nullptr;
+      spin_until([&] { return stop_.load() || generation_.load() != seen; });
       {
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
@@ -104,10 +119,11 @@ class WorkerPool {
   const std::function<void(std::size_t)>* task_ = nullptr;
   std::size_t count_ = 0;
   std::atomic<std::size_t> next_{0};
-  std::size_t active_ = 0;
-  std::size_t generation_ = 0;
+  // Written under mutex_; atomic so that the spins may read them without it.
+  std::atomic<std::size_t> active_{0};
+  std::atomic<std::size_t> generation_{0};
   std::exception_ptr error_;
-  bool stop_ = false;
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace anomdiff::stats::detail
