@@ -1,6 +1,7 @@
 # What every module needs and none owns (docs/architecture.md): the error types the CLI maps to
 # exit codes, the portable random variates, the SIGINT/SIGTERM scopes, the atomic file writer,
-# the one gnuplot runner, locale-independent number parsing, the thread count. Depends on
+# the one gnuplot runner, locale-independent number parsing, the thread count, the opening of
+# shared libraries at run time (HDF5, MPI: core/detail/shared_library.hpp). Depends on
 # nothing.
 anomdiff_module(core
   SOURCES
@@ -9,7 +10,8 @@ anomdiff_module(core
     stop_signals.cpp
     atomic_file.cpp
     gnuplot_runner.cpp
-    number_parsing.cpp)
+    number_parsing.cpp
+    shared_library.cpp)
 
 # HDF5, opened on first use by core/detail/hdf5_library.hpp (why: there): its headers only, and
 # the library's soname and file for dlopen, from the library pkg-config found.

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/detail/shared_library.hpp"
+
 // Set by core/CMakeLists.txt from the library pkg-config found at configure time.
 #ifndef ANOMDIFF_HDF5_SONAME
 #error "ANOMDIFF_HDF5_SONAME (the HDF5 library's soname) is not defined"
@@ -17,19 +19,9 @@ namespace anomdiff::core::detail {
 
 namespace {
 
-std::string last_dl_error() {
-  const char* e = dlerror();
-  return e != nullptr ? e : "unknown reason";
-}
-
-// The soname first (the loader's search path, as a linked library would be found), then the
-// file configure saw (a library outside that path).
 void* open_library() {
-  if (void* h = dlopen(ANOMDIFF_HDF5_SONAME, RTLD_NOW | RTLD_LOCAL)) return h;
-  const std::string by_name = last_dl_error();
-  if (void* h = dlopen(ANOMDIFF_HDF5_PATH, RTLD_NOW | RTLD_LOCAL)) return h;
-  throw std::runtime_error("cannot load the HDF5 library (needed for H5MD files): " + by_name +
-                           "; " + last_dl_error());
+  return open_shared_library(ANOMDIFF_HDF5_SONAME, ANOMDIFF_HDF5_PATH, RTLD_NOW | RTLD_LOCAL,
+                             "the HDF5 library (needed for H5MD files)");
 }
 
 class Loader {
@@ -51,13 +43,8 @@ class Loader {
 
  private:
   void* symbol(const char* name) {
-    dlerror();
-    void* s = dlsym(handle_, name);
-    if (s == nullptr) {
-      throw std::runtime_error(std::string("the HDF5 library ") + ANOMDIFF_HDF5_SONAME + " lacks " +
-                               name + ": " + last_dl_error());
-    }
-    return s;
+    return shared_library_symbol(handle_, name,
+                                 std::string("the HDF5 library ") + ANOMDIFF_HDF5_SONAME);
   }
 
   void* handle_;

@@ -11,6 +11,7 @@ anomdiff_module(validation
     cases/nlde_verification.cpp
     campaign/campaign_spec.cpp
     campaign/campaign_mpi.cpp
+    campaign/mpi_library.cpp
     campaign/campaign_merge.cpp
     campaign/campaign_runner.cpp
     cases/silo_run_data.cpp
@@ -34,12 +35,18 @@ anomdiff_module(validation
     nlohmann_json::nlohmann_json
   PACKAGES "GSL" "Boost 1.74" "nlohmann_json 3.10"
   PC_REQUIRES gsl nlohmann_json)
-# The campaign's MPI path (validation/campaign/campaign_mpi.cpp), when the build found MPI.
+# The campaign's MPI path (validation/campaign/campaign_mpi.cpp), when the build found MPI:
+# MPI's headers only, and the library's soname and file for dlopen
+# (validation/campaign/mpi_library.hpp, why: there). Nothing links MPI.
 if(ANOMDIFF_HAVE_MPI)
-  set_source_files_properties(campaign/campaign_mpi.cpp PROPERTIES
-    COMPILE_DEFINITIONS ANOMDIFF_HAVE_MPI)
-  target_link_libraries(anomdiff_validation PRIVATE MPI::MPI_CXX)
-  # the static archive needs MPI at the consumer's link
-  set_property(GLOBAL APPEND PROPERTY ANOMDIFF_MODULE_PACKAGES_validation "MPI COMPONENTS CXX")
-  set_property(GLOBAL APPEND PROPERTY ANOMDIFF_MODULE_PC_REQUIRES_validation ompi-c)
+  file(REAL_PATH "${MPI_mpi_LIBRARY}" mpi_file)
+  get_filename_component(mpi_name "${mpi_file}" NAME)
+  if(NOT mpi_name MATCHES "^(lib.+\\.so\\.[0-9]+)")
+    message(FATAL_ERROR "MPI: cannot tell the soname of ${mpi_file}")
+  endif()
+  set_source_files_properties(campaign/campaign_mpi.cpp campaign/mpi_library.cpp PROPERTIES
+    COMPILE_DEFINITIONS "ANOMDIFF_HAVE_MPI;ANOMDIFF_MPI_SONAME=\"${CMAKE_MATCH_1}\";ANOMDIFF_MPI_PATH=\"${mpi_file}\"")
+  target_include_directories(anomdiff_validation SYSTEM PRIVATE ${MPI_CXX_INCLUDE_DIRS}
+    ${MPI_C_INCLUDE_DIRS})
+  target_link_libraries(anomdiff_validation PRIVATE ${CMAKE_DL_LIBS})
 endif()

@@ -4,12 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#ifdef ANOMDIFF_HAVE_MPI
-// The C API only: OpenMPI's deprecated C++ bindings do not compile cleanly with -Wextra.
-#define OMPI_SKIP_MPICXX 1
-#define MPICH_SKIP_MPICXX 1
-#include <mpi.h>
-#endif
+#include "validation/campaign/mpi_library.hpp"
 
 namespace anomdiff::validation {
 
@@ -17,9 +12,10 @@ namespace {
 
 #ifdef ANOMDIFF_HAVE_MPI
 extern "C" void finalize_mpi() {
+  const detail::MpiLibrary& mpi = detail::mpi_library();
   int finalized = 0;
-  MPI_Finalized(&finalized);
-  if (!finalized) MPI_Finalize();
+  mpi.finalized(&finalized);
+  if (!finalized) mpi.finalize();
 }
 #endif
 
@@ -28,17 +24,18 @@ MpiWorld initialise() {
   const int launched = mpirun_world_size();
   if (launched == 0) return w;
 #ifdef ANOMDIFF_HAVE_MPI
+  const detail::MpiLibrary& mpi = detail::mpi_library();
   int initialised = 0;
-  MPI_Initialized(&initialised);
+  mpi.initialized(&initialised);
   if (!initialised) {
-    if (MPI_Init(nullptr, nullptr) != MPI_SUCCESS) {
+    if (mpi.init(nullptr, nullptr) != MPI_SUCCESS) {
       throw std::runtime_error("campaign: MPI_Init failed");
     }
     std::atexit(finalize_mpi);
   }
   w.active = true;
-  MPI_Comm_rank(MPI_COMM_WORLD, &w.rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &w.size);
+  mpi.comm_rank(mpi.comm_world, &w.rank);
+  mpi.comm_size(mpi.comm_world, &w.size);
 #else
   if (launched > 1) {
     throw std::invalid_argument(
@@ -86,8 +83,9 @@ MpiWorld mpi_world() {
 long mpi_sum(long value) {
 #ifdef ANOMDIFF_HAVE_MPI
   if (mpi_world().active) {
+    const detail::MpiLibrary& mpi = detail::mpi_library();
     long total = 0;
-    MPI_Allreduce(&value, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+    mpi.allreduce(&value, &total, 1, mpi.long_type, mpi.sum, mpi.comm_world);
     return total;
   }
 #endif
