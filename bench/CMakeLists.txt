@@ -24,3 +24,6 @@ target_link_libraries(dem_step_bench PRIVATE anomdiff_build_flags anomdiff::dem)
 # A diagnostic, not a comparison: the cache-line round trip between two CPUs (docs/dem.md).
 add_executable(core_to_core_latency core_to_core_latency.cpp)
 target_link_libraries(core_to_core_latency PRIVATE anomdiff_build_flags Threads::Threads)
+# A diagnostic: the cost of a first touch of fresh memory on this machine (docs/stats.md).
+add_executable(first_touch first_touch.cpp)
+target_link_libraries(first_touch PRIVATE anomdiff_build_flags)
