@@ -27,3 +27,6 @@ target_link_libraries(core_to_core_latency PRIVATE anomdiff_build_flags Threads:
 # A diagnostic: the cost of a first touch of fresh memory on this machine (docs/stats.md).
 add_executable(first_touch first_touch.cpp)
 target_link_libraries(first_touch PRIVATE anomdiff_build_flags)
+# A diagnostic: how long a blocked thread takes to wake here (docs/dem.md, docs/stats.md).
+add_executable(wake_latency wake_latency.cpp)
+target_link_libraries(wake_latency PRIVATE anomdiff_build_flags Threads::Threads)
