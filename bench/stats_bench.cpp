@@ -6,6 +6,11 @@
 //                                            N_USE tracks x T_USE frames, lags 1..T_USE-1 -> OUT
 //   stats_bench q-generate FILE N Q SEED     N q-Gaussian samples (location 0, scale 1)
 //   stats_bench qfit FILE                    maximum-likelihood q fit
+//   stats_bench likelihood N Q               one pass of the q likelihood (value, gradient, with
+//                                            and without the Hessian, one thread) over N
+//                                            standard normal points at q = Q, s = 1.4 (a fit's
+//                                            normalised displacements): ns a point, best of 30,
+//                                            on every Highway target of the series kernel
 //   stats_bench fit FILE KIND [THREADS]       the whole fit (stats::analyse_trajectories, what
 //                                            `anomdiff fit` runs) with the MSD KIND (aging or
 //                                            time-averaged): gamma and q per axis
@@ -20,8 +25,10 @@
 // Each prints its wall time and the process's peak resident memory (getrusage ru_maxrss).
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -34,6 +41,7 @@
 #include "nlde/qgaussian.hpp"
 #include "nlde/qgaussian_sampling.hpp"
 #include "stats/fit_analysis.hpp"
+#include "stats/likelihood_series_kernel.hpp"
 #include "stats/msd.hpp"
 #include "stats/qgaussian_fit.hpp"
 #include "stats/synthetic_tracks.hpp"
@@ -119,6 +127,34 @@ int msd(const std::string& file, long n, long t, const std::string& out, long n_
   write_raw(out, sum);
   std::printf("ours msd %ld tracks x %ld frames: %.3f s, peak memory %.0f MiB\n", n_use, t_use,
               seconds, peak_mib());
+  return 0;
+}
+
+int likelihood(long n, double q) {
+  std::mt19937_64 rng(3);
+  std::vector<double> x(static_cast<std::size_t>(n));
+  for (double& v : x) v = anomdiff::core::standard_normal(rng);
+  const Eigen::Vector3d theta(q, 0.0, 0.34);  // s = 1.4
+  namespace detail = anomdiff::stats::detail;
+  for (const std::int64_t target : detail::series_kernel_targets()) {
+    detail::force_series_kernel_target(target);
+    std::printf("likelihood of %ld points at q = %g, %s:", n, q,
+                detail::series_kernel_target().c_str());
+    for (const bool hessian : {false, true}) {
+      Eigen::Vector3d g;
+      Eigen::Matrix3d H;
+      double best = 1e300;
+      for (int rep = 0; rep < 30; ++rep) {
+        const auto start = Clock::now();
+        (void)anomdiff::stats::qgaussian_negative_log_likelihood(x, theta, &g, 1,
+                                                                 hessian ? &H : nullptr);
+        best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count());
+      }
+      std::printf(" %.2f ns a point %s the Hessian%s", best * 1e9 / static_cast<double>(n),
+                  hessian ? "with" : "without", hessian ? "\n" : ";");
+    }
+  }
+  detail::force_series_kernel_target(0);
   return 0;
 }
 
@@ -251,6 +287,7 @@ int main(int argc, char** argv) {
     if (a.size() == 5 && a[0] == "q-generate")
       return q_generate(a[1], std::stol(a[2]), std::stod(a[3]), std::stoull(a[4]));
     if (a.size() == 2 && a[0] == "qfit") return qfit(a[1]);
+    if (a.size() == 3 && a[0] == "likelihood") return likelihood(std::stol(a[1]), std::stod(a[2]));
     if ((a.size() == 3 || a.size() == 4) && a[0] == "fit")
       return fit(a[1], a[2], a.size() == 4 ? std::stoi(a[3]) : 0);
     if ((a.size() == 6 || a.size() == 7) && a[0] == "fit-generate")

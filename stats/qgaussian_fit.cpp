@@ -535,9 +535,7 @@ QGaussianFit fit_qgaussian_ml(std::span<const double> x, const QFitOptions& opti
         }
       }
       pool.run(count, [&](std::size_t j) {
-        Eigen::Vector3d start = r.theta;
-        start(2) = feasible_log_scale(resamples[j], start(0), start(1), start(2));
-        qb[j] = newton(Problem{resamples[j], options, nullptr}, start).theta(0);
+        qb[j] = refine(resamples[j], options, nullptr, r.theta).theta(0);
       });
       for (std::size_t j = 0; j < count; ++j) {
         sum += qb[j];
@@ -583,9 +581,7 @@ QRefit refit_qgaussian_ml(std::span<const double> x,
                           const Eigen::Vector3d& start,
                           const QFitOptions& options) {
   check_sample(x);
-  Eigen::Vector3d theta = start;
-  theta(2) = feasible_log_scale(x, theta(0), theta(1), theta(2));
-  const NewtonResult r = newton(Problem{x, options}, theta);
+  const NewtonResult r = refine(x, options, nullptr, start);
   QRefit out;
   out.theta = r.theta;
   out.converged = r.converged && !r.at_bound;

@@ -10,28 +10,10 @@
 #include "core/errors.hpp"
 #include "stats/fit_analysis.hpp"
 #include "stats/synthetic_tracks.hpp"
+#include "tests/testing/expect_same_axis.hpp"
 
 namespace anomdiff::stats {
 namespace {
-
-void expect_same_axis(const AxisAnalysis& a, const AxisAnalysis& b) {
-  EXPECT_EQ(a.axis, b.axis);
-  EXPECT_EQ(a.msd.msd, b.msd.msd);
-  EXPECT_EQ(a.exponent.gamma, b.exponent.gamma);
-  EXPECT_EQ(a.exponent.gamma_err, b.exponent.gamma_err);
-  EXPECT_EQ(a.fitted_msd, b.fitted_msd);
-  EXPECT_EQ(a.displacement_count, b.displacement_count);
-  EXPECT_EQ(a.q_fit.q, b.q_fit.q);
-  EXPECT_EQ(a.q_fit.q_err, b.q_fit.q_err);
-  EXPECT_EQ(a.q_fit.ks.statistic, b.q_fit.ks.statistic);
-  EXPECT_EQ(a.q_fit.ad.statistic, b.q_fit.ad.statistic);
-  EXPECT_EQ(a.histogram_fit.q, b.histogram_fit.q);
-  EXPECT_EQ(a.bootstrap.gamma_err, b.bootstrap.gamma_err);
-  EXPECT_EQ(a.bootstrap.q_err, b.bootstrap.q_err);
-  EXPECT_EQ(a.bootstrap.gamma_q_correlation, b.bootstrap.gamma_q_correlation);
-  EXPECT_EQ(a.link.z_score, b.link.z_score);
-  EXPECT_EQ(a.link.undetermined_reason, b.link.undetermined_reason);
-}
 
 void expect_thread_counts_agree(MsdKind kind) {
   // Drifting tracks (the drift is removed per component before the axes split), 25 000
