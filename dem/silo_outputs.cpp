@@ -237,10 +237,12 @@ void SiloOutputs::sample_trajectories(const SiloSimulation& sim) {
       yhi = std::max(yhi, p.y[i]);
     }
   }
+  // As "%lld,%.10g,%.10g,%.10g\n" (core/text_rows.hpp).
   for (int i : written_) {
-    std::fprintf(files_[kCsv], "%lld,%.10g,%.10g,%.10g\n", static_cast<long long>(p.id[i]), t,
-                 p.x[i], p.y[i]);
+    rows_.integer(p.id[i]).text(',').number(t, 10).text(',').number(p.x[i], 10).text(',');
+    rows_.number(p.y[i], 10).text('\n');
   }
+  rows_.write_to(files_[kCsv]);
   if (std::FILE* f = files_[kDump]) {
     // With grains followed beyond the window the box is the silo's width and the written rows'
     // height range.
@@ -251,10 +253,13 @@ void SiloOutputs::sample_trajectories(const SiloSimulation& sim) {
                  "ITEM: BOX BOUNDS ff ff pp\n%.10g %.10g\n%.10g %.10g\n-0.5 0.5\n"
                  "ITEM: ATOMS id x y vx vy radius\n",
                  t, sim.discharge_steps(), written_.size(), bx0, bx1, ylo, yhi);
+    // As "%lld %.10g %.10g %.10g %.10g %.6g\n".
     for (int i : written_) {
-      std::fprintf(f, "%lld %.10g %.10g %.10g %.10g %.6g\n", static_cast<long long>(p.id[i]),
-                   p.x[i], p.y[i], p.vx[i], p.vy[i], p.radius[i]);
+      rows_.integer(p.id[i]).text(' ').number(p.x[i], 10).text(' ').number(p.y[i], 10);
+      rows_.text(' ').number(p.vx[i], 10).text(' ').number(p.vy[i], 10).text(' ');
+      rows_.number(p.radius[i], 6).text('\n');
     }
+    rows_.write_to(f);
   }
 }
 

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/text_rows.hpp"
 #include "dem/simulation.hpp"
 
 namespace anomdiff::dem {
@@ -125,6 +126,7 @@ class SiloOutputs {
   long sample_steps_ = 1, energy_steps_ = 1, window_steps_ = 1;
   std::vector<int> in_window_;  // reused buffers: no allocation per sample after warm-up
   std::vector<int> written_;    // in_window_ and the grains followed beyond it
+  core::TextRows rows_;         // the sample's trajectory rows, one fwrite per file
   std::string line_;
 };
 

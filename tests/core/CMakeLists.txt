@@ -3,6 +3,7 @@ anomdiff_test_suite(core
     atomic_file_test.cpp
     gnuplot_runner_test.cpp
     number_parsing_test.cpp
+    text_rows_test.cpp
     thread_count_test.cpp
   DEPENDS anomdiff::core)
 if(ANOMDIFF_HDF5_FOUND)
