@@ -30,3 +30,6 @@ target_link_libraries(first_touch PRIVATE anomdiff_build_flags)
 # A diagnostic: how long a blocked thread takes to wake here (docs/dem.md, docs/stats.md).
 add_executable(wake_latency wake_latency.cpp)
 target_link_libraries(wake_latency PRIVATE anomdiff_build_flags Threads::Threads)
+# A diagnostic: how the force loop's static schedule splits a silo's grains between threads.
+add_executable(dem_thread_split dem_thread_split.cpp)
+target_link_libraries(dem_thread_split PRIVATE anomdiff_build_flags anomdiff::dem)
