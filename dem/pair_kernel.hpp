@@ -11,6 +11,7 @@
 // when the factor is 0, so a sum over contacts never sees a pair out of contact.
 #pragma once
 
+#include <cstddef>
 #include <limits>
 
 #include "dem/contact.hpp"
@@ -72,6 +73,8 @@ struct PairInputs {
   // When every grain has this radius (a monodisperse silo: the default), the vector pass
   // broadcasts it instead of gathering radius[i] for each lane; NaN: radii differ.
   double common_radius = std::numeric_limits<double>::quiet_NaN();
+  // The length of the arrays; 0 (unknown) makes the vector pass gather every field.
+  std::size_t grains = 0;
 
   [[nodiscard]] GrainLanes<double> grain(int i) const noexcept {
     return {x[i], y[i], vx[i], vy[i], omega[i], radius[i]};

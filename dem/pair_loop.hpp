@@ -63,8 +63,8 @@ void for_each_contact_force(const ContactParams& c,
   double* fy = p.fy.data();
   double* tq = p.torque.data();
   const ContactParams cp = c;  // a local copy: the stores to pf cannot alias it
-  const PairInputs in{p.x.data(),     p.y.data(),      p.vx.data(),         p.vy.data(),
-                      p.omega.data(), p.radius.data(), list.common_radius()};
+  const PairInputs in{p.x.data(),     p.y.data(),      p.vx.data(),          p.vy.data(),
+                      p.omega.data(), p.radius.data(), list.common_radius(), n};
 #pragma omp parallel
   {
     // Chunks of kPairChunk pairs, each evaluated by dem/pair_pass.hpp with the CPU's widest

@@ -59,6 +59,23 @@ inline GrainLanes<Lanes> gather(const PairInputs& g, hn::Vec<Indices> at, bool c
   return {field(g.x), field(g.y), field(g.vx), field(g.vy), field(g.omega), radius};
 }
 
+// The same lanes when the grains at[l] lie within one vector's width of `base` = at[0] (the
+// half list is sorted by first grain, so a chunk's first grains mostly do): one contiguous load
+// per field from `base`, the lanes moved into place by a table lookup. The values are those the
+// gather loads, bit for bit; a table lookup costs a fraction of a gather.
+inline GrainLanes<Lanes> load_near(const PairInputs& g,
+                                   hn::Vec<Indices> at,
+                                   std::int64_t base,
+                                   bool common) {
+  const Doubles d;
+  const auto lane = hn::IndicesFromVec(d, hn::Sub(at, hn::Set(Indices(), base)));
+  auto field = [&](const double* a) {
+    return Lanes{hn::TableLookupLanes(hn::LoadU(d, a + base), lane)};
+  };
+  const Lanes radius = common ? Lanes{splat(g.common_radius)} : field(g.radius);
+  return {field(g.x), field(g.y), field(g.vx), field(g.vy), field(g.omega), radius};
+}
+
 // The list's int indices as int64 lanes.
 inline hn::Vec<Indices> list_indices(const int* index) {
   return hn::PromoteTo(Indices(), hn::LoadU(ListIndices(), index));
@@ -75,9 +92,14 @@ __attribute__((flatten)) void evaluate_pairs_lanes(const ContactParams& c,
   const std::size_t lanes = hn::Lanes(d);
   const bool common = g.common_radius == g.common_radius;  // not NaN
   std::size_t k = begin;
+  const auto width = static_cast<std::int64_t>(lanes);
+  const auto grains = static_cast<std::int64_t>(g.grains);
   for (; k + lanes <= end; k += lanes) {
-    const BasicPairForce<Lanes> f = pair_force(c, gather(g, list_indices(first + k), common),
-                                               gather(g, list_indices(second + k), common));
+    const hn::Vec<Indices> at = list_indices(first + k);
+    const std::int64_t base = first[k];
+    const bool near = first[k + lanes - 1] - base < width && base + width <= grains;
+    const GrainLanes<Lanes> gi = near ? load_near(g, at, base, common) : gather(g, at, common);
+    const BasicPairForce<Lanes> f = pair_force(c, gi, gather(g, list_indices(second + k), common));
     // PairForce is (fx, fy, torque_first, torque_second): four doubles per pair, interleaved.
     static_assert(offsetof(PairForce, torque_second) == 3 * sizeof(double));
     hn::StoreInterleaved4(f.fx.v, f.fy.v, f.torque_first.v, f.torque_second.v, d, &out[k].fx);

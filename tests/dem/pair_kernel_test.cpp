@@ -10,6 +10,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dem/forces.hpp"
@@ -90,9 +91,14 @@ void expect_every_target_equals_the_scalar_kernel(double polydispersity) {
   }
   NeighborList list(0.3);
   list.build(p, WallGrains{});
-  // Monodisperse: the pass broadcasts the common radius instead of gathering it.
-  const PairInputs in{p.x.data(),     p.y.data(),      p.vx.data(),         p.vy.data(),
-                      p.omega.data(), p.radius.data(), list.common_radius()};
+  // Monodisperse: the pass broadcasts the common radius instead of gathering it. With the
+  // arrays' length the pass loads a chunk's first grains by one contiguous load and a table
+  // lookup where they lie within a vector's width (load_near in dem/pair_pass.cpp), without it
+  // it gathers them: both are checked.
+  const PairInputs gathered{p.x.data(),     p.y.data(),      p.vx.data(),         p.vy.data(),
+                            p.omega.data(), p.radius.data(), list.common_radius()};
+  PairInputs near = gathered;
+  near.grains = p.size();
   if (polydispersity == 0.0) {
     ASSERT_EQ(list.common_radius(), 0.5);
   } else {
@@ -101,6 +107,17 @@ void expect_every_target_equals_the_scalar_kernel(double polydispersity) {
   const int* first = list.pair_first().data();
   const int* second = list.pair_second().data();
   const std::size_t pairs = list.pair_count(), begin = 3, end = pairs - 5;
+  // For every lane count, some chunks of the vector body take the contiguous load and some the
+  // gather (their first grains span a vector's width or more), so each target runs both.
+  for (const std::size_t width : {2, 4, 8}) {
+    int contiguous = 0, spread = 0;
+    for (std::size_t k = begin; k + width <= end; k += width) {
+      const bool close = first[k + width - 1] - first[k] < static_cast<int>(width);
+      (close ? contiguous : spread) += 1;
+    }
+    EXPECT_GT(contiguous, 0) << width << " lanes";
+    EXPECT_GT(spread, 0) << width << " lanes";
+  }
   const PairForce untouched{-1.0, -2.0, -3.0, -4.0};
   const std::vector<std::int64_t> targets = pair_pass_targets();
   ASSERT_FALSE(targets.empty());
@@ -108,21 +125,25 @@ void expect_every_target_equals_the_scalar_kernel(double polydispersity) {
   for (const std::int64_t target : targets) {
     force_pair_pass_target(target);
     const std::string name = pair_pass_target();
-    for (const ContactParams& c : every_variant()) {
-      std::vector<PairForce> out(pairs, untouched);
-      evaluate_pairs(c, in, first, second, begin, end, out.data());
-      int contacts = 0;
-      for (std::size_t k = 0; k < pairs; ++k) {
-        const PairForce one =
-            (k >= begin && k < end) ? half_pair_force(c, in, first[k], second[k]) : untouched;
-        EXPECT_TRUE(same_bits(one.fx, out[k].fx)) << name << " pair " << k;
-        EXPECT_TRUE(same_bits(one.fy, out[k].fy)) << name << " pair " << k;
-        EXPECT_TRUE(same_bits(one.torque_first, out[k].torque_first)) << name << " pair " << k;
-        EXPECT_TRUE(same_bits(one.torque_second, out[k].torque_second)) << name << " pair " << k;
-        contacts += one.fx != 0.0 || one.fy != 0.0;
+    for (const auto& [in, how] : {std::pair{gathered, "gathered"}, std::pair{near, "near"}}) {
+      for (const ContactParams& c : every_variant()) {
+        std::vector<PairForce> out(pairs, untouched);
+        evaluate_pairs(c, in, first, second, begin, end, out.data());
+        int contacts = 0;
+        for (std::size_t k = 0; k < pairs; ++k) {
+          const PairForce one =
+              (k >= begin && k < end) ? half_pair_force(c, in, first[k], second[k]) : untouched;
+          EXPECT_TRUE(same_bits(one.fx, out[k].fx)) << name << " " << how << " pair " << k;
+          EXPECT_TRUE(same_bits(one.fy, out[k].fy)) << name << " " << how << " pair " << k;
+          EXPECT_TRUE(same_bits(one.torque_first, out[k].torque_first))
+              << name << " " << how << " pair " << k;
+          EXPECT_TRUE(same_bits(one.torque_second, out[k].torque_second))
+              << name << " " << how << " pair " << k;
+          contacts += one.fx != 0.0 || one.fy != 0.0;
+        }
+        EXPECT_GT(contacts, 100);  // both contacts and misses were exercised
+        EXPECT_LT(contacts, static_cast<int>(pairs));
       }
-      EXPECT_GT(contacts, 100);  // both contacts and misses were exercised
-      EXPECT_LT(contacts, static_cast<int>(pairs));
     }
   }
   force_pair_pass_target(0);
