@@ -67,6 +67,9 @@ void for_each_contact_force(const ContactParams& c,
                       p.omega.data(), p.radius.data(), list.common_radius(), n};
 #pragma omp parallel
   {
+    // Each thread's own copy of the action: its pointers stay in registers instead of being
+    // loaded again through the shared object after every store of the loop.
+    const Finish finish_here = finish;
     // Chunks of kPairChunk pairs, each evaluated by dem/pair_pass.hpp with the CPU's widest
     // vector unit (the last chunk may be shorter).
 #pragma omp for schedule(static)
@@ -105,7 +108,7 @@ void for_each_contact_force(const ContactParams& c,
       fx[i] = sfx;
       fy[i] = sfy;
       tq[i] = stq;
-      finish(i);
+      finish_here(i);
     }
   }
 }
