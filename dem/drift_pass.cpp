@@ -25,6 +25,33 @@ inline double drift_one(const DriftArrays& a, std::size_t i, double dt, double h
   return dx * dx + dy * dy;
 }
 
+// HalfKick's operations for grains [begin, end), lane by lane, then the scalar tail.
+void kick_lanes(
+    const DriftArrays& a, std::size_t begin, std::size_t end, double h, double gravity) {
+  const hn::ScalableTag<double> d;
+  const std::size_t lanes = hn::Lanes(d);
+  const auto vh = hn::Set(d, h), vg = hn::Set(d, gravity);
+  std::size_t i = begin;
+  for (; i + lanes <= end; i += lanes) {
+    const auto im = hn::LoadU(d, a.inv_mass + i);
+    const auto vx =
+        hn::Add(hn::LoadU(d, a.vx + i), hn::Mul(vh, hn::Mul(hn::LoadU(d, a.fx + i), im)));
+    const auto vy = hn::Add(hn::LoadU(d, a.vy + i),
+                            hn::Mul(vh, hn::Sub(hn::Mul(hn::LoadU(d, a.fy + i), im), vg)));
+    const auto om =
+        hn::Add(hn::LoadU(d, a.omega + i),
+                hn::Mul(vh, hn::Mul(hn::LoadU(d, a.torque + i), hn::LoadU(d, a.inv_inertia + i))));
+    hn::StoreU(vx, d, a.vx + i);
+    hn::StoreU(vy, d, a.vy + i);
+    hn::StoreU(om, d, a.omega + i);
+  }
+  for (; i < end; ++i) {
+    a.vx[i] += h * (a.fx[i] * a.inv_mass[i]);
+    a.vy[i] += h * (a.fy[i] * a.inv_mass[i] - gravity);
+    a.omega[i] += h * (a.torque[i] * a.inv_inertia[i]);
+  }
+}
+
 double drift_lanes(
     const DriftArrays& a, std::size_t begin, std::size_t end, double dt, double h, double gravity) {
   const hn::ScalableTag<double> d;
@@ -68,6 +95,12 @@ HWY_AFTER_NAMESPACE();
 namespace anomdiff::dem {
 
 HWY_EXPORT(drift_lanes);
+HWY_EXPORT(kick_lanes);
+
+void half_kick_grains(
+    const DriftArrays& a, std::size_t begin, std::size_t end, double h, double gravity) {
+  HWY_DYNAMIC_DISPATCH(kick_lanes)(a, begin, end, h, gravity);
+}
 
 double drift_grains(
     const DriftArrays& a, std::size_t begin, std::size_t end, double dt, double h, double gravity) {

@@ -17,6 +17,11 @@ struct DriftArrays {
   const double *x0, *y0;
 };
 
+// v += h (F/m - g e_y), omega += h T/I for grains [begin, end): HalfKick's operations, as
+// many grains at a time as the vector unit holds (x, y, x0, y0 are not used).
+void half_kick_grains(
+    const DriftArrays& a, std::size_t begin, std::size_t end, double h, double gravity);
+
 // v += h (F/m - g e_y), omega += h T/I, then x += dt v, for grains [begin, end); returns the
 // largest squared displacement from (x0, y0) after the drift (0 without x0, or for no grains).
 double drift_grains(

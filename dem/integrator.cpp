@@ -38,6 +38,12 @@ double half_kick_and_drift(Particles& p,
   return measure ? max2 : std::numeric_limits<double>::infinity();
 }
 
+void HalfKick::operator()(std::size_t begin, std::size_t end) const noexcept {
+  const DriftArrays a{nullptr, nullptr, vx_,       vy_,          omega_,  fx_,
+                      fy_,     torque_, inv_mass_, inv_inertia_, nullptr, nullptr};
+  half_kick_grains(a, begin, end, h_, gravity_);
+}
+
 void half_kick(Particles& p, double dt, double gravity) {
   const std::size_t n = p.size();
   const HalfKick kick(p, dt, gravity);

@@ -10,9 +10,10 @@
 // in tests/dem/collision_test.cpp, ConservesEnergyToSecondOrderWithoutDamping). Disks carry no
 // orientation angle: nothing depends on it.
 //
-// HalfKick is the second half-step of one grain. half_kick() runs it over all grains; the step
-// of System::kick runs it as the finish action of the pair loop (dem/pair_loop.hpp), right
-// after the grain's forces are summed, so that the forces and the kick take one pass.
+// HalfKick is the second half-step of one grain, or of a block of grains at vector width.
+// half_kick() runs it over all grains; the step of System::kick runs it as the finish action of
+// the pair loop (dem/pair_loop.hpp), on each block of grains right after the block's forces are
+// summed, so that the forces and the kick take one pass.
 #pragma once
 
 #include <cstddef>
@@ -41,6 +42,9 @@ class HalfKick {
     vy_[i] += h_ * (fy_[i] * inv_mass_[i] - gravity_);
     omega_[i] += h_ * (torque_[i] * inv_inertia_[i]);
   }
+  // The same for grains [begin, end), as many at a time as the CPU's vector unit holds
+  // (dem/drift_pass.hpp: the same IEEE operations in each lane, so the same bits).
+  void operator()(std::size_t begin, std::size_t end) const noexcept;
 
  private:
   double *vx_, *vy_, *omega_;

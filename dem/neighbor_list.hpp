@@ -57,6 +57,11 @@ class NeighborList {
   }
   // The number of entries of mobile_neighbors(i) below i (they come first: the list is sorted).
   [[nodiscard]] int lower_count(std::size_t i) const noexcept { return lower_count_[i]; }
+  // The half list's pairs whose first grain is i, [begin, end): i's entries of
+  // mobile_neighbors(i) above i, in their order.
+  [[nodiscard]] std::pair<std::size_t, std::size_t> pairs_of(std::size_t i) const noexcept {
+    return {static_cast<std::size_t>(pair_start_[i]), static_cast<std::size_t>(pair_start_[i + 1])};
+  }
 
   [[nodiscard]] double skin() const noexcept { return skin_; }
   // The radius every mobile grain had at the build, or NaN when they differ (or none). The

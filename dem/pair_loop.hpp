@@ -1,6 +1,7 @@
 // The one pair loop (HOOMD's PotentialPair<evaluator> shape): the pair kernel of
-// dem/pair_kernel.hpp evaluated over the Verlet list (dem/neighbor_list.hpp), then a per-grain
-// `finish(i)` action called as soon as grain i's force and torque are stored. compute_forces
+// dem/pair_kernel.hpp evaluated over the Verlet list (dem/neighbor_list.hpp), then a
+// `finish(begin, end)` action called as soon as the forces and torques of a block of grains
+// [begin, end) are stored. compute_forces
 // passes no action; System::kick passes the integrator's HalfKick (dem/integrator.hpp), so the
 // second half kick runs in the same parallel region as the forces it needs, one pass per step.
 //
@@ -38,11 +39,14 @@ inline constexpr std::size_t kPairChunk = 64;
 
 // The finish action of a loop that only computes forces.
 struct NoFinish {
-  void operator()(std::size_t) const noexcept {}
+  void operator()(std::size_t, std::size_t) const noexcept {}
 };
+// Grains per call of the finish action: a multiple of every target's lane count (the kick's
+// vector pass, dem/drift_pass.hpp), its forces still in L1 when it runs.
+inline constexpr std::size_t kGrainBlock = 64;
 
 // Overwrites p.fx, p.fy, p.torque with the contact forces (gravity is the integrator's), then
-// calls finish(i) for each grain i, in the same parallel loop.
+// calls finish(begin, end) for each block of kGrainBlock grains, in the same parallel loop.
 template <class Finish>
 void for_each_contact_force(const ContactParams& c,
                             Particles& p,
@@ -79,36 +83,43 @@ void for_each_contact_force(const ContactParams& c,
     }
     // (implicit barrier: every pair is evaluated before any grain sums)
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      double sfx = 0.0, sfy = 0.0, stq = 0.0;
-      const std::span<const int> index = list.mobile_pair_index(i);
-      const int lower = list.lower_count(i);
-      const int count = static_cast<int>(index.size());
-      // One loop over both parts (one loop exit to predict per grain, not two). For j < i, i
-      // is the pair's second grain: -F and torque_second; for j > i, +F and torque_first.
-      // sfx + (-1 * f.fx) is IEEE's definition of sfx - f.fx, so the sums are bit for bit
-      // those of a loop that subtracts.
-      for (int m = 0; m < count; ++m) {
-        const PairForce& f = pf[index[m]];
-        const bool second = m < lower;
-        const double sign = second ? -1.0 : 1.0;
-        sfx += sign * f.fx;
-        sfy += sign * f.fy;
-        stq += second ? f.torque_second : f.torque_first;
-      }
-      const GrainLanes<double> gi = in.grain(static_cast<int>(i));
-      for (int j : list.wall_neighbors(i)) {
-        const BasicPairForce<double> f = pair_force(cp, gi, grain_at_rest(wx[j], wy[j], wr[j]));
-        if (f.touching != 0.0) {
-          sfx += f.fx;
-          sfy += f.fy;
-          stq += f.torque_first;
+    for (std::size_t b = 0; b < (n + kGrainBlock - 1) / kGrainBlock; ++b) {
+      const std::size_t block_begin = b * kGrainBlock;
+      const std::size_t block_end = std::min(n, block_begin + kGrainBlock);
+      for (std::size_t i = block_begin; i < block_end; ++i) {
+        double sfx = 0.0, sfy = 0.0, stq = 0.0;
+        // For j < i, i is the pair's second grain: -F and torque_second, the pairs found through
+        // the pair index; for j > i, +F and torque_first, i's own pairs, which follow one another
+        // in the half list (no index to read). sfx + (-f.fx) is IEEE's definition of
+        // sfx - f.fx.
+        const int* index = list.mobile_pair_index(i).data();
+        const int lower = list.lower_count(i);
+        for (int m = 0; m < lower; ++m) {
+          const PairForce& f = pf[index[m]];
+          sfx += -f.fx;
+          sfy += -f.fy;
+          stq += f.torque_second;
         }
+        const auto [own_begin, own_end] = list.pairs_of(i);
+        for (std::size_t k = own_begin; k < own_end; ++k) {
+          sfx += pf[k].fx;
+          sfy += pf[k].fy;
+          stq += pf[k].torque_first;
+        }
+        const GrainLanes<double> gi = in.grain(static_cast<int>(i));
+        for (int j : list.wall_neighbors(i)) {
+          const BasicPairForce<double> f = pair_force(cp, gi, grain_at_rest(wx[j], wy[j], wr[j]));
+          if (f.touching != 0.0) {
+            sfx += f.fx;
+            sfy += f.fy;
+            stq += f.torque_first;
+          }
+        }
+        fx[i] = sfx;
+        fy[i] = sfy;
+        tq[i] = stq;
       }
-      fx[i] = sfx;
-      fy[i] = sfy;
-      tq[i] = stq;
-      finish_here(i);
+      finish_here(block_begin, block_end);
     }
   }
 }

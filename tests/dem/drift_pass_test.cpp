@@ -93,5 +93,38 @@ TEST(DriftPass, EveryDispatchTargetEqualsTheScalarHalfKickAndDriftBitForBit) {
   EXPECT_GT(want_max2, 0.0);  // the displacements were measured at all
 }
 
+// The second half kick of the force loop (HalfKick's block form, dem/pair_loop.hpp) on every
+// target, against HalfKick grain by grain: the same velocities bit for bit, positions untouched.
+TEST(DriftPass, EveryDispatchTargetEqualsTheScalarHalfKickBitForBit) {
+  constexpr std::size_t n = 203, begin = 3, end = 198;
+  constexpr double dt = 1.25e-4, gravity = 1.0;
+  auto particles_of = [](const Grains& g) {
+    Particles p;
+    for (std::size_t i = 0; i < n; ++i) p.add(0.0, 0.0, 0.5, 1.0, static_cast<long>(i));
+    p.x = g.x, p.y = g.y, p.vx = g.vx, p.vy = g.vy, p.omega = g.omega;
+    p.fx = g.fx, p.fy = g.fy, p.torque = g.torque;
+    p.inv_mass = g.inv_mass, p.inv_inertia = g.inv_inertia;
+    return p;
+  };
+  Particles want = particles_of(Grains(n, 8));
+  const HalfKick one_by_one(want, dt, gravity);
+  for (std::size_t i = begin; i < end; ++i) one_by_one(i);
+  const std::vector<std::int64_t> targets = pair_pass_targets();
+  ASSERT_FALSE(targets.empty());
+  for (const std::int64_t target : targets) {
+    force_pair_pass_target(target);
+    const std::string name = pair_pass_target();
+    Particles got = particles_of(Grains(n, 8));
+    const HalfKick block(got, dt, gravity);
+    block(begin, end);
+    EXPECT_TRUE(same_bits(got.vx, want.vx)) << name;
+    EXPECT_TRUE(same_bits(got.vy, want.vy)) << name;
+    EXPECT_TRUE(same_bits(got.omega, want.omega)) << name;
+    EXPECT_TRUE(same_bits(got.x, want.x)) << name;
+    EXPECT_FALSE(same_bits(got.vx, Grains(n, 8).vx)) << name;  // it kicked at all
+  }
+  force_pair_pass_target(0);
+}
+
 }  // namespace
 }  // namespace anomdiff::dem
