@@ -159,6 +159,7 @@ void NeighborList::build(const Particles& p, const WallGrains& w) {
   while (!fill(p, w)) {
   }
   make_half_list();
+  make_wall_pairs();
   x0_ = p.x;
   y0_ = p.y;
   built_size_ = p.size();
@@ -208,6 +209,21 @@ void NeighborList::make_half_list() {
     }
   }
   if (asymmetric) throw std::logic_error("NeighborList: the Verlet list is not symmetric");
+}
+
+void NeighborList::make_wall_pairs() {
+  const std::size_t n = wall_count_.size();
+  wall_pair_start_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    wall_pair_start_[i + 1] = wall_pair_start_[i] + wall_count_[i];
+  const auto pairs = static_cast<std::size_t>(wall_pair_start_[n]);
+  wall_pair_i_.resize(pairs);
+  wall_pair_j_.resize(pairs);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::span<const int> walls = wall_neighbors(i);
+    std::fill_n(wall_pair_i_.begin() + wall_pair_start_[i], walls.size(), static_cast<int>(i));
+    std::copy(walls.begin(), walls.end(), wall_pair_j_.begin() + wall_pair_start_[i]);
+  }
 }
 
 std::vector<std::pair<int, int>> NeighborList::mobile_pairs(const Particles& p,

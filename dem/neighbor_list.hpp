@@ -57,6 +57,17 @@ class NeighborList {
   }
   // The number of entries of mobile_neighbors(i) below i (they come first: the list is sorted).
   [[nodiscard]] int lower_count(std::size_t i) const noexcept { return lower_count_[i]; }
+  // The grain-wall pairs: pair k joins mobile grain wall_pair_grain(k) and wall grain
+  // wall_pair_wall(k), ordered by grain, then as in wall_neighbors(grain) (ascending); the
+  // force loop evaluates them at vector width like the mobile pairs.
+  [[nodiscard]] std::size_t wall_pair_count() const noexcept { return wall_pair_i_.size(); }
+  [[nodiscard]] std::span<const int> wall_pair_grain() const noexcept { return wall_pair_i_; }
+  [[nodiscard]] std::span<const int> wall_pair_wall() const noexcept { return wall_pair_j_; }
+  // Grain i's wall pairs, [begin, end).
+  [[nodiscard]] std::pair<std::size_t, std::size_t> wall_pairs_of(std::size_t i) const noexcept {
+    return {static_cast<std::size_t>(wall_pair_start_[i]),
+            static_cast<std::size_t>(wall_pair_start_[i + 1])};
+  }
   // The half list's pairs whose first grain is i, [begin, end): i's entries of
   // mobile_neighbors(i) above i, in their order.
   [[nodiscard]] std::pair<std::size_t, std::size_t> pairs_of(std::size_t i) const noexcept {
@@ -98,6 +109,7 @@ class NeighborList {
   };
   bool fill(const Particles& p, const WallGrains& w);
   void make_half_list();
+  void make_wall_pairs();
 
   double skin_;
   double common_radius_ = std::numeric_limits<double>::quiet_NaN();
@@ -107,6 +119,7 @@ class NeighborList {
   int mobile_cap_ = 16, wall_cap_ = 8;
   std::vector<int> mobile_count_, wall_count_, mobile_, wall_;
   std::vector<int> lower_count_, pair_start_, pair_i_, pair_j_, pair_index_;
+  std::vector<int> wall_pair_start_, wall_pair_i_, wall_pair_j_;
   std::vector<double> x0_, y0_;  // positions at the last build
   Grid mobile_grid_, wall_grid_;
 };

@@ -56,13 +56,17 @@ void for_each_contact_force(const ContactParams& c,
                             const Finish& finish) {
   const std::size_t n = p.size();
   const std::size_t pairs = list.pair_count();
-  scratch.resize(pairs);
+  const std::size_t wall_pairs = list.wall_pair_count();
+  scratch.resize(pairs + wall_pairs);  // the mobile pairs' results, then the wall pairs'
   PairForce* pf = scratch.data();
+  PairForce* wf = pf + pairs;
   const int* first = list.pair_first().data();
   const int* second = list.pair_second().data();
-  const double* wx = w.x.data();
-  const double* wy = w.y.data();
-  const double* wr = w.radius.data();
+  const int* wall_grain = list.wall_pair_grain().data();
+  const int* wall = list.wall_pair_wall().data();
+  const WallInputs win{w.x.data(), w.y.data(), w.radius.data()};
+  const std::size_t mobile_chunks = (pairs + kPairChunk - 1) / kPairChunk;
+  const std::size_t chunks = mobile_chunks + (wall_pairs + kPairChunk - 1) / kPairChunk;
   double* fx = p.fx.data();
   double* fy = p.fy.data();
   double* tq = p.torque.data();
@@ -74,12 +78,18 @@ void for_each_contact_force(const ContactParams& c,
     // Each thread's own copy of the action: its pointers stay in registers instead of being
     // loaded again through the shared object after every store of the loop.
     const Finish finish_here = finish;
-    // Chunks of kPairChunk pairs, each evaluated by dem/pair_pass.hpp with the CPU's widest
-    // vector unit (the last chunk may be shorter).
+    // Chunks of kPairChunk pairs, mobile then wall, each evaluated by dem/pair_pass.hpp with
+    // the CPU's widest vector unit (the last chunk of each kind may be shorter).
 #pragma omp for schedule(static)
-    for (std::size_t b = 0; b < (pairs + kPairChunk - 1) / kPairChunk; ++b) {
-      const std::size_t begin = b * kPairChunk;
-      evaluate_pairs(cp, in, first, second, begin, std::min(begin + kPairChunk, pairs), pf);
+    for (std::size_t b = 0; b < chunks; ++b) {
+      if (b < mobile_chunks) {
+        const std::size_t begin = b * kPairChunk;
+        evaluate_pairs(cp, in, first, second, begin, std::min(begin + kPairChunk, pairs), pf);
+      } else {
+        const std::size_t begin = (b - mobile_chunks) * kPairChunk;
+        evaluate_wall_pairs(cp, in, win, wall_grain, wall, begin,
+                            std::min(begin + kPairChunk, wall_pairs), wf);
+      }
     }
     // (implicit barrier: every pair is evaluated before any grain sums)
 #pragma omp for schedule(static)
@@ -106,14 +116,14 @@ void for_each_contact_force(const ContactParams& c,
           sfy += pf[k].fy;
           stq += pf[k].torque_first;
         }
-        const GrainLanes<double> gi = in.grain(static_cast<int>(i));
-        for (int j : list.wall_neighbors(i)) {
-          const BasicPairForce<double> f = pair_force(cp, gi, grain_at_rest(wx[j], wy[j], wr[j]));
-          if (f.touching != 0.0) {
-            sfx += f.fx;
-            sfy += f.fy;
-            stq += f.torque_first;
-          }
+        // Then the walls, ascending. A wall pair out of contact adds +0 or -0, which leaves a
+        // sum unchanged (it is never -0: it starts at +0, and x + -x is +0), so adding every
+        // pair equals adding only those in contact.
+        const auto [walls_begin, walls_end] = list.wall_pairs_of(i);
+        for (std::size_t k = walls_begin; k < walls_end; ++k) {
+          sfx += wf[k].fx;
+          sfy += wf[k].fy;
+          stq += wf[k].torque_first;
         }
         fx[i] = sfx;
         fy[i] = sfy;

@@ -107,6 +107,42 @@ __attribute__((flatten)) void evaluate_pairs_lanes(const ContactParams& c,
   for (; k < end; ++k) out[k] = half_pair_force(c, g, first[k], second[k]);
 }
 
+// The wall pairs: the same kernel with a wall grain at rest (its velocity and spin exactly +0,
+// as grain_at_rest gives them) as the second grain.
+__attribute__((flatten)) void evaluate_wall_pairs_lanes(const ContactParams& c,
+                                                        const PairInputs& g,
+                                                        const WallInputs& w,
+                                                        const int* grain,
+                                                        const int* wall,
+                                                        std::size_t begin,
+                                                        std::size_t end,
+                                                        PairForce* out) {
+  const Doubles d;
+  const std::size_t lanes = hn::Lanes(d);
+  const bool common = g.common_radius == g.common_radius;  // not NaN
+  const auto width = static_cast<std::int64_t>(lanes);
+  const auto grains = static_cast<std::int64_t>(g.grains);
+  const Lanes rest{hn::Zero(d)};
+  std::size_t k = begin;
+  for (; k + lanes <= end; k += lanes) {
+    const hn::Vec<Indices> at = list_indices(grain + k);
+    const std::int64_t base = grain[k];
+    const bool near = grain[k + lanes - 1] - base < width && base + width <= grains;
+    const GrainLanes<Lanes> gi = near ? load_near(g, at, base, common) : gather(g, at, common);
+    const hn::Vec<Indices> wj = list_indices(wall + k);
+    auto field = [&](const double* a) { return Lanes{hn::GatherIndex(d, a, wj)}; };
+    const GrainLanes<Lanes> gw{field(w.x), field(w.y), rest, rest, rest, field(w.radius)};
+    const BasicPairForce<Lanes> f = pair_force(c, gi, gw);
+    hn::StoreInterleaved4(f.fx.v, f.fy.v, f.torque_first.v, f.torque_second.v, d, &out[k].fx);
+  }
+  for (; k < end; ++k) {
+    const int j = wall[k];
+    const BasicPairForce<double> f =
+        pair_force(c, g.grain(grain[k]), grain_at_rest(w.x[j], w.y[j], w.radius[j]));
+    out[k] = {f.fx, f.fy, f.torque_first, f.torque_second};
+  }
+}
+
 }  // namespace anomdiff::dem::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -114,6 +150,18 @@ HWY_AFTER_NAMESPACE();
 namespace anomdiff::dem {
 
 HWY_EXPORT(evaluate_pairs_lanes);
+HWY_EXPORT(evaluate_wall_pairs_lanes);
+
+void evaluate_wall_pairs(const ContactParams& c,
+                         const PairInputs& g,
+                         const WallInputs& w,
+                         const int* grain,
+                         const int* wall,
+                         std::size_t begin,
+                         std::size_t end,
+                         PairForce* out) {
+  HWY_DYNAMIC_DISPATCH(evaluate_wall_pairs_lanes)(c, g, w, grain, wall, begin, end, out);
+}
 
 void evaluate_pairs(const ContactParams& c,
                     const PairInputs& g,

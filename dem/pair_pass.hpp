@@ -30,6 +30,23 @@ void evaluate_pairs(const ContactParams& c,
                     std::size_t end,
                     PairForce* out);
 
+// The wall grains' arrays the wall pass reads (a wall grain is at rest).
+struct WallInputs {
+  const double *x, *y, *radius;
+};
+
+// out[k] = the force of mobile grain grain[k] against wall grain wall[k], from the mobile
+// grain's side (as pair_force with grain_at_rest gives it; torque_second is the wall's), for
+// k in [begin, end).
+void evaluate_wall_pairs(const ContactParams& c,
+                         const PairInputs& g,
+                         const WallInputs& w,
+                         const int* grain,
+                         const int* wall,
+                         std::size_t begin,
+                         std::size_t end,
+                         PairForce* out);
+
 // The name of the target evaluate_pairs runs on this CPU ("AVX3", "AVX2", "SSE4", ...).
 [[nodiscard]] std::string pair_pass_target();
 

@@ -158,6 +158,69 @@ TEST(PairKernel, EveryDispatchTargetEqualsTheScalarKernelForOneRadiusBitForBit) 
   expect_every_target_equals_the_scalar_kernel(0.0);
 }
 
+// The wall pass (evaluate_wall_pairs) on every target against the scalar kernel with a grain
+// at rest, bit for bit, over a chunk whose ends are not multiples of any lane count; the wall
+// pairs are each grain's wall list, in its order.
+TEST(PairKernel, EveryDispatchTargetEvaluatesTheWallPairsAsTheScalarKernelBitForBit) {
+  for (const double polydispersity : {0.3, 0.0}) {
+    const Particles p = random_packing(500, 18.0, polydispersity, 3);
+    WallGrains w = floor_of_grains(18.0);
+    for (int k = 0; 0.8 * k < 18.0; ++k) {  // and two side walls
+      w.add(-0.3, 0.8 * k, 0.5, WallGroup::kSide);
+      w.add(18.3, 0.8 * k, 0.5, WallGroup::kSide);
+    }
+    NeighborList list(0.3);
+    list.build(p, w);
+    const std::size_t pairs = list.wall_pair_count();
+    ASSERT_GT(pairs, 100U);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto [begin, end] = list.wall_pairs_of(i);
+      ASSERT_EQ(begin, k);
+      for (const int j : list.wall_neighbors(i)) {
+        EXPECT_EQ(list.wall_pair_grain()[k], static_cast<int>(i));
+        EXPECT_EQ(list.wall_pair_wall()[k], j);
+        ++k;
+      }
+      ASSERT_EQ(end, k);
+    }
+    ASSERT_EQ(k, pairs);
+    PairInputs in{p.x.data(),     p.y.data(),      p.vx.data(),          p.vy.data(),
+                  p.omega.data(), p.radius.data(), list.common_radius(), p.size()};
+    const WallInputs win{w.x.data(), w.y.data(), w.radius.data()};
+    const int* grain = list.wall_pair_grain().data();
+    const int* wall = list.wall_pair_wall().data();
+    const std::size_t begin = 3, end = pairs - 5;
+    const PairForce untouched{-1.0, -2.0, -3.0, -4.0};
+    for (const std::int64_t target : pair_pass_targets()) {
+      force_pair_pass_target(target);
+      const std::string name = pair_pass_target();
+      for (const ContactParams& c : every_variant()) {
+        std::vector<PairForce> out(pairs, untouched);
+        evaluate_wall_pairs(c, in, win, grain, wall, begin, end, out.data());
+        int contacts = 0;
+        for (std::size_t m = 0; m < pairs; ++m) {
+          PairForce one = untouched;
+          if (m >= begin && m < end) {
+            const int j = wall[m];
+            const BasicPairForce<double> f =
+                pair_force(c, in.grain(grain[m]), grain_at_rest(w.x[j], w.y[j], w.radius[j]));
+            one = {f.fx, f.fy, f.torque_first, f.torque_second};
+            contacts += f.touching != 0.0;
+          }
+          EXPECT_TRUE(same_bits(one.fx, out[m].fx)) << name << " wall pair " << m;
+          EXPECT_TRUE(same_bits(one.fy, out[m].fy)) << name << " wall pair " << m;
+          EXPECT_TRUE(same_bits(one.torque_first, out[m].torque_first))
+              << name << " wall pair " << m;
+        }
+        EXPECT_GT(contacts, 10);  // both contacts and misses were exercised
+        EXPECT_LT(contacts, static_cast<int>(end - begin));
+      }
+    }
+    force_pair_pass_target(0);
+  }
+}
+
 TEST(PairKernel, ForcesEqualTheBruteForceSweepForEveryVariant) {
   for (const ContactParams& c : every_variant()) {
     for (unsigned seed : {1u, 2u}) {
