@@ -8,6 +8,8 @@
 
 #include "dem/pair_pass.hpp"
 
+#include <utility>
+
 HWY_BEFORE_NAMESPACE();
 namespace anomdiff::dem::HWY_NAMESPACE {
 
@@ -91,19 +93,41 @@ __attribute__((flatten)) void evaluate_pairs_lanes(const ContactParams& c,
   const Doubles d;
   const std::size_t lanes = hn::Lanes(d);
   const bool common = g.common_radius == g.common_radius;  // not NaN
-  std::size_t k = begin;
   const auto width = static_cast<std::int64_t>(lanes);
   const auto grains = static_cast<std::int64_t>(g.grains);
-  for (; k + lanes <= end; k += lanes) {
-    const hn::Vec<Indices> at = list_indices(first + k);
-    const std::int64_t base = first[k];
-    const bool near = first[k + lanes - 1] - base < width && base + width <= grains;
-    const GrainLanes<Lanes> gi = near ? load_near(g, at, base, common) : gather(g, at, common);
-    const BasicPairForce<Lanes> f = pair_force(c, gi, gather(g, list_indices(second + k), common));
-    // PairForce is (fx, fy, torque_first, torque_second): four doubles per pair, interleaved.
-    static_assert(offsetof(PairForce, torque_second) == 3 * sizeof(double));
-    hn::StoreInterleaved4(f.fx.v, f.fy.v, f.torque_first.v, f.torque_second.v, d, &out[k].fx);
+  // The pairs [at, at + lanes).
+  auto evaluate = [&](std::size_t at) {
+    const hn::Vec<Indices> firsts = list_indices(first + at);
+    const std::int64_t base = first[at];
+    const bool near = first[at + lanes - 1] - base < width && base + width <= grains;
+    const GrainLanes<Lanes> gi =
+        near ? load_near(g, firsts, base, common) : gather(g, firsts, common);
+    return pair_force(c, gi, gather(g, list_indices(second + at), common));
+  };
+  // PairForce is (fx, fy, torque_first, torque_second): four doubles per pair, interleaved.
+  static_assert(offsetof(PairForce, torque_second) == 3 * sizeof(double));
+  auto store = [&](const BasicPairForce<Lanes>& f, std::size_t at) {
+    hn::StoreInterleaved4(f.fx.v, f.fy.v, f.torque_first.v, f.torque_second.v, d, &out[at].fx);
+  };
+  // kUnroll vectors of pairs evaluated side by side before any is stored: each one's chain of
+  // dependent operations (gathers, a square root, a division, another square root) is long,
+  // and written out side by side the compiler interleaves the chains where the out-of-order
+  // window alone overlapped too little of them (AVX-512, 32 registers: 4 vectors, +10 % for the
+  // silo's step; the 16 registers of AVX2 and SSE4 spill with more than one).
+#if HWY_TARGET <= HWY_AVX3
+  constexpr std::size_t kUnroll = 4;
+#else
+  constexpr std::size_t kUnroll = 1;
+#endif
+  auto side_by_side = [&]<std::size_t... U>(std::size_t at, std::index_sequence<U...>) {
+    const BasicPairForce<Lanes> f[] = {evaluate(at + U * lanes)...};
+    (store(f[U], at + U * lanes), ...);
+  };
+  std::size_t k = begin;
+  for (; k + kUnroll * lanes <= end; k += kUnroll * lanes) {
+    side_by_side(k, std::make_index_sequence<kUnroll>());
   }
+  for (; k + lanes <= end; k += lanes) store(evaluate(k), k);
   for (; k < end; ++k) out[k] = half_pair_force(c, g, first[k], second[k]);
 }
 
