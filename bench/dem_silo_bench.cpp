@@ -112,7 +112,7 @@ Result run_ours(const SiloConfig& c, const SiloSimulation::State& s, int threads
   const auto t0 = std::chrono::steady_clock::now();
   while (!sim.finished()) {
     grain_steps += static_cast<double>(sim.system().particles.size());
-    sim.step();
+    sim.step(/*observed=*/false);  // only the exits are read, after the run
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double T = sim.discharge_time();

@@ -143,7 +143,7 @@ bool time_steps(const char* silo_data, long steps, int threads, Timing& out) {
         ++i;
       }
     }
-    sys.kick();
+    sys.kick(/*then_drift=*/s + 1 < steps);  // the grains are read after the last step
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpu_seconds() - c0;

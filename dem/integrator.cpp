@@ -1,5 +1,7 @@
 #include "dem/integrator.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <limits>
@@ -42,6 +44,39 @@ void HalfKick::operator()(std::size_t begin, std::size_t end) const noexcept {
   const DriftArrays a{nullptr, nullptr, vx_,       vy_,          omega_,  fx_,
                       fy_,     torque_, inv_mass_, inv_inertia_, nullptr, nullptr};
   half_kick_grains(a, begin, end, h_, gravity_);
+}
+
+KickThenDrift::KickThenDrift(Particles& p,
+                             double dt,
+                             double gravity,
+                             std::span<const double> x0,
+                             std::span<const double> y0,
+                             double* largest,
+                             std::size_t stride) noexcept
+    : kick_(p, dt, gravity),
+      x_(p.x.data()),
+      y_(p.y.data()),
+      vx_(p.vx.data()),
+      vy_(p.vy.data()),
+      omega_(p.omega.data()),
+      fx_(p.fx.data()),
+      fy_(p.fy.data()),
+      torque_(p.torque.data()),
+      inv_mass_(p.inv_mass.data()),
+      inv_inertia_(p.inv_inertia.data()),
+      x0_(x0.size() == p.size() && y0.size() == p.size() ? x0.data() : nullptr),
+      y0_(x0_ ? y0.data() : nullptr),
+      dt_(dt),
+      gravity_(gravity),
+      largest_(largest),
+      stride_(stride) {}
+
+void KickThenDrift::operator()(std::size_t begin, std::size_t end) const noexcept {
+  kick_(begin, end);
+  const DriftArrays a{x_,  y_,      vx_,       vy_,          omega_, fx_,
+                      fy_, torque_, inv_mass_, inv_inertia_, x0_,    y0_};
+  double& slot = largest_[static_cast<std::size_t>(omp_get_thread_num()) * stride_];
+  slot = std::max(slot, drift_grains(a, begin, end, dt_, 0.5 * dt_, gravity_));
 }
 
 void half_kick(Particles& p, double dt, double gravity) {

@@ -52,6 +52,30 @@ class HalfKick {
   double h_, gravity_;
 };
 
+// A block form of HalfKick followed by the next step's half kick and drift (System::kick with
+// then_drift): the finish action of the pair loop for a caller that does not look at the
+// grains between the two. Each thread's largest squared displacement from (x0, y0) goes to
+// slot [thread * stride] of `largest` (max of what is there and the block's).
+class KickThenDrift {
+ public:
+  KickThenDrift(Particles& p,
+                double dt,
+                double gravity,
+                std::span<const double> x0,
+                std::span<const double> y0,
+                double* largest,
+                std::size_t stride) noexcept;
+  void operator()(std::size_t begin, std::size_t end) const noexcept;
+
+ private:
+  HalfKick kick_;
+  double *x_, *y_, *vx_, *vy_, *omega_;
+  const double *fx_, *fy_, *torque_, *inv_mass_, *inv_inertia_, *x0_, *y0_;
+  double dt_, gravity_;
+  double* largest_;
+  std::size_t stride_;
+};
+
 // Returns the largest squared displacement of a grain from (x0[i], y0[i]) after the drift (the
 // neighbour list's positions at its build: the list check of dem/neighbor_list.hpp folded into
 // the drift's pass), or +inf when x0 does not hold one position per grain.

@@ -70,7 +70,9 @@ PileSummary prepare_pile(const SiloConfig& config, const std::filesystem::path& 
   ck.energy_rows = SiloOutputs::energy_row(sim, energy_steps);
   auto last = start;
   while (true) {
-    sim.step();
+    // Unobserved steps may run the next step's drift in their force pass (the same bits).
+    const long next = sim.steps() + 1;
+    sim.step(next % energy_steps == 0 || (!config.output.quiet && next % 1000 == 0));
     if (sim.ready_to_open()) break;  // the opening step's row is written after the opening
     ck.energy_rows += SiloOutputs::energy_row(sim, energy_steps);
     if (!config.output.quiet && sim.steps() % 1000 == 0) {

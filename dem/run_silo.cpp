@@ -111,16 +111,16 @@ class StepLoop {
   bool run() {
     const core::StopSignals signals;
     while (!sim_.finished()) {
-      const auto t_step = Clock::now();
-      const bool discharging = sim_.phase() == Phase::kDischarge;
-      sim_.step();
-      outputs_.observe(sim_);
-      if (discharging) {
-        discharge_wall_ += std::chrono::duration<double>(Clock::now() - t_step).count();
-        ++discharge_steps_;
-      }
+      // Nobody looks at the grains after this step: the simulation may run the next step's
+      // drift in this one's force pass (SiloSimulation::step(false)).
+      const long next = sim_.steps() + 1;
+      const bool observed = outputs_.reads_grains_after(sim_, next) ||
+                            (checkpoint_steps_ && next % checkpoint_steps_ == 0) ||
+                            (!config_.output.quiet && next % 1000 == 0);  // report_progress
+      step(observed);
       if (checkpoint_steps_ && sim_.steps() % checkpoint_steps_ == 0) save();
       if (core::stop_requested() != 0) {
+        if (sim_.mid_step()) step(true);  // a checkpoint holds whole steps
         save();
         signal_ = core::stop_requested();
         return false;
@@ -132,6 +132,17 @@ class StepLoop {
   }
 
   [[nodiscard]] int signal() const noexcept { return signal_; }
+
+  void step(bool observed) {
+    const auto t_step = Clock::now();
+    const bool discharging = sim_.phase() == Phase::kDischarge;
+    sim_.step(observed);
+    outputs_.observe(sim_);
+    if (discharging) {
+      discharge_wall_ += std::chrono::duration<double>(Clock::now() - t_step).count();
+      ++discharge_steps_;
+    }
+  }
 
   [[nodiscard]] SiloTiming timing() const {
     SiloTiming t;

@@ -190,7 +190,18 @@ void SiloOutputs::setup_window(const SiloSimulation& sim) {
   state_.field_count.assign(cells, 0);
 }
 
+bool SiloOutputs::reads_grains_after(const SiloSimulation& sim, long steps) const noexcept {
+  if (steps % energy_steps_ == 0) return true;
+  // A step that opens the outlet (just_opened) is a settling check, never run mid-step.
+  if (sim.phase() != Phase::kDischarge) return false;
+  const long k = sim.discharge_steps() + (steps - sim.steps());
+  return k % energy_steps_ == 0 || k % sample_steps_ == 0;
+}
+
 void SiloOutputs::observe(const SiloSimulation& sim) {
+  if (sim.mid_step() && reads_grains_after(sim, sim.steps())) {
+    throw std::logic_error("SiloOutputs::observe: the grains are mid-step at a sample");
+  }
   const std::string row = energy_row(sim, energy_steps_);
   if (!row.empty()) std::fputs(row.c_str(), files_[kEnergy]);
   if (sim.phase() != Phase::kDischarge) return;

@@ -91,6 +91,10 @@ class SiloOutputs {
   void resume(const State& s);
   // Called after every step.
   void observe(const SiloSimulation& sim);
+  // Whether observe() after the step that takes sim to `steps` steps reads the grains (an
+  // energy row, a surface or trajectory sample); when not, that step may be run with
+  // SiloSimulation::step(false).
+  [[nodiscard]] bool reads_grains_after(const SiloSimulation& sim, long steps) const noexcept;
   // Appends text to kinetic_energy.csv (the preparation's rows of a prepared pile).
   void append_energy_rows(const std::string& rows);
   // The kinetic_energy.csv row that observe() writes now, or "" (shared with dem/pile.cpp).

@@ -44,16 +44,19 @@ bool SiloSimulation::finished() const noexcept {
   return phase_ == Phase::kDischarge && discharge_steps() >= discharge_steps_total_;
 }
 
-void SiloSimulation::step() {
+void SiloSimulation::step(bool observed) {
   just_opened_ = false;
   system_.drift();
   if (phase_ == Phase::kDischarge) handle_exits();
-  system_.kick();
+  const long next = steps_ + 1;
+  const bool settle_check =
+      phase_ == Phase::kPreparation && !settled_ && next % settle_check_steps_ == 0;
+  const bool last = phase_ == Phase::kDischarge && next - open_step_ >= discharge_steps_total_;
+  // Landings read the grains after the kick, a settling check their energy and heights.
+  system_.kick(!observed && in_flight_.empty() && !settle_check && !last);
   if (!in_flight_.empty()) follow_landings();
   ++steps_;
-  if (phase_ == Phase::kPreparation && !settled_ && steps_ % settle_check_steps_ == 0) {
-    check_settled();
-  }
+  if (settle_check) check_settled();
 }
 
 void SiloSimulation::check_settled() {
@@ -179,6 +182,9 @@ void SiloSimulation::follow_landings() {
 }
 
 SiloSimulation::State SiloSimulation::state() const {
+  if (system_.mid_step()) {
+    throw std::logic_error("SiloSimulation::state: the grains are mid-step (step(false))");
+  }
   State s;
   s.steps = steps_;
   s.open_step = open_step_;
@@ -199,6 +205,9 @@ SiloSimulation::State SiloSimulation::state() const {
 }
 
 void SiloSimulation::restore(const State& s) {
+  if (system_.mid_step()) {
+    throw std::logic_error("SiloSimulation::restore: the simulation is mid-step (step(false))");
+  }
   steps_ = s.steps;
   open_step_ = s.open_step;
   phase_ = static_cast<Phase>(s.phase);

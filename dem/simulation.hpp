@@ -31,7 +31,13 @@ class SiloSimulation {
   // Validates the configuration and the time step, builds the silo and the initial lattice.
   explicit SiloSimulation(const SiloConfig& config);
 
-  void step();
+  // One step. A caller that will not look at the grains before the next step (no output,
+  // checkpoint or energy read after this one) says so with observed = false: the step may
+  // then run the next step's drift in its force pass (System::kick(true), the same bits), and
+  // mid_step() is true until the next step. The simulation fuses only where nothing of its
+  // own looks either (a reinserted grain's landing, a settling check, the last step).
+  void step(bool observed = true);
+  [[nodiscard]] bool mid_step() const noexcept { return system_.mid_step(); }
 
   [[nodiscard]] const SiloConfig& config() const noexcept { return config_; }
   [[nodiscard]] const System& system() const noexcept { return system_; }
@@ -71,7 +77,7 @@ class SiloSimulation {
   // True on the step on which the outlet opened (observers start there).
   [[nodiscard]] bool just_opened() const noexcept { return just_opened_; }
 
-  // Exact state for checkpoints (dem/checkpoint.hpp).
+  // Exact state for checkpoints (dem/checkpoint.hpp); not mid_step() (std::logic_error).
   struct State {
     long steps = 0, open_step = 0;
     int phase = 0;

@@ -1,5 +1,10 @@
 #include "dem/system.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
+#include <limits>
+
 #include "dem/pair_loop.hpp"
 
 namespace anomdiff::dem {
@@ -9,15 +14,32 @@ void System::refresh_forces() {
   compute_forces(contact, particles, walls, list, pair_forces);
 }
 
-void System::kick() {
+void System::kick(bool then_drift) {
   const bool stale = drift_displacement2_ == kUnknown
                          ? list.needs_rebuild(particles)
                          : list.needs_rebuild(particles.size(), drift_displacement2_);
   drift_displacement2_ = kUnknown;
   if (stale) list.build(particles, walls);
   // F(t + dt), then the integrator's second half kick of each grain in the same pass.
+  if (!then_drift) {
+    for_each_contact_force(contact, particles, walls, list, pair_forces,
+                           HalfKick(particles, dt, gravity));
+    return;
+  }
+  // ... and the next step's first half kick and drift of each block of grains right after its
+  // second half kick, each thread keeping its largest displacement in a line of its own.
+  constexpr std::size_t kLine = 8;  // doubles per cache line
+  thread_displacement2_.assign(kLine * static_cast<std::size_t>(omp_get_max_threads()), 0.0);
   for_each_contact_force(contact, particles, walls, list, pair_forces,
-                         HalfKick(particles, dt, gravity));
+                         KickThenDrift(particles, dt, gravity, list.built_x(), list.built_y(),
+                                       thread_displacement2_.data(), kLine));
+  double max2 = 0.0;  // max is exact in any order: the result does not depend on the threads
+  for (std::size_t t = 0; t < thread_displacement2_.size(); t += kLine) {
+    max2 = std::max(max2, thread_displacement2_[t]);
+  }
+  drift_displacement2_ =
+      list.built_x().size() == particles.size() ? max2 : std::numeric_limits<double>::infinity();
+  drifted_ = true;
 }
 
 double System::kinetic_energy() const {

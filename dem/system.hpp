@@ -4,6 +4,8 @@
 // kick). The integrator never calls the force law: this is the only place that orders them.
 #pragma once
 
+#include <vector>
+
 #include "dem/forces.hpp"
 #include "dem/integrator.hpp"
 #include "dem/neighbor_list.hpp"
@@ -23,24 +25,38 @@ struct System {
 
   // Forces for the current state (before the first step, or after a change of the walls).
   void refresh_forces();
+  // The first half kick and the drift; nothing when kick(true) already did them.
   void drift() {
+    if (drifted_) {
+      drifted_ = false;
+      return;
+    }
     drift_displacement2_ =
         half_kick_and_drift(particles, dt, gravity, list.built_x(), list.built_y());
   }
   // Whoever moves, adds or removes grains between drift() and kick() says so (the largest
   // displacement the drift measured no longer holds): the list is checked anew.
   void grains_changed() noexcept { drift_displacement2_ = kUnknown; }
-  void kick();
+  // Forces at t + dt and the second half kick. With then_drift, also the next step's first
+  // half kick and drift, grain by grain in the same pass while its lines are in cache (the
+  // same operations in the same order as kick() then drift(), so the same bits): for a caller
+  // that does not look at the grains between the two, and the next drift() does nothing.
+  void kick(bool then_drift = false);
   void step() {
     drift();
     kick();
   }
+  // True between kick(true) and the drift() it stands for: the grains are half a step further
+  // than the step count says, and must not be observed or saved.
+  [[nodiscard]] bool mid_step() const noexcept { return drifted_; }
   // Total kinetic energy, translational + rotational [m g d]. Serial: a fixed summation order.
   [[nodiscard]] double kinetic_energy() const;
 
  private:
   static constexpr double kUnknown = -1.0;
-  double drift_displacement2_ = kUnknown;  // since the list's build, as of the last drift()
+  double drift_displacement2_ = kUnknown;     // since the list's build, as of the last drift()
+  bool drifted_ = false;                      // kick(true) did the next drift()
+  std::vector<double> thread_displacement2_;  // kick(true)'s largest per thread, a line each
 };
 
 }  // namespace anomdiff::dem

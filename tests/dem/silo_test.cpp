@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include "dem/forces.hpp"
@@ -100,6 +101,45 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
   EXPECT_EQ(a.particles.id, b.particles.id);
   EXPECT_EQ(a.exit_times, b.exit_times);
   EXPECT_GT(a.steps, 0);
+}
+
+// step(false) runs the next step's drift in the force pass where nobody looks (System::kick
+// with then_drift): through filling, settling checks, the opening, exits, reinsertions and
+// landings the states it passes through are those of step(), bit for bit, wherever a caller
+// may look; mid-step it refuses to be saved.
+TEST(Determinism, UnobservedStepsGiveTheStatesOfObservedOnes) {
+  SiloConfig c = small_silo();
+  c.protocol.max_preparation_time = 6.0;  // settling checks, then the opening at the cap
+  c.protocol.discharge_time = 3.0;
+  omp_set_num_threads(1);
+  SiloSimulation every(c), fused(c);
+  long looked = 0, mid_steps = 0;
+  while (!every.finished()) {
+    const bool look = every.steps() % 97 == 0;  // a caller looking now and then
+    every.step();
+    fused.step(look);
+    if (fused.mid_step()) {
+      ++mid_steps;
+      EXPECT_THROW((void)fused.state(), std::logic_error);
+      continue;
+    }
+    ++looked;
+    const SiloSimulation::State a = every.state(), b = fused.state();
+    ASSERT_EQ(a.steps, b.steps);
+    ASSERT_EQ(a.particles.x, b.particles.x) << "step " << a.steps;
+    ASSERT_EQ(a.particles.vx, b.particles.vx) << "step " << a.steps;
+    ASSERT_EQ(a.particles.omega, b.particles.omega) << "step " << a.steps;
+    ASSERT_EQ(a.particles.fy, b.particles.fy) << "step " << a.steps;
+    ASSERT_EQ(a.particles.id, b.particles.id) << "step " << a.steps;
+    ASSERT_EQ(a.in_flight, b.in_flight) << "step " << a.steps;
+    ASSERT_EQ(a.exit_times, b.exit_times) << "step " << a.steps;
+    ASSERT_EQ(a.max_landing_speed, b.max_landing_speed) << "step " << a.steps;
+  }
+  EXPECT_TRUE(fused.finished());
+  EXPECT_FALSE(fused.mid_step());            // the last step is whole
+  EXPECT_GT(every.exit_times().size(), 5U);  // exits, reinsertions and landings happened
+  EXPECT_GT(mid_steps, 10 * looked / 2);     // most steps were fused, many were compared
+  EXPECT_GT(looked, 100);
 }
 
 TEST(RunSiloOptions, AnEmptyOutDirIsRefusedBeforeAnythingRuns) {
