@@ -209,6 +209,13 @@ void NeighborList::make_half_list() {
     }
   }
   if (asymmetric) throw std::logic_error("NeighborList: the Verlet list is not symmetric");
+  lower_start_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) lower_start_[i + 1] = lower_start_[i] + lower_count_[i];
+  lower_pair_.resize(static_cast<std::size_t>(lower_start_[n]));
+  for (std::size_t i = 0; i < n; ++i) {
+    const int* index = pair_index_.data() + i * cap;
+    std::copy(index, index + lower_count_[i], lower_pair_.begin() + lower_start_[i]);
+  }
 }
 
 void NeighborList::make_wall_pairs() {

@@ -68,6 +68,12 @@ class NeighborList {
     return {static_cast<std::size_t>(wall_pair_start_[i]),
             static_cast<std::size_t>(wall_pair_start_[i + 1])};
   }
+  // The pairs {j, i} of grain i's neighbours j < i (the first lower_count(i) entries of
+  // mobile_pair_index(i)), packed one grain after another: what the force loop's sums read,
+  // a fifth of the rows of mobile_pair_index in memory.
+  [[nodiscard]] std::span<const int> lower_pairs_of(std::size_t i) const noexcept {
+    return {lower_pair_.data() + lower_start_[i], static_cast<std::size_t>(lower_count_[i])};
+  }
   // The half list's pairs whose first grain is i, [begin, end): i's entries of
   // mobile_neighbors(i) above i, in their order.
   [[nodiscard]] std::pair<std::size_t, std::size_t> pairs_of(std::size_t i) const noexcept {
@@ -120,6 +126,7 @@ class NeighborList {
   std::vector<int> mobile_count_, wall_count_, mobile_, wall_;
   std::vector<int> lower_count_, pair_start_, pair_i_, pair_j_, pair_index_;
   std::vector<int> wall_pair_start_, wall_pair_i_, wall_pair_j_;
+  std::vector<int> lower_start_, lower_pair_;
   std::vector<double> x0_, y0_;  // positions at the last build
   Grid mobile_grid_, wall_grid_;
 };

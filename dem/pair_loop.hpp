@@ -102,10 +102,8 @@ void for_each_contact_force(const ContactParams& c,
         // the pair index; for j > i, +F and torque_first, i's own pairs, which follow one another
         // in the half list (no index to read). sfx + (-f.fx) is IEEE's definition of
         // sfx - f.fx.
-        const int* index = list.mobile_pair_index(i).data();
-        const int lower = list.lower_count(i);
-        for (int m = 0; m < lower; ++m) {
-          const PairForce& f = pf[index[m]];
+        for (const int k : list.lower_pairs_of(i)) {
+          const PairForce& f = pf[k];
           sfx += -f.fx;
           sfy += -f.fy;
           stq += f.torque_second;
