@@ -14,15 +14,15 @@ namespace anomdiff::dem::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 // One grain's step in double, in HalfKick's and the drift's operation order.
-inline double drift_one(const DriftArrays& a, std::size_t i, double dt, double h, double g) {
+inline DriftExtent drift_one(const DriftArrays& a, std::size_t i, double dt, double h, double g) {
   a.vx[i] += h * (a.fx[i] * a.inv_mass[i]);
   a.vy[i] += h * (a.fy[i] * a.inv_mass[i] - g);
   a.omega[i] += h * (a.torque[i] * a.inv_inertia[i]);
   a.x[i] += dt * a.vx[i];
   a.y[i] += dt * a.vy[i];
-  if (!a.x0) return 0.0;
+  if (!a.x0) return {0.0, a.y[i]};
   const double dx = a.x[i] - a.x0[i], dy = a.y[i] - a.y0[i];
-  return dx * dx + dy * dy;
+  return {dx * dx + dy * dy, a.y[i]};
 }
 
 // HalfKick's operations for grains [begin, end), lane by lane, then the scalar tail.
@@ -52,12 +52,13 @@ void kick_lanes(
   }
 }
 
-double drift_lanes(
+DriftExtent drift_lanes(
     const DriftArrays& a, std::size_t begin, std::size_t end, double dt, double h, double gravity) {
   const hn::ScalableTag<double> d;
   const std::size_t lanes = hn::Lanes(d);
   const auto vdt = hn::Set(d, dt), vh = hn::Set(d, h), vg = hn::Set(d, gravity);
   auto largest = hn::Zero(d);
+  auto lowest = hn::Set(d, std::numeric_limits<double>::infinity());
   std::size_t i = begin;
   for (; i + lanes <= end; i += lanes) {
     const auto im = hn::LoadU(d, a.inv_mass + i);
@@ -75,6 +76,8 @@ double drift_lanes(
     hn::StoreU(om, d, a.omega + i);
     hn::StoreU(x, d, a.x + i);
     hn::StoreU(y, d, a.y + i);
+    // y < lowest, or y NaN (a lane that holds a NaN keeps it: NaN < anything is false)
+    lowest = hn::IfThenElse(hn::Or(hn::Lt(y, lowest), hn::IsNaN(y)), y, lowest);
     if (a.x0) {
       const auto dx = hn::Sub(x, hn::LoadU(d, a.x0 + i));
       const auto dy = hn::Sub(y, hn::LoadU(d, a.y0 + i));
@@ -82,9 +85,11 @@ double drift_lanes(
       largest = hn::IfThenElse(hn::Lt(largest, r2), r2, largest);  // std::max(largest, r2)
     }
   }
-  double out = 0.0;
-  for (std::size_t l = 0; l < lanes; ++l) out = std::max(out, hn::ExtractLane(largest, l));
-  for (; i < end; ++i) out = std::max(out, drift_one(a, i, dt, h, gravity));
+  DriftExtent out;
+  for (std::size_t l = 0; l < lanes; ++l) {
+    out = both(out, {hn::ExtractLane(largest, l), hn::ExtractLane(lowest, l)});
+  }
+  for (; i < end; ++i) out = both(out, drift_one(a, i, dt, h, gravity));
   return out;
 }
 
@@ -102,7 +107,7 @@ void half_kick_grains(
   HWY_DYNAMIC_DISPATCH(kick_lanes)(a, begin, end, h, gravity);
 }
 
-double drift_grains(
+DriftExtent drift_grains(
     const DriftArrays& a, std::size_t begin, std::size_t end, double dt, double h, double gravity) {
   return HWY_DYNAMIC_DISPATCH(drift_lanes)(a, begin, end, dt, h, gravity);
 }

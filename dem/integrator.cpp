@@ -5,16 +5,17 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 #include "dem/drift_pass.hpp"
 
 namespace anomdiff::dem {
 
-double half_kick_and_drift(Particles& p,
-                           double dt,
-                           double gravity,
-                           std::span<const double> x0,
-                           std::span<const double> y0) {
+DriftExtent half_kick_and_drift(Particles& p,
+                                double dt,
+                                double gravity,
+                                std::span<const double> x0,
+                                std::span<const double> y0) {
   const std::size_t n = p.size();
   const bool measure = x0.size() == n && y0.size() == n;
   const DriftArrays a{p.x.data(),
@@ -31,13 +32,17 @@ double half_kick_and_drift(Particles& p,
                       measure ? y0.data() : nullptr};
   const double h = 0.5 * dt;           // HalfKick's
   constexpr std::size_t kChunk = 256;  // grains per call of the vector pass
-  double max2 = 0.0;  // max is exact in any order: the result does not depend on the threads
-#pragma omp parallel for schedule(static) reduction(max : max2)
-  for (std::size_t b = 0; b < (n + kChunk - 1) / kChunk; ++b) {
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<DriftExtent> extent(chunks);
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < chunks; ++b) {
     const std::size_t begin = b * kChunk;
-    max2 = std::max(max2, drift_grains(a, begin, std::min(n, begin + kChunk), dt, h, gravity));
+    extent[b] = drift_grains(a, begin, std::min(n, begin + kChunk), dt, h, gravity);
   }
-  return measure ? max2 : std::numeric_limits<double>::infinity();
+  DriftExtent all;  // max and min are exact in any order: nothing depends on the threads
+  for (const DriftExtent& e : extent) all = both(all, e);
+  if (!measure) all.max_displacement2 = std::numeric_limits<double>::infinity();
+  return all;
 }
 
 void HalfKick::operator()(std::size_t begin, std::size_t end) const noexcept {
@@ -51,7 +56,7 @@ KickThenDrift::KickThenDrift(Particles& p,
                              double gravity,
                              std::span<const double> x0,
                              std::span<const double> y0,
-                             double* largest,
+                             DriftExtent* extents,
                              std::size_t stride) noexcept
     : kick_(p, dt, gravity),
       x_(p.x.data()),
@@ -68,15 +73,15 @@ KickThenDrift::KickThenDrift(Particles& p,
       y0_(x0_ ? y0.data() : nullptr),
       dt_(dt),
       gravity_(gravity),
-      largest_(largest),
+      extents_(extents),
       stride_(stride) {}
 
 void KickThenDrift::operator()(std::size_t begin, std::size_t end) const noexcept {
   kick_(begin, end);
   const DriftArrays a{x_,  y_,      vx_,       vy_,          omega_, fx_,
                       fy_, torque_, inv_mass_, inv_inertia_, x0_,    y0_};
-  double& slot = largest_[static_cast<std::size_t>(omp_get_thread_num()) * stride_];
-  slot = std::max(slot, drift_grains(a, begin, end, dt_, 0.5 * dt_, gravity_));
+  DriftExtent& slot = extents_[static_cast<std::size_t>(omp_get_thread_num()) * stride_];
+  slot = both(slot, drift_grains(a, begin, end, dt_, 0.5 * dt_, gravity_));
 }
 
 void half_kick(Particles& p, double dt, double gravity) {

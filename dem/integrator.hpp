@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <span>
 
+#include "dem/drift_pass.hpp"
 #include "dem/particles.hpp"
 
 namespace anomdiff::dem {
@@ -54,8 +55,8 @@ class HalfKick {
 
 // A block form of HalfKick followed by the next step's half kick and drift (System::kick with
 // then_drift): the finish action of the pair loop for a caller that does not look at the
-// grains between the two. Each thread's largest squared displacement from (x0, y0) goes to
-// slot [thread * stride] of `largest` (max of what is there and the block's).
+// grains between the two. Each thread's DriftExtent (the largest squared displacement from
+// (x0, y0), the lowest height) goes to extents[thread * stride], combined with what is there.
 class KickThenDrift {
  public:
   KickThenDrift(Particles& p,
@@ -63,7 +64,7 @@ class KickThenDrift {
                 double gravity,
                 std::span<const double> x0,
                 std::span<const double> y0,
-                double* largest,
+                DriftExtent* extents,
                 std::size_t stride) noexcept;
   void operator()(std::size_t begin, std::size_t end) const noexcept;
 
@@ -72,18 +73,19 @@ class KickThenDrift {
   double *x_, *y_, *vx_, *vy_, *omega_;
   const double *fx_, *fy_, *torque_, *inv_mass_, *inv_inertia_, *x0_, *y0_;
   double dt_, gravity_;
-  double* largest_;
+  DriftExtent* extents_;
   std::size_t stride_;
 };
 
 // Returns the largest squared displacement of a grain from (x0[i], y0[i]) after the drift (the
 // neighbour list's positions at its build: the list check of dem/neighbor_list.hpp folded into
-// the drift's pass), or +inf when x0 does not hold one position per grain.
-double half_kick_and_drift(Particles& p,
-                           double dt,
-                           double gravity,
-                           std::span<const double> x0 = {},
-                           std::span<const double> y0 = {});
+// the drift's pass), or +inf when x0 does not hold one position per grain; and the lowest
+// height after the drift (dem/drift_pass.hpp DriftExtent: the silo's exit check).
+DriftExtent half_kick_and_drift(Particles& p,
+                                double dt,
+                                double gravity,
+                                std::span<const double> x0 = {},
+                                std::span<const double> y0 = {});
 void half_kick(Particles& p, double dt, double gravity);
 
 }  // namespace anomdiff::dem

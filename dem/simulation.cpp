@@ -105,8 +105,10 @@ void SiloSimulation::open_outlet() {
 }
 
 void SiloSimulation::handle_exits() {
-  Particles& p = system_.particles;
   const double exit_y = -config_.protocol.exit_depth;
+  // The drift measured the lowest grain: most steps nobody is below the exit (NaN: unknown).
+  if (system_.lowest_y() >= exit_y) return;
+  Particles& p = system_.particles;
   const double t_now = (steps_ + 1 - open_step_) * system_.dt;  // the step being completed
   std::vector<int> contacts;  // the pile, found once per step at the first exit
   for (std::size_t i = 0; i < p.size();) {

@@ -27,18 +27,20 @@ void System::kick(bool then_drift) {
     return;
   }
   // ... and the next step's first half kick and drift of each block of grains right after its
-  // second half kick, each thread keeping its largest displacement in a line of its own.
-  constexpr std::size_t kLine = 8;  // doubles per cache line
-  thread_displacement2_.assign(kLine * static_cast<std::size_t>(omp_get_max_threads()), 0.0);
+  // second half kick, each thread keeping what its drift measured in a line of its own.
+  constexpr std::size_t kLine = 64 / sizeof(DriftExtent);  // extents per cache line
+  thread_extents_.assign(kLine * static_cast<std::size_t>(omp_get_max_threads()), DriftExtent{});
   for_each_contact_force(contact, particles, walls, list, pair_forces,
                          KickThenDrift(particles, dt, gravity, list.built_x(), list.built_y(),
-                                       thread_displacement2_.data(), kLine));
-  double max2 = 0.0;  // max is exact in any order: the result does not depend on the threads
-  for (std::size_t t = 0; t < thread_displacement2_.size(); t += kLine) {
-    max2 = std::max(max2, thread_displacement2_[t]);
+                                       thread_extents_.data(), kLine));
+  DriftExtent all;  // max and min are exact in any order: nothing depends on the threads
+  for (std::size_t t = 0; t < thread_extents_.size(); t += kLine) {
+    all = both(all, thread_extents_[t]);
   }
-  drift_displacement2_ =
-      list.built_x().size() == particles.size() ? max2 : std::numeric_limits<double>::infinity();
+  drift_displacement2_ = list.built_x().size() == particles.size()
+                             ? all.max_displacement2
+                             : std::numeric_limits<double>::infinity();
+  lowest_y_ = all.lowest_y;
   drifted_ = true;
 }
 

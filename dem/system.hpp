@@ -4,6 +4,7 @@
 // kick). The integrator never calls the force law: this is the only place that orders them.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "dem/forces.hpp"
@@ -31,12 +32,21 @@ struct System {
       drifted_ = false;
       return;
     }
-    drift_displacement2_ =
+    const DriftExtent e =
         half_kick_and_drift(particles, dt, gravity, list.built_x(), list.built_y());
+    drift_displacement2_ = e.max_displacement2;
+    lowest_y_ = e.lowest_y;
   }
+  // The lowest grain's height after the last drift() (+inf for no grains), NaN when unknown
+  // (a NaN height, or grains changed since): a check for grains below a height can skip its
+  // pass when this is not below it.
+  [[nodiscard]] double lowest_y() const noexcept { return lowest_y_; }
   // Whoever moves, adds or removes grains between drift() and kick() says so (the largest
   // displacement the drift measured no longer holds): the list is checked anew.
-  void grains_changed() noexcept { drift_displacement2_ = kUnknown; }
+  void grains_changed() noexcept {
+    drift_displacement2_ = kUnknown;
+    lowest_y_ = std::numeric_limits<double>::quiet_NaN();
+  }
   // Forces at t + dt and the second half kick. With then_drift, also the next step's first
   // half kick and drift, grain by grain in the same pass while its lines are in cache (the
   // same operations in the same order as kick() then drift(), so the same bits): for a caller
@@ -54,9 +64,10 @@ struct System {
 
  private:
   static constexpr double kUnknown = -1.0;
-  double drift_displacement2_ = kUnknown;     // since the list's build, as of the last drift()
-  bool drifted_ = false;                      // kick(true) did the next drift()
-  std::vector<double> thread_displacement2_;  // kick(true)'s largest per thread, a line each
+  double drift_displacement2_ = kUnknown;  // since the list's build, as of the last drift()
+  bool drifted_ = false;                   // kick(true) did the next drift()
+  double lowest_y_ = std::numeric_limits<double>::quiet_NaN();
+  std::vector<DriftExtent> thread_extents_;  // kick(true)'s per thread, a cache line each
 };
 
 }  // namespace anomdiff::dem

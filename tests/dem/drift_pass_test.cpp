@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -56,7 +58,7 @@ TEST(DriftPass, EveryDispatchTargetEqualsTheScalarHalfKickAndDriftBitForBit) {
   constexpr double dt = 1.25e-4, gravity = 1.0;
   // The reference: HalfKick and the drift, grain by grain, on grains [begin, end).
   Grains want(n, 5);
-  double want_max2 = 0.0;
+  double want_max2 = 0.0, want_lowest = std::numeric_limits<double>::infinity();
   {
     Particles p;
     for (std::size_t i = 0; i < n; ++i) p.add(0.0, 0.0, 0.5, 1.0, static_cast<long>(i));
@@ -70,6 +72,7 @@ TEST(DriftPass, EveryDispatchTargetEqualsTheScalarHalfKickAndDriftBitForBit) {
       p.y[i] += dt * p.vy[i];
       const double dx = p.x[i] - want.x0[i], dy = p.y[i] - want.y0[i];
       want_max2 = std::max(want_max2, dx * dx + dy * dy);
+      want_lowest = std::min(want_lowest, p.y[i]);
     }
     want.x = p.x, want.y = p.y, want.vx = p.vx, want.vy = p.vy, want.omega = p.omega;
   }
@@ -80,17 +83,46 @@ TEST(DriftPass, EveryDispatchTargetEqualsTheScalarHalfKickAndDriftBitForBit) {
     const std::string name = pair_pass_target();
     for (bool measure : {true, false}) {
       Grains got(n, 5);
-      const double max2 = drift_grains(got.arrays(measure), begin, end, dt, 0.5 * dt, gravity);
+      const DriftExtent e = drift_grains(got.arrays(measure), begin, end, dt, 0.5 * dt, gravity);
       EXPECT_TRUE(same_bits(got.x, want.x)) << name;
       EXPECT_TRUE(same_bits(got.y, want.y)) << name;
       EXPECT_TRUE(same_bits(got.vx, want.vx)) << name;
       EXPECT_TRUE(same_bits(got.vy, want.vy)) << name;
       EXPECT_TRUE(same_bits(got.omega, want.omega)) << name;
-      EXPECT_EQ(max2, measure ? want_max2 : 0.0) << name;
+      EXPECT_EQ(e.max_displacement2, measure ? want_max2 : 0.0) << name;
+      EXPECT_EQ(e.lowest_y, want_lowest) << name;
     }
   }
   force_pair_pass_target(0);
   EXPECT_GT(want_max2, 0.0);  // the displacements were measured at all
+}
+
+// The lowest height a drift reports keeps a NaN height (a caller that skips its exit scan when
+// nobody is below the exit must not skip a NaN), wherever the NaN falls: in a vector's lanes or
+// in the scalar tail, on every target.
+TEST(DriftPass, TheLowestHeightKeepsANaNOnEveryTarget) {
+  constexpr std::size_t n = 203;
+  constexpr double dt = 1.25e-4, gravity = 1.0;
+  for (const std::int64_t target : pair_pass_targets()) {
+    force_pair_pass_target(target);
+    const std::string name = pair_pass_target();
+    for (const std::size_t at : {std::size_t{0}, std::size_t{77}, n - 1}) {
+      Grains g(n, 6);
+      g.y[at] = std::numeric_limits<double>::quiet_NaN();
+      const DriftExtent e = drift_grains(g.arrays(true), 0, n, dt, 0.5 * dt, gravity);
+      EXPECT_TRUE(std::isnan(e.lowest_y)) << name << " NaN at " << at;
+    }
+    Grains none(n, 6);
+    EXPECT_EQ(drift_grains(none.arrays(true), 5, 5, dt, 0.5 * dt, gravity).lowest_y,
+              std::numeric_limits<double>::infinity())
+        << name;
+  }
+  force_pair_pass_target(0);
+  const DriftExtent nan{0.0, std::numeric_limits<double>::quiet_NaN()}, one{1.0, 2.0};
+  EXPECT_TRUE(std::isnan(both(nan, one).lowest_y));
+  EXPECT_TRUE(std::isnan(both(one, nan).lowest_y));
+  EXPECT_EQ(both(one, DriftExtent{0.5, -3.0}).lowest_y, -3.0);
+  EXPECT_EQ(both(one, DriftExtent{0.5, -3.0}).max_displacement2, 1.0);
 }
 
 // The second half kick of the force loop (HalfKick's block form, dem/pair_loop.hpp) on every
