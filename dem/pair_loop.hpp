@@ -9,7 +9,8 @@
 //   1. every mobile pair i < j of the half list is evaluated once, from i's side; the result is
 //      stored per pair;
 //   2. every mobile grain i sums its pairs in the order of its full, sorted list (neighbours
-//      j ascending: -F for j < i, +F for j > i), then its wall contacts in ascending index.
+//      j ascending: -F for j < i, +F for j > i), then its wall pairs (evaluated like the
+//      mobile ones in pass 1) in ascending wall index.
 // Evaluating pair {i, j} from j's side would give exactly -F (r_ij, v_ij, n and s flip sign
 // exactly, a_i w_i + a_j w_j is commutative), so the sums are bit for bit those of a gather
 // that evaluates each pair from both sides and of the O(N^2) sweep of dem/forces.cpp: Newton's
