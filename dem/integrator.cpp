@@ -78,6 +78,11 @@ KickThenDrift::KickThenDrift(Particles& p,
 
 void KickThenDrift::operator()(std::size_t begin, std::size_t end) const noexcept {
   kick_(begin, end);
+  const auto from = std::lower_bound(watched_.begin(), watched_.end(), static_cast<int>(begin));
+  for (auto at = from; at != watched_.end() && static_cast<std::size_t>(*at) < end; ++at) {
+    const auto i = static_cast<std::size_t>(*at);
+    after_kick_[at - watched_.begin()] = {x_[i], y_[i], vx_[i], vy_[i]};
+  }
   const DriftArrays a{x_,  y_,      vx_,       vy_,          omega_, fx_,
                       fy_, torque_, inv_mass_, inv_inertia_, x0_,    y0_};
   DriftExtent& slot = extents_[static_cast<std::size_t>(omp_get_thread_num()) * stride_];

@@ -57,6 +57,11 @@ class HalfKick {
 // then_drift): the finish action of the pair loop for a caller that does not look at the
 // grains between the two. Each thread's DriftExtent (the largest squared displacement from
 // (x0, y0), the lowest height) goes to extents[thread * stride], combined with what is there.
+// A grain's position and velocity at one moment.
+struct GrainMotion {
+  double x, y, vx, vy;
+};
+
 class KickThenDrift {
  public:
   KickThenDrift(Particles& p,
@@ -66,10 +71,18 @@ class KickThenDrift {
                 std::span<const double> y0,
                 DriftExtent* extents,
                 std::size_t stride) noexcept;
+  // Also records, for each grain watched[k] (ascending), its motion between the kick and the
+  // drift in after_kick[k]: what a caller that looks at a few grains there would have seen.
+  void watch(std::span<const int> watched, GrainMotion* after_kick) noexcept {
+    watched_ = watched;
+    after_kick_ = after_kick;
+  }
   void operator()(std::size_t begin, std::size_t end) const noexcept;
 
  private:
   HalfKick kick_;
+  std::span<const int> watched_;
+  GrainMotion* after_kick_ = nullptr;
   double *x_, *y_, *vx_, *vy_, *omega_;
   const double *fx_, *fy_, *torque_, *inv_mass_, *inv_inertia_, *x0_, *y0_;
   double dt_, gravity_;

@@ -52,8 +52,9 @@ void SiloSimulation::step(bool observed) {
   const bool settle_check =
       phase_ == Phase::kPreparation && !settled_ && next % settle_check_steps_ == 0;
   const bool last = phase_ == Phase::kDischarge && next - open_step_ >= discharge_steps_total_;
-  // Landings read the grains after the kick, a settling check their energy and heights.
-  system_.kick(!observed && in_flight_.empty() && !settle_check && !last);
+  // A settling check reads the grains' energy and heights after the kick; the landings read
+  // the grains in flight and their neighbours there, which a fused kick records for them.
+  system_.kick(!observed && !settle_check && !last, in_flight_);
   if (!in_flight_.empty()) follow_landings();
   ++steps_;
   if (settle_check) check_settled();
@@ -158,22 +159,26 @@ void SiloSimulation::follow_landings() {
   std::size_t kept = 0;
   for (std::size_t m = 0; m < in_flight_.size(); ++m) {
     const std::int32_t i = in_flight_[m];
+    // After the kick (recorded there when the kick ran the next drift too).
+    const GrainMotion gi = system_.motion_after_kick(static_cast<std::size_t>(i));
     double approach = -1.0;  // < 0: no contact yet
     auto check = [&](double xj, double yj, double rj, double vxj, double vyj) {
-      const double dx = p.x[i] - xj, dy = p.y[i] - yj, reach = p.radius[i] + rj;
+      const double dx = gi.x - xj, dy = gi.y - yj, reach = p.radius[i] + rj;
       const double r2 = dx * dx + dy * dy;
       if (r2 >= reach * reach) return;
       const double dist = std::sqrt(r2);
-      const double vn = ((p.vx[i] - vxj) * dx + (p.vy[i] - vyj) * dy) / dist;
+      const double vn = ((gi.vx - vxj) * dx + (gi.vy - vyj) * dy) / dist;
       approach = std::max(approach, std::max(0.0, -vn));
     };
-    for (int j : system_.list.mobile_neighbors(i))
-      check(p.x[j], p.y[j], p.radius[j], p.vx[j], p.vy[j]);
+    for (int j : system_.list.mobile_neighbors(i)) {
+      const GrainMotion gj = system_.motion_after_kick(static_cast<std::size_t>(j));
+      check(gj.x, gj.y, p.radius[j], gj.vx, gj.vy);
+    }
     for (int k : system_.list.wall_neighbors(i)) check(w.x[k], w.y[k], w.radius[k], 0.0, 0.0);
     if (approach >= 0.0) {
       max_landing_speed_ = std::max(max_landing_speed_, approach);
       max_flight_steps_ = std::max(max_flight_steps_, steps_ + 1 - in_flight_since_[m]);
-    } else if (p.y[i] >= -config_.protocol.exit_depth) {
+    } else if (gi.y >= -config_.protocol.exit_depth) {
       in_flight_[kept] = i;  // still falling (a grain that left again is no longer followed)
       in_flight_since_[kept] = in_flight_since_[m];
       ++kept;

@@ -35,7 +35,8 @@ class SiloSimulation {
   // checkpoint or energy read after this one) says so with observed = false: the step may
   // then run the next step's drift in its force pass (System::kick(true), the same bits), and
   // mid_step() is true until the next step. The simulation fuses only where nothing of its
-  // own looks either (a reinserted grain's landing, a settling check, the last step).
+  // own looks either (a settling check, the last step; a reinserted grain's landing check
+  // reads what the fused kick recorded for it and its neighbours).
   void step(bool observed = true);
   [[nodiscard]] bool mid_step() const noexcept { return system_.mid_step(); }
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "dem/pair_loop.hpp"
 
@@ -14,7 +16,7 @@ void System::refresh_forces() {
   compute_forces(contact, particles, walls, list, pair_forces);
 }
 
-void System::kick(bool then_drift) {
+void System::kick(bool then_drift, std::span<const std::int32_t> watched) {
   const bool stale = drift_displacement2_ == kUnknown
                          ? list.needs_rebuild(particles)
                          : list.needs_rebuild(particles.size(), drift_displacement2_);
@@ -30,9 +32,18 @@ void System::kick(bool then_drift) {
   // second half kick, each thread keeping what its drift measured in a line of its own.
   constexpr std::size_t kLine = 64 / sizeof(DriftExtent);  // extents per cache line
   thread_extents_.assign(kLine * static_cast<std::size_t>(omp_get_max_threads()), DriftExtent{});
-  for_each_contact_force(contact, particles, walls, list, pair_forces,
-                         KickThenDrift(particles, dt, gravity, list.built_x(), list.built_y(),
-                                       thread_extents_.data(), kLine));
+  watched_.clear();
+  for (const std::int32_t g : watched) {  // the list is this kick's: its neighbours are final
+    watched_.push_back(g);
+    for (const int j : list.mobile_neighbors(static_cast<std::size_t>(g))) watched_.push_back(j);
+  }
+  std::sort(watched_.begin(), watched_.end());
+  watched_.erase(std::unique(watched_.begin(), watched_.end()), watched_.end());
+  after_kick_.resize(watched_.size());
+  KickThenDrift action(particles, dt, gravity, list.built_x(), list.built_y(),
+                       thread_extents_.data(), kLine);
+  action.watch(watched_, after_kick_.data());
+  for_each_contact_force(contact, particles, walls, list, pair_forces, action);
   DriftExtent all;  // max and min are exact in any order: nothing depends on the threads
   for (std::size_t t = 0; t < thread_extents_.size(); t += kLine) {
     all = both(all, thread_extents_[t]);
@@ -42,6 +53,16 @@ void System::kick(bool then_drift) {
                              : std::numeric_limits<double>::infinity();
   lowest_y_ = all.lowest_y;
   drifted_ = true;
+}
+
+GrainMotion System::motion_after_kick(std::size_t i) const {
+  if (!drifted_) return {particles.x[i], particles.y[i], particles.vx[i], particles.vy[i]};
+  const auto at = std::lower_bound(watched_.begin(), watched_.end(), static_cast<int>(i));
+  if (at == watched_.end() || *at != static_cast<int>(i)) {
+    throw std::logic_error("System::motion_after_kick: grain " + std::to_string(i) +
+                           " was not watched by the last kick");
+  }
+  return after_kick_[static_cast<std::size_t>(at - watched_.begin())];
 }
 
 double System::kinetic_energy() const {

@@ -4,7 +4,9 @@
 // kick). The integrator never calls the force law: this is the only place that orders them.
 #pragma once
 
+#include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "dem/forces.hpp"
@@ -51,7 +53,9 @@ struct System {
   // half kick and drift, grain by grain in the same pass while its lines are in cache (the
   // same operations in the same order as kick() then drift(), so the same bits): for a caller
   // that does not look at the grains between the two, and the next drift() does nothing.
-  void kick(bool then_drift = false);
+  // `watched` grains (with then_drift) and their neighbours in the list are recorded between
+  // the kick and the drift: motion_after_kick() gives them until the next drift().
+  void kick(bool then_drift = false, std::span<const std::int32_t> watched = {});
   void step() {
     drift();
     kick();
@@ -59,6 +63,10 @@ struct System {
   // True between kick(true) and the drift() it stands for: the grains are half a step further
   // than the step count says, and must not be observed or saved.
   [[nodiscard]] bool mid_step() const noexcept { return drifted_; }
+  // Grain i's position and velocity at the end of the last kick: the particles' own, or, mid
+  // step, what kick(true, watched) recorded for a watched grain or a neighbour of one
+  // (std::logic_error for another grain).
+  [[nodiscard]] GrainMotion motion_after_kick(std::size_t i) const;
   // Total kinetic energy, translational + rotational [m g d]. Serial: a fixed summation order.
   [[nodiscard]] double kinetic_energy() const;
 
@@ -68,6 +76,8 @@ struct System {
   bool drifted_ = false;                   // kick(true) did the next drift()
   double lowest_y_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<DriftExtent> thread_extents_;  // kick(true)'s per thread, a cache line each
+  std::vector<int> watched_;                 // kick(true)'s recorded grains, ascending
+  std::vector<GrainMotion> after_kick_;      // and their motion after the kick
 };
 
 }  // namespace anomdiff::dem

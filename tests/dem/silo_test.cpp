@@ -105,21 +105,22 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
 
 // step(false) runs the next step's drift in the force pass where nobody looks (System::kick
 // with then_drift): through filling, settling checks, the opening, exits, reinsertions and
-// landings the states it passes through are those of step(), bit for bit, wherever a caller
-// may look; mid-step it refuses to be saved.
+// landings (followed from what the fused kick recorded) the states it passes through are
+// those of step(), bit for bit, wherever a caller may look; mid-step it refuses to be saved.
 TEST(Determinism, UnobservedStepsGiveTheStatesOfObservedOnes) {
   SiloConfig c = small_silo();
   c.protocol.max_preparation_time = 6.0;  // settling checks, then the opening at the cap
   c.protocol.discharge_time = 3.0;
   omp_set_num_threads(1);
   SiloSimulation every(c), fused(c);
-  long looked = 0, mid_steps = 0;
+  long looked = 0, mid_steps = 0, mid_steps_in_flight = 0;
   while (!every.finished()) {
     const bool look = every.steps() % 97 == 0;  // a caller looking now and then
     every.step();
     fused.step(look);
     if (fused.mid_step()) {
       ++mid_steps;
+      if (fused.grains_in_flight() > 0) ++mid_steps_in_flight;
       EXPECT_THROW((void)fused.state(), std::logic_error);
       continue;
     }
@@ -140,6 +141,8 @@ TEST(Determinism, UnobservedStepsGiveTheStatesOfObservedOnes) {
   EXPECT_GT(every.exit_times().size(), 5U);  // exits, reinsertions and landings happened
   EXPECT_GT(mid_steps, 10 * looked / 2);     // most steps were fused, many were compared
   EXPECT_GT(looked, 100);
+  EXPECT_GT(mid_steps_in_flight, 1000);  // landings were followed from fused kicks
+  EXPECT_GT(every.max_landing_speed(), 0.0);
 }
 
 TEST(RunSiloOptions, AnEmptyOutDirIsRefusedBeforeAnythingRuns) {
