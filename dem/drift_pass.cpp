@@ -13,11 +13,19 @@ namespace anomdiff::dem::HWY_NAMESPACE {
 
 namespace hn = hwy::HWY_NAMESPACE;
 
-// One grain's step in double, in HalfKick's and the drift's operation order.
-inline DriftExtent drift_one(const DriftArrays& a, std::size_t i, double dt, double h, double g) {
+using Doubles = hn::ScalableTag<double>;
+using Vec = hn::Vec<Doubles>;
+
+// HalfKick's operations on one grain, in double.
+inline void kick_one(const DriftArrays& a, std::size_t i, double h, double g) {
   a.vx[i] += h * (a.fx[i] * a.inv_mass[i]);
   a.vy[i] += h * (a.fy[i] * a.inv_mass[i] - g);
   a.omega[i] += h * (a.torque[i] * a.inv_inertia[i]);
+}
+
+// One grain's step in double, in HalfKick's and the drift's operation order.
+inline DriftExtent drift_one(const DriftArrays& a, std::size_t i, double dt, double h, double g) {
+  kick_one(a, i, h, g);
   a.x[i] += dt * a.vx[i];
   a.y[i] += dt * a.vy[i];
   if (!a.x0) return {0.0, a.y[i]};
@@ -25,31 +33,36 @@ inline DriftExtent drift_one(const DriftArrays& a, std::size_t i, double dt, dou
   return {dx * dx + dy * dy, a.y[i]};
 }
 
+// HalfKick's operations on the grains [i, i + lanes), lane by lane: the new velocities and spins
+// (not stored).
+struct Kicked {
+  Vec vx, vy, omega;
+};
+inline Kicked kick_vector(const DriftArrays& a, std::size_t i, Vec vh, Vec vg) {
+  const Doubles d;
+  const Vec im = hn::LoadU(d, a.inv_mass + i);
+  return {
+      hn::Add(hn::LoadU(d, a.vx + i), hn::Mul(vh, hn::Mul(hn::LoadU(d, a.fx + i), im))),
+      hn::Add(hn::LoadU(d, a.vy + i),
+              hn::Mul(vh, hn::Sub(hn::Mul(hn::LoadU(d, a.fy + i), im), vg))),
+      hn::Add(hn::LoadU(d, a.omega + i),
+              hn::Mul(vh, hn::Mul(hn::LoadU(d, a.torque + i), hn::LoadU(d, a.inv_inertia + i))))};
+}
+
 // HalfKick's operations for grains [begin, end), lane by lane, then the scalar tail.
 void kick_lanes(
     const DriftArrays& a, std::size_t begin, std::size_t end, double h, double gravity) {
-  const hn::ScalableTag<double> d;
+  const Doubles d;
   const std::size_t lanes = hn::Lanes(d);
-  const auto vh = hn::Set(d, h), vg = hn::Set(d, gravity);
+  const Vec vh = hn::Set(d, h), vg = hn::Set(d, gravity);
   std::size_t i = begin;
   for (; i + lanes <= end; i += lanes) {
-    const auto im = hn::LoadU(d, a.inv_mass + i);
-    const auto vx =
-        hn::Add(hn::LoadU(d, a.vx + i), hn::Mul(vh, hn::Mul(hn::LoadU(d, a.fx + i), im)));
-    const auto vy = hn::Add(hn::LoadU(d, a.vy + i),
-                            hn::Mul(vh, hn::Sub(hn::Mul(hn::LoadU(d, a.fy + i), im), vg)));
-    const auto om =
-        hn::Add(hn::LoadU(d, a.omega + i),
-                hn::Mul(vh, hn::Mul(hn::LoadU(d, a.torque + i), hn::LoadU(d, a.inv_inertia + i))));
-    hn::StoreU(vx, d, a.vx + i);
-    hn::StoreU(vy, d, a.vy + i);
-    hn::StoreU(om, d, a.omega + i);
+    const Kicked k = kick_vector(a, i, vh, vg);
+    hn::StoreU(k.vx, d, a.vx + i);
+    hn::StoreU(k.vy, d, a.vy + i);
+    hn::StoreU(k.omega, d, a.omega + i);
   }
-  for (; i < end; ++i) {
-    a.vx[i] += h * (a.fx[i] * a.inv_mass[i]);
-    a.vy[i] += h * (a.fy[i] * a.inv_mass[i] - gravity);
-    a.omega[i] += h * (a.torque[i] * a.inv_inertia[i]);
-  }
+  for (; i < end; ++i) kick_one(a, i, h, gravity);
 }
 
 DriftExtent drift_lanes(
@@ -61,14 +74,8 @@ DriftExtent drift_lanes(
   auto lowest = hn::Set(d, std::numeric_limits<double>::infinity());
   std::size_t i = begin;
   for (; i + lanes <= end; i += lanes) {
-    const auto im = hn::LoadU(d, a.inv_mass + i);
-    const auto vx =
-        hn::Add(hn::LoadU(d, a.vx + i), hn::Mul(vh, hn::Mul(hn::LoadU(d, a.fx + i), im)));
-    const auto vy = hn::Add(hn::LoadU(d, a.vy + i),
-                            hn::Mul(vh, hn::Sub(hn::Mul(hn::LoadU(d, a.fy + i), im), vg)));
-    const auto om =
-        hn::Add(hn::LoadU(d, a.omega + i),
-                hn::Mul(vh, hn::Mul(hn::LoadU(d, a.torque + i), hn::LoadU(d, a.inv_inertia + i))));
+    const Kicked k = kick_vector(a, i, vh, vg);
+    const Vec vx = k.vx, vy = k.vy, om = k.omega;
     const auto x = hn::Add(hn::LoadU(d, a.x + i), hn::Mul(vdt, vx));
     const auto y = hn::Add(hn::LoadU(d, a.y + i), hn::Mul(vdt, vy));
     hn::StoreU(vx, d, a.vx + i);
