@@ -24,44 +24,56 @@
 
 namespace anomdiff::dem {
 
+// The arrays of p that the passes of dem/drift_pass.hpp work on; the list's positions (x0, y0)
+// only when they hold one position per grain (else the drift measures no displacement).
+[[nodiscard]] inline DriftArrays drift_arrays(Particles& p,
+                                              std::span<const double> x0 = {},
+                                              std::span<const double> y0 = {}) noexcept {
+  const bool measure = x0.size() == p.size() && y0.size() == p.size();
+  return {p.x.data(),
+          p.y.data(),
+          p.vx.data(),
+          p.vy.data(),
+          p.omega.data(),
+          p.fx.data(),
+          p.fy.data(),
+          p.torque.data(),
+          p.inv_mass.data(),
+          p.inv_inertia.data(),
+          measure ? x0.data() : nullptr,
+          measure ? y0.data() : nullptr};
+}
+
 class HalfKick {
  public:
   HalfKick(Particles& p, double dt, double gravity) noexcept
-      : vx_(p.vx.data()),
-        vy_(p.vy.data()),
-        omega_(p.omega.data()),
-        fx_(p.fx.data()),
-        fy_(p.fy.data()),
-        torque_(p.torque.data()),
-        inv_mass_(p.inv_mass.data()),
-        inv_inertia_(p.inv_inertia.data()),
-        h_(0.5 * dt),
-        gravity_(gravity) {}
+      : a_(drift_arrays(p)), h_(0.5 * dt), gravity_(gravity) {}
   // v += a dt/2, omega += alpha dt/2 for grain i, with a = F/m - g e_y and alpha = T/I.
   void operator()(std::size_t i) const noexcept {
-    vx_[i] += h_ * (fx_[i] * inv_mass_[i]);
-    vy_[i] += h_ * (fy_[i] * inv_mass_[i] - gravity_);
-    omega_[i] += h_ * (torque_[i] * inv_inertia_[i]);
+    a_.vx[i] += h_ * (a_.fx[i] * a_.inv_mass[i]);
+    a_.vy[i] += h_ * (a_.fy[i] * a_.inv_mass[i] - gravity_);
+    a_.omega[i] += h_ * (a_.torque[i] * a_.inv_inertia[i]);
   }
   // The same for grains [begin, end), as many at a time as the CPU's vector unit holds
   // (dem/drift_pass.hpp: the same IEEE operations in each lane, so the same bits).
-  void operator()(std::size_t begin, std::size_t end) const noexcept;
+  void operator()(std::size_t begin, std::size_t end) const noexcept {
+    half_kick_grains(a_, begin, end, h_, gravity_);
+  }
 
  private:
-  double *vx_, *vy_, *omega_;
-  const double *fx_, *fy_, *torque_, *inv_mass_, *inv_inertia_;
+  DriftArrays a_;
   double h_, gravity_;
+};
+
+// A grain's position and velocity at one moment.
+struct GrainMotion {
+  double x, y, vx, vy;
 };
 
 // A block form of HalfKick followed by the next step's half kick and drift (System::kick with
 // then_drift): the finish action of the pair loop for a caller that does not look at the
 // grains between the two. Each thread's DriftExtent (the largest squared displacement from
 // (x0, y0), the lowest height) goes to extents[thread * stride], combined with what is there.
-// A grain's position and velocity at one moment.
-struct GrainMotion {
-  double x, y, vx, vy;
-};
-
 class KickThenDrift {
  public:
   KickThenDrift(Particles& p,
@@ -70,24 +82,29 @@ class KickThenDrift {
                 std::span<const double> x0,
                 std::span<const double> y0,
                 DriftExtent* extents,
-                std::size_t stride) noexcept;
+                std::size_t stride) noexcept
+      : a_(drift_arrays(p, x0, y0)),
+        dt_(dt),
+        gravity_(gravity),
+        extents_(extents),
+        stride_(stride) {}
   // Also records, for each grain watched[k] (ascending), its motion between the kick and the
   // drift in after_kick[k]: what a caller that looks at a few grains there would have seen.
   void watch(std::span<const int> watched, GrainMotion* after_kick) noexcept {
     watched_ = watched;
     after_kick_ = after_kick;
   }
+  // Whether the drift measures displacements (x0, y0 hold one position per grain).
+  [[nodiscard]] bool measures() const noexcept { return a_.x0 != nullptr; }
   void operator()(std::size_t begin, std::size_t end) const noexcept;
 
  private:
-  HalfKick kick_;
-  std::span<const int> watched_;
-  GrainMotion* after_kick_ = nullptr;
-  double *x_, *y_, *vx_, *vy_, *omega_;
-  const double *fx_, *fy_, *torque_, *inv_mass_, *inv_inertia_, *x0_, *y0_;
+  DriftArrays a_;
   double dt_, gravity_;
   DriftExtent* extents_;
   std::size_t stride_;
+  std::span<const int> watched_;
+  GrainMotion* after_kick_ = nullptr;
 };
 
 // Returns the largest squared displacement of a grain from (x0[i], y0[i]) after the drift (the

@@ -182,6 +182,9 @@ void NeighborList::make_half_list() {
     pair_start_[i + 1] = pair_start_[i] + static_cast<int>(nb.end() - upper);
   }
   const auto pairs = static_cast<std::size_t>(pair_start_[n]);
+  lower_start_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) lower_start_[i + 1] = lower_start_[i] + lower_count_[i];
+  lower_pair_.resize(static_cast<std::size_t>(lower_start_[n]));
   pair_i_.resize(pairs);
   pair_j_.resize(pairs);
   pair_index_.resize(mobile_.size());
@@ -206,16 +209,10 @@ void NeighborList::make_half_list() {
       const auto at = std::lower_bound(nj.begin() + lower_count_[j], nj.end(), static_cast<int>(i));
       asymmetric = asymmetric || at == nj.end() || *at != static_cast<int>(i);
       index[m] = pair_start_[j] + static_cast<int>(at - (nj.begin() + lower_count_[j]));
+      lower_pair_[static_cast<std::size_t>(lower_start_[i] + m)] = index[m];
     }
   }
   if (asymmetric) throw std::logic_error("NeighborList: the Verlet list is not symmetric");
-  lower_start_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) lower_start_[i + 1] = lower_start_[i] + lower_count_[i];
-  lower_pair_.resize(static_cast<std::size_t>(lower_start_[n]));
-  for (std::size_t i = 0; i < n; ++i) {
-    const int* index = pair_index_.data() + i * cap;
-    std::copy(index, index + lower_count_[i], lower_pair_.begin() + lower_start_[i]);
-  }
 }
 
 void NeighborList::make_wall_pairs() {

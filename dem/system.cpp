@@ -48,9 +48,8 @@ void System::kick(bool then_drift, std::span<const std::int32_t> watched) {
   for (std::size_t t = 0; t < thread_extents_.size(); t += kLine) {
     all = both(all, thread_extents_[t]);
   }
-  drift_displacement2_ = list.built_x().size() == particles.size()
-                             ? all.max_displacement2
-                             : std::numeric_limits<double>::infinity();
+  drift_displacement2_ =
+      action.measures() ? all.max_displacement2 : std::numeric_limits<double>::infinity();
   lowest_y_ = all.lowest_y;
   drifted_ = true;
 }
