@@ -1,5 +1,5 @@
 // Particle-steps per second in the discharge phase of the seed paper's silo (default 5000
-// grains, 50 d wide, 11 d orifice), anomdiff with 1 and 2 OpenMP threads against LAMMPS
+// grains, 50 d wide, 11 d orifice), anomdiff with 1 and 2 threads against LAMMPS
 // (pair_style granular, bench/peers/dem_silo.lmp) with 1 and 2 MPI ranks, on the same settled
 // state, model, dt and duration; and the flow rate from both codes over [T/4, T].
 //   dem_silo_bench PEERS_DIR WORKDIR [GRAINS] [ORIFICE] [TIME] [SEED] [PREP_CAP]
@@ -15,10 +15,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench/cache_line_round_trip.hpp"
 #include "dem/checkpoint.hpp"
 #include "dem/config_json.hpp"
 #include "dem/pair_pass.hpp"
@@ -211,9 +213,14 @@ int main(int argc, char** argv) {
   const SiloSimulation probe(c);
   write_lammps_data(c, s, probe.geometry().top_y, work / "silo.data");
 
+  // The machine's state around the two-thread run: where the host put the two vCPUs
+  // (bench/cache_line_round_trip.hpp) decides much of what a second thread gains.
+  std::optional<double> round_trip[2];
   std::vector<Result> results;
   for (int threads : {1, 2}) {
+    if (threads == 2) round_trip[0] = anomdiff::bench::cache_line_round_trip_ns(0, 1, 50000);
     results.push_back(run_ours(c, s, threads));
+    if (threads == 2) round_trip[1] = anomdiff::bench::cache_line_round_trip_ns(0, 1, 50000);
     std::fprintf(stderr, "bench: anomdiff %d thread(s): %.3g particle-steps/s\n", threads,
                  results.back().psteps_per_s);
   }
@@ -257,6 +264,13 @@ int main(int argc, char** argv) {
   std::printf("anomdiff 2 threads / 1 thread: %.2f wall (goal >= 1.6); pair pass on %s\n",
               results[0].psteps_per_s > 0 ? results[1].psteps_per_s / results[0].psteps_per_s : 0.0,
               anomdiff::dem::pair_pass_target().c_str());
+  if (round_trip[0] && round_trip[1]) {
+    std::printf(
+        "cache-line round trip between CPUs 0 and 1: %.0f ns before the 2-thread run, %.0f ns "
+        "after (~90 ns: the vCPUs share a core complex of the host; 200-300 ns: they do not, "
+        "and a second thread gains little: docs/dem.md)\n",
+        *round_trip[0], *round_trip[1]);
+  }
   const double diff = results[0].flow - results[2].flow;
   const double err = std::hypot(results[0].flow_err, results[2].flow_err);
   std::printf("flow rate difference anomdiff - LAMMPS (1 core): %.2f +- %.2f (%.1f sigma)\n", diff,

@@ -1,9 +1,9 @@
-// A diagnostic, not a comparison: how the force loop's static schedule splits a silo between
-// threads (dem/pair_loop.hpp: thread t owns a contiguous range of grain indices and of the half
-// list's pairs). On this VM a cache line that one thread writes and the other reads costs a
-// ~180 ns move between the vCPUs (bench/core_to_core_latency), so what matters is how many
-// listed pairs join grains of different threads, and how far each thread's grains spread in
-// height (docs/dem.md "Performance").
+// A diagnostic, not a comparison: how the force loop splits a silo between threads
+// (dem/pair_loop.hpp thread_grains: thread t owns a contiguous range of grain indices, their
+// pairs of the half list and their wall pairs). On this VM a cache line that one thread writes and
+// the other reads costs a ~180 ns move between the vCPUs (bench/core_to_core_latency), so what
+// matters is how many listed pairs join grains of different threads, and how far each thread's
+// grains spread in height (docs/dem.md "Performance").
 //   dem_thread_split FILE [THREADS]   FILE: a pile (anomdiff silo --prepare-pile) or a run's
 //                                     checkpoint.bin; THREADS default 2
 #include <algorithm>
@@ -13,6 +13,7 @@
 
 #include "dem/checkpoint.hpp"
 #include "dem/neighbor_list.hpp"
+#include "dem/pair_loop.hpp"
 
 int main(int argc, char** argv) {
   using namespace anomdiff::dem;
@@ -31,11 +32,10 @@ int main(int argc, char** argv) {
   NeighborList list(0.25);  // the default skin
   list.build(p, c->simulation.walls);
   const std::size_t n = p.size();
-  // OpenMP's static schedule of n iterations: the first n % threads ranges one longer.
-  std::vector<std::size_t> begin(static_cast<std::size_t>(threads) + 1, 0);
+  std::vector<std::size_t> begin(static_cast<std::size_t>(threads) + 1, n);
   for (int t = 0; t < threads; ++t) {
-    const std::size_t size = n / threads + (static_cast<std::size_t>(t) < n % threads ? 1 : 0);
-    begin[t + 1] = begin[t] + size;
+    begin[t] =
+        thread_grains(n, static_cast<std::size_t>(t), static_cast<std::size_t>(threads)).first;
   }
   auto owner = [&](std::size_t i) {
     return std::upper_bound(begin.begin(), begin.end(), i) - begin.begin() - 1;

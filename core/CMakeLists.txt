@@ -1,8 +1,8 @@
 # What every module needs and none owns (docs/architecture.md): the error types the CLI maps to
 # exit codes, the portable random variates, the SIGINT/SIGTERM scopes, the atomic file writer,
-# the one gnuplot runner, locale-independent number parsing, the thread count, the opening of
-# shared libraries at run time (HDF5, MPI: core/detail/shared_library.hpp). Depends on
-# nothing.
+# the one gnuplot runner, locale-independent number parsing, the thread count and a thread team
+# (core/thread_team.hpp), the opening of shared libraries at run time (HDF5, MPI:
+# core/detail/shared_library.hpp). Depends on nothing.
 anomdiff_module(core
   SOURCES
     errors.cpp
@@ -11,7 +11,8 @@ anomdiff_module(core
     atomic_file.cpp
     gnuplot_runner.cpp
     number_parsing.cpp
-    shared_library.cpp)
+    shared_library.cpp
+    thread_team.cpp)
 
 # HDF5, opened on first use by core/detail/hdf5_library.hpp (why: there): its headers only, and
 # the library's soname and file for dlopen, from the library pkg-config found.

@@ -56,7 +56,8 @@ class HalfKick {
   }
   // The same for grains [begin, end), as many at a time as the CPU's vector unit holds
   // (dem/drift_pass.hpp: the same IEEE operations in each lane, so the same bits).
-  void operator()(std::size_t begin, std::size_t end) const noexcept {
+  // (`thread`: the pair loop's, unused.)
+  void operator()(std::size_t begin, std::size_t end, std::size_t /*thread*/ = 0) const noexcept {
     half_kick_grains(a_, begin, end, h_, gravity_);
   }
 
@@ -96,7 +97,8 @@ class KickThenDrift {
   }
   // Whether the drift measures displacements (x0, y0 hold one position per grain).
   [[nodiscard]] bool measures() const noexcept { return a_.x0 != nullptr; }
-  void operator()(std::size_t begin, std::size_t end) const noexcept;
+  // The block [begin, end) on the pair loop's thread `thread` (whose DriftExtent it extends).
+  void operator()(std::size_t begin, std::size_t end, std::size_t thread) const noexcept;
 
  private:
   DriftArrays a_;

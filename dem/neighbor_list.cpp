@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
+
+#include "dem/loop_team.hpp"
 
 namespace anomdiff::dem {
 
@@ -83,40 +86,45 @@ bool NeighborList::fill(const Particles& p, const WallGrains& w) {
   const double* r = p.radius.data();
   const double skin = skin_;
   const int mcap = mobile_cap_, wcap = wall_cap_;
-  bool overflow = false;
-#pragma omp parallel for schedule(static) reduction(|| : overflow)
-  for (std::size_t i = 0; i < n; ++i) {
-    int* mlist = mobile_.data() + i * mcap;
-    int* wlist = wall_.data() + i * wcap;
-    int mc = 0, wc = 0;
-    mobile_grid_.for_each_near(x[i], y[i], [&](int j) {
-      if (static_cast<std::size_t>(j) == i) return;
-      const double dx = x[i] - x[j], dy = y[i] - y[j];
-      const double cut = r[i] + r[j] + skin;
-      if (dx * dx + dy * dy < cut * cut) {
-        if (mc < mcap) mlist[mc] = j;
-        ++mc;
+  core::ThreadTeam& team = loop_team();
+  std::vector<char> overflowed(team.threads(), 0);  // per thread
+  team.for_each_range(n, [&](std::size_t first, std::size_t last, std::size_t t) {
+    bool overflow = false;
+    for (std::size_t i = first; i < last; ++i) {
+      int* mlist = mobile_.data() + i * mcap;
+      int* wlist = wall_.data() + i * wcap;
+      int mc = 0, wc = 0;
+      mobile_grid_.for_each_near(x[i], y[i], [&](int j) {
+        if (static_cast<std::size_t>(j) == i) return;
+        const double dx = x[i] - x[j], dy = y[i] - y[j];
+        const double cut = r[i] + r[j] + skin;
+        if (dx * dx + dy * dy < cut * cut) {
+          if (mc < mcap) mlist[mc] = j;
+          ++mc;
+        }
+      });
+      wall_grid_.for_each_near(x[i], y[i], [&](int j) {
+        const double dx = x[i] - w.x[j], dy = y[i] - w.y[j];
+        const double cut = r[i] + w.radius[j] + skin;
+        if (dx * dx + dy * dy < cut * cut) {
+          if (wc < wcap) wlist[wc] = j;
+          ++wc;
+        }
+      });
+      mobile_count_[i] = std::min(mc, mcap);
+      wall_count_[i] = std::min(wc, wcap);
+      if (mc > mcap || wc > wcap) {
+        overflow = true;
+        mobile_count_[i] = mc;  // remembered to size the next try
+        wall_count_[i] = wc;
+      } else {
+        sort_small(mlist, mc);
+        sort_small(wlist, wc);
       }
-    });
-    wall_grid_.for_each_near(x[i], y[i], [&](int j) {
-      const double dx = x[i] - w.x[j], dy = y[i] - w.y[j];
-      const double cut = r[i] + w.radius[j] + skin;
-      if (dx * dx + dy * dy < cut * cut) {
-        if (wc < wcap) wlist[wc] = j;
-        ++wc;
-      }
-    });
-    mobile_count_[i] = std::min(mc, mcap);
-    wall_count_[i] = std::min(wc, wcap);
-    if (mc > mcap || wc > wcap) {
-      overflow = true;
-      mobile_count_[i] = mc;  // remembered to size the next try
-      wall_count_[i] = wc;
-    } else {
-      sort_small(mlist, mc);
-      sort_small(wlist, wc);
     }
-  }
+    overflowed[t] = overflow;
+  });
+  const bool overflow = std::find(overflowed.begin(), overflowed.end(), 1) != overflowed.end();
   if (overflow) {
     mobile_cap_ =
         std::max(mobile_cap_, *std::max_element(mobile_count_.begin(), mobile_count_.end()) + 4);
@@ -189,30 +197,34 @@ void NeighborList::make_half_list() {
   pair_j_.resize(pairs);
   pair_index_.resize(mobile_.size());
   const int cap = mobile_cap_;
-  bool asymmetric = false;
-#pragma omp parallel for schedule(static) reduction(|| : asymmetric)
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::span<const int> nb = mobile_neighbors(i);
-    int* index = pair_index_.data() + i * cap;
-    const int lower = lower_count_[i];
-    for (int m = lower; m < static_cast<int>(nb.size()); ++m) {
-      const int k = pair_start_[i] + (m - lower);
-      pair_i_[k] = static_cast<int>(i);
-      pair_j_[k] = nb[m];
-      index[m] = k;
+  core::ThreadTeam& team = loop_team();
+  std::vector<char> asymmetric(team.threads(), 0);  // per thread
+  team.for_each_range(n, [&](std::size_t first, std::size_t last, std::size_t t) {
+    for (std::size_t i = first; i < last; ++i) {
+      const std::span<const int> nb = mobile_neighbors(i);
+      int* index = pair_index_.data() + i * cap;
+      const int lower = lower_count_[i];
+      for (int m = lower; m < static_cast<int>(nb.size()); ++m) {
+        const int k = pair_start_[i] + (m - lower);
+        pair_i_[k] = static_cast<int>(i);
+        pair_j_[k] = nb[m];
+        index[m] = k;
+      }
+      for (int m = 0; m < lower; ++m) {
+        // The pair {j, i} with j < i sits in j's part of the half list, at i's place among j's
+        // upper neighbours (the cutoff test is symmetric in i and j, so i is there).
+        const int j = nb[m];
+        const std::span<const int> nj = mobile_neighbors(static_cast<std::size_t>(j));
+        const auto at =
+            std::lower_bound(nj.begin() + lower_count_[j], nj.end(), static_cast<int>(i));
+        if (at == nj.end() || *at != static_cast<int>(i)) asymmetric[t] = 1;
+        index[m] = pair_start_[j] + static_cast<int>(at - (nj.begin() + lower_count_[j]));
+        lower_pair_[static_cast<std::size_t>(lower_start_[i] + m)] = index[m];
+      }
     }
-    for (int m = 0; m < lower; ++m) {
-      // The pair {j, i} with j < i sits in j's part of the half list, at i's place among j's
-      // upper neighbours (the cutoff test is symmetric in i and j, so i is there).
-      const int j = nb[m];
-      const std::span<const int> nj = mobile_neighbors(static_cast<std::size_t>(j));
-      const auto at = std::lower_bound(nj.begin() + lower_count_[j], nj.end(), static_cast<int>(i));
-      asymmetric = asymmetric || at == nj.end() || *at != static_cast<int>(i);
-      index[m] = pair_start_[j] + static_cast<int>(at - (nj.begin() + lower_count_[j]));
-      lower_pair_[static_cast<std::size_t>(lower_start_[i] + m)] = index[m];
-    }
-  }
-  if (asymmetric) throw std::logic_error("NeighborList: the Verlet list is not symmetric");
+  });
+  if (std::find(asymmetric.begin(), asymmetric.end(), 1) != asymmetric.end())
+    throw std::logic_error("NeighborList: the Verlet list is not symmetric");
 }
 
 void NeighborList::make_wall_pairs() {

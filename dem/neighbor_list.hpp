@@ -79,6 +79,15 @@ class NeighborList {
   [[nodiscard]] std::pair<std::size_t, std::size_t> pairs_of(std::size_t i) const noexcept {
     return {static_cast<std::size_t>(pair_start_[i]), static_cast<std::size_t>(pair_start_[i + 1])};
   }
+  // The half list's pairs whose first grain is below i, and the wall pairs of the grains below
+  // i (0 <= i <= the grains of the build): where grain i's pairs begin, and where the pairs of
+  // grains [0, i) end.
+  [[nodiscard]] std::size_t pairs_below(std::size_t i) const noexcept {
+    return static_cast<std::size_t>(pair_start_[i]);
+  }
+  [[nodiscard]] std::size_t wall_pairs_below(std::size_t i) const noexcept {
+    return static_cast<std::size_t>(wall_pair_start_[i]);
+  }
 
   [[nodiscard]] double skin() const noexcept { return skin_; }
   // The radius every mobile grain had at the build, or NaN when they differ (or none). The

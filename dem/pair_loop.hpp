@@ -1,11 +1,13 @@
 // The one pair loop (HOOMD's PotentialPair<evaluator> shape): the pair kernel of
 // dem/pair_kernel.hpp evaluated over the Verlet list (dem/neighbor_list.hpp), then a
-// `finish(begin, end)` action called as soon as the forces and torques of a block of grains
-// [begin, end) are stored. compute_forces
+// `finish(begin, end, thread)` action called as soon as the forces and torques of a block of
+// grains [begin, end) are stored, on the thread (0, 1, ... of the core/thread_team.hpp team that
+// runs the loop) that owns them. compute_forces
 // passes no action; System::kick passes the integrator's HalfKick (dem/integrator.hpp), so the
 // second half kick runs in the same parallel region as the forces it needs, one pass per step.
 //
-// Two passes:
+// Two passes, each thread doing both for a range of grains of its own (thread_grains), with one
+// barrier between them:
 //   1. every mobile pair i < j of the half list is evaluated once, from i's side; the result is
 //      stored per pair;
 //   2. every mobile grain i sums its pairs in the order of its full, sorted list (neighbours
@@ -24,6 +26,7 @@
 #include <span>
 #include <vector>
 
+#include "dem/loop_team.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/pair_kernel.hpp"
 #include "dem/pair_pass.hpp"
@@ -34,20 +37,31 @@ namespace anomdiff::dem {
 
 // Scratch space of the pair pass, kept between steps so that it is not reallocated.
 using PairForces = std::vector<PairForce>;
-// Pairs per call of the vector pair pass: a multiple of every target's lane count, small
-// enough that the static schedule splits a few thousand pairs evenly between threads.
-inline constexpr std::size_t kPairChunk = 64;
 
 // The finish action of a loop that only computes forces.
 struct NoFinish {
-  void operator()(std::size_t, std::size_t) const noexcept {}
+  void operator()(std::size_t, std::size_t, std::size_t) const noexcept {}
 };
 // Grains per call of the finish action: a multiple of every target's lane count (the kick's
 // vector pass, dem/drift_pass.hpp), its forces still in L1 when it runs.
 inline constexpr std::size_t kGrainBlock = 64;
 
+// The grains [begin, end) of thread t of `threads`: whole blocks of kGrainBlock grains (the
+// last may be shorter), as many blocks for each thread as an even split gives. (Splitting by
+// the work of the blocks' pairs instead, 2 a pair and 1 a grain, moves the boundary between
+// grains that the silo's order mixes in height and was slower: docs/dem.md.)
+[[nodiscard]] inline std::pair<std::size_t, std::size_t> thread_grains(std::size_t n,
+                                                                       std::size_t t,
+                                                                       std::size_t threads) {
+  const std::size_t blocks = (n + kGrainBlock - 1) / kGrainBlock;
+  return {std::min(n, blocks * t / threads * kGrainBlock),
+          std::min(n, blocks * (t + 1) / threads * kGrainBlock)};
+}
+
 // Overwrites p.fx, p.fy, p.torque with the contact forces (gravity is the integrator's), then
-// calls finish(begin, end) for each block of kGrainBlock grains, in the same parallel loop.
+// calls finish(begin, end, thread) for each block of kGrainBlock grains, in the same parallel
+// loop, on as many threads as omp_get_max_threads() says (the thread count of every parallel
+// loop of dem).
 template <class Finish>
 void for_each_contact_force(const ContactParams& c,
                             Particles& p,
@@ -66,37 +80,31 @@ void for_each_contact_force(const ContactParams& c,
   const int* wall_grain = list.wall_pair_grain().data();
   const int* wall = list.wall_pair_wall().data();
   const WallInputs win{w.x.data(), w.y.data(), w.radius.data()};
-  const std::size_t mobile_chunks = (pairs + kPairChunk - 1) / kPairChunk;
-  const std::size_t chunks = mobile_chunks + (wall_pairs + kPairChunk - 1) / kPairChunk;
   double* fx = p.fx.data();
   double* fy = p.fy.data();
   double* tq = p.torque.data();
   const ContactParams cp = c;  // a local copy: the stores to pf cannot alias it
   const PairInputs in{p.x.data(),     p.y.data(),      p.vx.data(),          p.vy.data(),
                       p.omega.data(), p.radius.data(), list.common_radius(), n};
-#pragma omp parallel
-  {
+  core::ThreadTeam& team = loop_team();
+  team.run([&](std::size_t t) {
     // Each thread's own copy of the action: its pointers stay in registers instead of being
     // loaded again through the shared object after every store of the loop.
     const Finish finish_here = finish;
-    // Chunks of kPairChunk pairs, mobile then wall, each evaluated by dem/pair_pass.hpp with
-    // the CPU's widest vector unit (the last chunk of each kind may be shorter).
-#pragma omp for schedule(static)
-    for (std::size_t b = 0; b < chunks; ++b) {
-      if (b < mobile_chunks) {
-        const std::size_t begin = b * kPairChunk;
-        evaluate_pairs(cp, in, first, second, begin, std::min(begin + kPairChunk, pairs), pf);
-      } else {
-        const std::size_t begin = (b - mobile_chunks) * kPairChunk;
-        evaluate_wall_pairs(cp, in, win, wall_grain, wall, begin,
-                            std::min(begin + kPairChunk, wall_pairs), wf);
-      }
-    }
-    // (implicit barrier: every pair is evaluated before any grain sums)
-#pragma omp for schedule(static)
-    for (std::size_t b = 0; b < (n + kGrainBlock - 1) / kGrainBlock; ++b) {
-      const std::size_t block_begin = b * kGrainBlock;
-      const std::size_t block_end = std::min(n, block_begin + kGrainBlock);
+    // Thread t owns a range of whole grain blocks and everything of its grains: the mobile pairs
+    // whose first grain it owns (a range of the half list, which is sorted by first grain), their
+    // wall pairs, their sums and their finish action, so that only pairs that join grains of two
+    // threads move cache lines between cores. Each range is evaluated by dem/pair_pass.hpp with
+    // the CPU's widest vector unit.
+    const auto [grain_begin, grain_end] = thread_grains(n, t, team.threads());
+    evaluate_pairs(cp, in, first, second, list.pairs_below(grain_begin),
+                   list.pairs_below(grain_end), pf);
+    evaluate_wall_pairs(cp, in, win, wall_grain, wall, list.wall_pairs_below(grain_begin),
+                        list.wall_pairs_below(grain_end), wf);
+    team.barrier();  // every pair is evaluated before any grain sums
+    for (std::size_t block_begin = grain_begin; block_begin < grain_end;
+         block_begin += kGrainBlock) {
+      const std::size_t block_end = std::min(grain_end, block_begin + kGrainBlock);
       for (std::size_t i = block_begin; i < block_end; ++i) {
         double sfx = 0.0, sfy = 0.0, stq = 0.0;
         // For j < i, i is the pair's second grain: -F and torque_second, the pairs found through
@@ -128,9 +136,9 @@ void for_each_contact_force(const ContactParams& c,
         fy[i] = sfy;
         tq[i] = stq;
       }
-      finish_here(block_begin, block_end);
+      finish_here(block_begin, block_end, t);
     }
-  }
+  });
 }
 
 }  // namespace anomdiff::dem

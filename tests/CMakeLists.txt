@@ -13,13 +13,19 @@ function(anomdiff_test_suite module)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
+  # A unit test that hangs (a lost wake-up of core/thread_team.hpp, a deadlock) fails after 15
+  # minutes instead of holding CI; the `long` tests set no bound.
+  set(timeout "")
+  if(ARG_LABELS STREQUAL "unit")
+    set(timeout TIMEOUT 900)
+  endif()
   set(target anomdiff_${module}_tests)
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE anomdiff_build_flags ${ARG_DEPENDS}
     GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${target}
     TEST_PREFIX "${module}."
-    PROPERTIES LABELS "${ARG_LABELS}"
+    PROPERTIES LABELS "${ARG_LABELS}" ${timeout}
     DISCOVERY_MODE PRE_TEST
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()

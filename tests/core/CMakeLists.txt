@@ -5,6 +5,7 @@ anomdiff_test_suite(core
     number_parsing_test.cpp
     text_rows_test.cpp
     thread_count_test.cpp
+    thread_team_test.cpp
   DEPENDS anomdiff::core)
 if(ANOMDIFF_HDF5_FOUND)
   # The HDF5 loader's test uses the library's own macros too, so it links HDF5 itself.
