@@ -14,6 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/provenance.hpp"
 #include "dem/params.hpp"
 #include "validation/campaign/campaign.hpp"
@@ -73,6 +74,9 @@ void run(const CampaignArgs& a, const CLI::App& cmd) {
   exec.provenance = provenance(kCampaignUnits);
   try {
     const validation::CampaignSpec spec = build_spec(a, cmd);
+    if (a.jobs >= 1 && a.threads_per_run >= 1 && !validation::mpi_world().active) {
+      warn_above_cpus("campaign", "--jobs x --threads-per-run", a.jobs * a.threads_per_run);
+    }
     validation::run_campaign(spec, a.out, exec);
     if (validation::mpi_world().rank != 0 || a.quiet) return;
     std::printf("campaign: %zu orifices x %d runs x %d grains, %.4g tau: %s/merged/\n",
@@ -121,7 +125,7 @@ void add_campaign_command(CLI::App& app) {
                 "clamp F_n at 0 (LAMMPS limit_damping); default: Eq. 1 as printed");
   cmd->add_option("--jobs", args->jobs, "local worker processes (without mpirun)")
       ->capture_default_str();
-  cmd->add_option("--threads-per-run", args->threads_per_run, "OpenMP threads of each run")
+  cmd->add_option("--threads-per-run", args->threads_per_run, "threads of each run")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr, no table on stdout");
   cmd->add_flag("--no-png", args->no_png, "no per-run heat map (the merged ones are drawn)");

@@ -1,14 +1,18 @@
 // CLI11 validators for option values that CLI11's own do not cover: CLI::PositiveNumber and
 // CLI::Range let NaN through (every comparison with NaN is false). A value they refuse is a
-// usage error (exit 2) naming the option: "anomdiff: usage error: --lag: ...".
+// usage error (exit 2) naming the option: "anomdiff: usage error: --lag: ...". And the one
+// warning about a thread count.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <string>
+
+#include "core/thread_count.hpp"
 
 namespace anomdiff::cli {
 
@@ -82,5 +86,17 @@ inline CLI::Validator integer_in(long lo, long hi) {
 
 // Threads: more than this is a typing error, not a machine (OpenMP would start them all).
 inline constexpr long kMaxThreads = 1024;
+
+// A warning on stderr when `threads` (what `option` asked for, after validation) exceed the CPUs
+// this process may run on: dem's threads then share CPUs and run slower than fewer would
+// (docs/dem.md "The step's own threads"); the results are the same.
+inline void warn_above_cpus(const char* command, const std::string& option, int threads) {
+  const int cpus = core::usable_cpus();
+  if (threads <= cpus) return;
+  std::fprintf(stderr,
+               "%s: warning: %s: %d threads on %d CPU%s run slower than %d would (the results "
+               "are the same)\n",
+               command, option.c_str(), threads, cpus, cpus == 1 ? "" : "s", cpus);
+}
 
 }  // namespace anomdiff::cli

@@ -14,6 +14,7 @@
 #include "cli/atomic_output.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/provenance.hpp"
 #include "cli/version.hpp"
 #include "dem/config_json.hpp"
@@ -64,6 +65,8 @@ void prepare(SiloArgs& a, const CLI::App& cmd) {
     }
   }
   apply(a, cmd);
+  dem::validate(a.config);  // a bad --threads is refused before the warning below
+  warn_above_cpus("silo", "--threads", a.config.output.threads);
   const dem::PileSummary pile = dem::prepare_pile(a.config, a.prepare_pile);
   nlohmann::json r = nlohmann::json::parse(dem::pile_json_text(pile));
   r["pile"] = a.prepare_pile;
@@ -165,6 +168,8 @@ void run(SiloArgs& a, const CLI::App& cmd) {
     opt.out_dir = a.out;
     apply(a, cmd);
   }
+  dem::validate(a.config);  // a bad --threads is refused before the warning below
+  warn_above_cpus("silo", "--threads", a.config.output.threads);
   const dem::RunSiloResult r = dem::run_silo(a.config, opt);
   if (!r.completed) {
     if (!a.config.output.quiet) {
@@ -230,7 +235,9 @@ void add_silo_command(CLI::App& app) {
   cmd->add_option("--follow-time", c.output.follow_time,
                   "keep writing a grain this long after it left the window [tau] (0: window only)")
       ->capture_default_str();
-  cmd->add_option("--threads", c.output.threads, "OpenMP threads")->capture_default_str();
+  cmd->add_option("--threads", c.output.threads,
+                  "threads (the same results for any count; above the CPUs, slower than one)")
+      ->capture_default_str();
   cmd->add_flag("--quiet", c.output.quiet, "no progress on stderr");
   cmd->add_option("--out", args->out, "output directory (must not hold a run)");
   cmd->add_option("--checkpoint-every", c.output.checkpoint_every,

@@ -99,6 +99,11 @@ add_test(NAME cli.progress_and_quiet
     ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.progress_and_quiet PROPERTIES LABELS unit TIMEOUT 180)
 
+# A thread count above the CPUs warns and changes nothing (cli/option_checks.hpp).
+add_test(NAME cli.threads_above_the_cpus_warn
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_warning_test.sh $<TARGET_FILE:anomdiff>)
+set_tests_properties(cli.threads_above_the_cpus_warn PROPERTIES LABELS unit TIMEOUT 120)
+
 # The provenance of campaign.json, claims.json and sensitivity.json, end to end, and validate's
 # warning without gnuplot (issue 15).
 add_test(NAME cli.provenance_validation_json
