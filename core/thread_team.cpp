@@ -63,18 +63,20 @@ ThreadTeam::~ThreadTeam() {
   for (std::thread& w : workers_) w.join();
 }
 
-void ThreadTeam::run(const std::function<void(std::size_t)>& body) {
+void ThreadTeam::run_erased(const void* body, Call call) {
   if (workers_.empty()) {
-    body(0);
+    call(body, 0);
     return;
   }
-  body_ = &body;
+  body_ = body;
+  call_ = call;
   running_.store(static_cast<std::uint32_t>(workers_.size()));
   const std::uint32_t done = done_.load();
-  publish(job_, sleepers_);       // releases body_ and running_ to the workers
-  [&]() noexcept { body(0); }();  // the workers use the body: it must not leave by a throw
+  publish(job_, sleepers_);  // releases body_, call_ and running_ to the workers
+  call(body, 0);             // noexcept: the workers use the body, it must not leave by a throw
   await_change(done_, done, sleepers_);
   body_ = nullptr;
+  call_ = nullptr;
 }
 
 void ThreadTeam::barrier() noexcept {
@@ -94,7 +96,7 @@ void ThreadTeam::work(std::size_t t) noexcept {
     await_change(job_, seen, sleepers_);
     seen = job_.load();
     if (stop_.load()) return;
-    (*body_)(t);  // noexcept: an exception here terminates the program
+    call_(body_, t);  // noexcept: an exception here terminates the program
     if (running_.fetch_sub(1) == 1) publish(done_, sleepers_);
   }
 }

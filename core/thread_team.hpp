@@ -15,7 +15,6 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <thread>
 #include <vector>
 
@@ -33,22 +32,31 @@ class ThreadTeam {
 
   // Calls body(t) once on each thread t of the team (t = 0 is the caller) and returns when
   // every call has returned. The body must not throw (the program terminates) and must not
-  // call run() on the same team; every thread must call barrier() equally often.
-  void run(const std::function<void(std::size_t)>& body);
+  // call run() on the same team; every thread must call barrier() equally often. The body is
+  // called through a pointer, not copied (a step's loop calls this thousands of times a second).
+  template <class Body>
+  void run(const Body& body) {
+    run_erased(&body,
+               [](const void* b, std::size_t t) noexcept { (*static_cast<const Body*>(b))(t); });
+  }
   // Within run(): returns once every thread of the team has called it.
   void barrier() noexcept;
   // run() with [0, n) split into threads() contiguous ranges, as OpenMP's static schedule splits
   // it: body(begin, end, t) on thread t (an empty range where n < threads()).
-  void for_each_range(std::size_t n,
-                      const std::function<void(std::size_t, std::size_t, std::size_t)>& body) {
-    run([&](std::size_t t) { body(n * t / threads(), n * (t + 1) / threads(), t); });
+  template <class Body>
+  void for_each_range(std::size_t n, const Body& body) {
+    const std::size_t k = threads();
+    run([&](std::size_t t) { body(n * t / k, n * (t + 1) / k, t); });
   }
 
  private:
+  using Call = void (*)(const void* body, std::size_t t) noexcept;
+  void run_erased(const void* body, Call call);
   void work(std::size_t t) noexcept;
 
   std::vector<std::thread> workers_;
-  const std::function<void(std::size_t)>* body_ = nullptr;
+  const void* body_ = nullptr;  // the current run's body and how to call it
+  Call call_ = nullptr;
   std::atomic<std::uint32_t> job_{0};       // incremented for each run() and for the stop
   std::atomic<std::uint32_t> running_{0};   // workers still in the current run's body
   std::atomic<std::uint32_t> done_{0};      // incremented when the last worker leaves it
