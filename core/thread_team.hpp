@@ -6,10 +6,11 @@
 // (its start, the barrier between the pair pass and the sums, its end). Under
 // OMP_WAIT_POLICY=PASSIVE an OpenMP thread that waits sleeps at once, and a sleeping thread on
 // this project's virtual machines runs again ~10 us after it is woken (bench/wake_latency), so
-// the second thread gained 1.2-1.3x there. Here a waiting thread spins for up to ~100 us
-// (pause instructions, as GOMP's default policy and MPI libraries do) before it blocks: steps
-// called back to back never sleep, and a thread left waiting longer (its caller writing
-// output, building a list) blocks and costs nothing.
+// the second thread gained 1.2-1.3x there. Here a waiting thread spins (pause instructions
+// for ~6 us, then yielding its CPU between looks for up to ~100 us, as GOMP's default policy
+// and MPI libraries spin) before it blocks: steps called back to back never sleep, and a
+// thread left waiting longer (its caller writing output, building a list) blocks and costs
+// nothing.
 #pragma once
 
 #include <atomic>
