@@ -456,7 +456,10 @@ TrackSet reference_tracks(const std::vector<Sample>& samples, const ReadOptions&
   }
   const double t0 = *times.begin();
   TrackSet set;
-  for (auto& [id, v] : by_id) {
+  for (auto& entry : by_id) {
+    // Named, not bound: clang before 16 cannot capture a structured binding in a lambda.
+    const auto id = entry.first;
+    auto& v = entry.second;
     std::sort(v.begin(), v.end());
     std::size_t start = 0;
     auto emit = [&](std::size_t end) {

@@ -111,7 +111,9 @@ TEST(ExitRateStationarity, AStationaryStreamIsStationaryFromTheStart) {
 // replicas' sd (the sd of a sd from 30 values: 13%), at the 3.8 d and 11 d orifices' rates.
 TEST(ExitRateStationarity, ErrorsMatchTheSpreadOverReplicas) {
   std::mt19937_64 rng(9);
-  for (const auto& [rate, tau0] : {std::pair{40.0, 3.0}, std::pair{4.0, 8.0}}) {
+  for (const auto& rate_and_tau0 : {std::pair{40.0, 3.0}, std::pair{4.0, 8.0}}) {
+    // Named, not bound: clang before 16 cannot capture a structured binding in a lambda.
+    const double rate = rate_and_tau0.first, tau0 = rate_and_tau0.second;
     constexpr int kReplicas = 30;
     double sum = 0.0, sum_sq = 0.0, err_sum = 0.0;
     for (int k = 0; k < kReplicas; ++k) {
