@@ -1,12 +1,11 @@
 #include "dem/system.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "dem/loop_team.hpp"
 #include "dem/pair_loop.hpp"
 
 namespace anomdiff::dem {
@@ -31,7 +30,8 @@ void System::kick(bool then_drift, std::span<const std::int32_t> watched) {
   // ... and the next step's first half kick and drift of each block of grains right after its
   // second half kick, each thread keeping what its drift measured in a line of its own.
   constexpr std::size_t kLine = 64 / sizeof(DriftExtent);  // extents per cache line
-  thread_extents_.assign(kLine * static_cast<std::size_t>(omp_get_max_threads()), DriftExtent{});
+  // One slot per thread of the team that runs the pair loop (dem/loop_team.hpp).
+  thread_extents_.assign(kLine * loop_team().threads(), DriftExtent{});
   watched_.clear();
   for (const std::int32_t g : watched) {  // the list is this kick's: its neighbours are final
     watched_.push_back(g);
